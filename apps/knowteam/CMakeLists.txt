@@ -1,0 +1,25 @@
+add_executable(knowteam
+  src/main.cpp
+  src/KbCommands.cpp)
+target_link_libraries(knowteam PRIVATE knowteam::core knowteam::kb CLI11::CLI11)
+target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
+knowteam_target_options(knowteam)
+
+# The CLI as users call it: exit codes and what it prints.
+set(_asp ${CMAKE_SOURCE_DIR}/examples/asp)
+knowteam_add_cli_test(cli.version LABEL core EXIT 0 MATCH "^knowteam ${PROJECT_VERSION}"
+  COMMAND --version)
+knowteam_add_cli_test(cli.help LABEL core EXIT 0 MATCH "kb" COMMAND help)
+knowteam_add_cli_test(cli.help_kb_solve LABEL core EXIT 0 MATCH "--models" COMMAND help kb solve)
+knowteam_add_cli_test(cli.help_unknown LABEL core EXIT 1 MATCH "no command 'frob'"
+  COMMAND help frob)
+knowteam_add_cli_test(cli.unknown_command LABEL core EXIT 2 COMMAND frobnicate)
+knowteam_add_cli_test(cli.kb_solve LABEL kb EXIT 0 MATCH "Answer: 6\n.*SATISFIABLE\nModels: 6\n"
+  COMMAND kb solve ${_asp}/colouring.lp --models 0)
+knowteam_add_cli_test(cli.kb_solve_limit LABEL kb EXIT 0 MATCH "Models: 2\\+"
+  COMMAND kb solve ${_asp}/colouring.lp -n 2)
+knowteam_add_cli_test(cli.kb_solve_syntax_error LABEL kb EXIT 1
+  MATCH "broken.lp:3:[0-9]+-[0-9]+: error: syntax error"
+  COMMAND kb solve ${_asp}/broken.lp)
+knowteam_add_cli_test(cli.kb_solve_missing_file LABEL kb EXIT 2 MATCH "/nonexistent/x.lp"
+  COMMAND kb solve /nonexistent/x.lp)

@@ -1,0 +1,11 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+// Each group of subcommands lives in its own file and registers itself on the app here.
+// A command's callback throws knowteam::Error for anything the user can fix; main() prints it.
+namespace knowteam::cli {
+
+void addKbCommands(CLI::App& app);
+
+}  // namespace knowteam::cli

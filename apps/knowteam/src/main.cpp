@@ -1,0 +1,54 @@
+// knowteam: the one command-line tool of KnowTeam.
+#include <iostream>
+
+#include "Commands.hpp"
+#include "knowteam/core/Error.hpp"
+
+namespace {
+
+constexpr const char* kDescription =
+    "KnowTeam: symbolic knowledge and coordination for teams of autonomous robots";
+
+void addHelpCommand(CLI::App& app) {
+  auto* help = app.add_subcommand("help", "Show help for knowteam or one of its commands");
+  auto topic = std::make_shared<std::vector<std::string>>();
+  help->add_option("command", *topic, "Command to explain, e.g. 'kb solve'");
+  help->callback([&app, topic] {
+    CLI::App* target = &app;
+    for (const auto& name : *topic) {
+      CLI::App* sub = nullptr;
+      try {
+        sub = target->get_subcommand(name);
+      } catch (const CLI::OptionNotFound&) {
+        throw knowteam::InputError("no command '" + name + "'; see 'knowteam help'");
+      }
+      target = sub;
+    }
+    std::cout << target->help();
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{kDescription, "knowteam"};
+  app.set_version_flag("--version", std::string("knowteam ") + KNOWTEAM_VERSION);
+  app.require_subcommand(1);
+
+  addHelpCommand(app);
+  knowteam::cli::addKbCommands(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version end here with 0; every usage error exits with 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const knowteam::Error& e) {
+    std::cerr << "knowteam: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "knowteam: unexpected error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

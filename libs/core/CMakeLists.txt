@@ -1,0 +1,20 @@
+knowteam_add_library(core
+  SOURCES
+    src/AgentId.cpp
+    src/Error.cpp
+    src/Logger.cpp
+    src/SimulatedClock.cpp
+    src/SystemClock.cpp
+    src/Timer.cpp
+    src/TimerQueue.cpp
+  DEPS fmt::fmt Threads::Threads)
+
+knowteam_add_test(core_tests LABEL core
+  SOURCES
+    tests/AgentIdTest.cpp
+    tests/ErrorTest.cpp
+    tests/LoggerTest.cpp
+    tests/RingBufferTest.cpp
+    tests/SimulatedClockTest.cpp
+    tests/SystemClockTest.cpp
+  DEPS knowteam::core)
