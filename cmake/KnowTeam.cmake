@@ -3,7 +3,8 @@
 
 set(KNOWTEAM_WARNINGS
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align
-  -Wunused -Wmisleading-indentation -Wduplicated-cond -Wlogical-op -Wimplicit-fallthrough)
+  -Wunused -Wmisleading-indentation -Wimplicit-fallthrough
+  $<$<CXX_COMPILER_ID:GNU>:-Wduplicated-cond -Wlogical-op>)
 
 # Applies KnowTeam's compile options (warnings, -Werror, sanitizers) to one of its own targets.
 function(knowteam_target_options target)
@@ -17,6 +18,15 @@ if(KNOWTEAM_SANITIZE)
   string(REPLACE ";" "," _kt_san "${KNOWTEAM_SANITIZE}")
   add_compile_options(-fsanitize=${_kt_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_kt_san})
+endif()
+
+# The fuzz preset (clang) instruments every library for libFuzzer's coverage feedback.
+if(KNOWTEAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KNOWTEAM_FUZZ needs clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # knowteam_add_library(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
@@ -62,4 +72,35 @@ function(knowteam_add_cli_test name)
     COMMAND ${CMAKE_COMMAND} -DEXIT=${ARG_EXIT} "-DMATCH=${ARG_MATCH}"
             -P ${CMAKE_SOURCE_DIR}/cmake/ExpectOutput.cmake -- $<TARGET_FILE:knowteam> ${ARG_COMMAND})
   set_tests_properties(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT 60)
+endfunction()
+
+# knowteam_add_fuzzer(<name> SOURCES ... DEPS ... [CORPUS <dir>] [RUNS <n>] [SECONDS <s>] [LABEL <l>])
+# A libFuzzer target (LLVMFuzzerTestOneInput). It is built only in the clang fuzz preset
+# (build/fuzz); the normal build registers the CTest test fuzz.<name>, which builds the fuzz preset
+# if needed and runs the fuzzer from the seed corpus for at most RUNS inputs and SECONDS seconds
+# with a fixed seed (scripts/run-fuzzer.sh). A crash, leak or sanitizer report fails the test and
+# leaves the input in build/fuzz/artifacts/.
+function(knowteam_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "CORPUS;RUNS;SECONDS;LABEL" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_RUNS)
+    set(ARG_RUNS 100000)
+  endif()
+  if(NOT ARG_SECONDS)
+    set(ARG_SECONDS 60)
+  endif()
+  if(NOT ARG_CORPUS)
+    set(ARG_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
+  endif()
+  if(KNOWTEAM_FUZZ)
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    knowteam_target_options(${name})
+  elseif(KNOWTEAM_BUILD_TESTS)
+    math(EXPR _timeout "${ARG_SECONDS} + 600")
+    add_test(NAME fuzz.${name}
+      COMMAND ${CMAKE_SOURCE_DIR}/scripts/run-fuzzer.sh ${name} ${ARG_CORPUS} ${ARG_RUNS} ${ARG_SECONDS})
+    set_tests_properties(fuzz.${name} PROPERTIES LABELS "${ARG_LABEL};fuzz" TIMEOUT ${_timeout}
+      RESOURCE_LOCK fuzz-build)
+  endif()
 endfunction()

@@ -23,8 +23,12 @@ packages=(
   nlohmann-json3-dev libcpp-httplib-dev libfmt-dev libcli11-dev zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang-format clang-tidy
+  # fuzzing: clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # network tests: namespaces, veth, netem
   iproute2
+  # bench/net_rtt peers only (libs/net never links them): ROS 1 and Fast DDS
+  libroscpp-dev libstd-msgs-dev python3-rosmaster libfastrtps-dev
 )
 
 say() { printf 'setup: %s\n' "$*"; }
@@ -70,12 +74,12 @@ headers_ok || need_update=1
 
 if (( need_update )); then
   say "apt-get update"
-  as_root apt-get update -qq
+  as_root apt-get update -qq -o DPkg::Lock::Timeout=300
 fi
 
 if (( ${#missing[@]} )); then
   say "installing: ${missing[*]}"
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends -o DPkg::Lock::Timeout=300 "${missing[@]}"
 fi
 
 if ! headers_ok; then

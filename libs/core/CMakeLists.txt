@@ -18,3 +18,7 @@ knowteam_add_test(core_tests LABEL core
     tests/SimulatedClockTest.cpp
     tests/SystemClockTest.cpp
   DEPS knowteam::core)
+
+knowteam_add_fuzzer(fuzz_agent_id LABEL core RUNS 200000 SECONDS 20
+  SOURCES fuzz/AgentIdFuzzer.cpp
+  DEPS knowteam::core)
