@@ -1,7 +1,24 @@
 knowteam_add_library(kb
   SOURCES
+    src/ClingoText.cpp
+    src/ExtensionRewriter.cpp
+    src/FilterQuery.cpp
+    src/IndexedModel.cpp
+    src/Journal.cpp
     src/KnowledgeBase.cpp
-  DEPS knowteam::core Clingo::clingo)
+    src/KnowledgeBaseCore.cpp
+    src/KnowledgeBaseQueries.cpp
+    src/Operation.cpp
+    src/Snapshot.cpp
+    src/Statistics.cpp
+    src/Worker.cpp
+  DEPS knowteam::core Clingo::clingo Threads::Threads
+  PRIVATE_DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# Operations are written with designated initializers that leave the other fields at their
+# defaults on purpose; -Wextra would flag every one of them.
+target_compile_options(knowteam_kb PRIVATE -Wno-missing-field-initializers)
+# clingo.hh is large; every source of the library includes it, so it is precompiled once.
+target_precompile_headers(knowteam_kb PRIVATE <clingo.hh>)
 
 knowteam_add_test(kb_tests LABEL kb
   SOURCES

@@ -1,102 +1,141 @@
 #include "knowteam/kb/KnowledgeBase.hpp"
 
-#include "knowteam/core/Error.hpp"
+#include "KnowledgeBaseCore.hpp"
+#include "Worker.hpp"
 
 namespace knowteam::kb {
 
 namespace {
-std::vector<char const*> argv(const std::vector<std::string>& args) {
-  std::vector<char const*> out;
-  for (const auto& a : args) {
-    out.push_back(a.c_str());
-  }
-  return out;
-}
-
-std::string joined(const std::vector<std::string>& messages, const char* fallback) {
-  if (messages.empty()) {
-    return fallback;
-  }
-  std::string out;
-  for (const auto& m : messages) {
-    out += (out.empty() ? "" : "\n") + m;
-  }
-  return out;
-}
-Clingo::Control makeControl(const std::vector<std::string>& clingoArgs, Clingo::Logger logger) {
-  auto args = argv(clingoArgs);
-  return Clingo::Control(Clingo::StringSpan{args.data(), args.size()}, std::move(logger), 20);
+KnowledgeBaseOptions withArgs(std::vector<std::string> clingoArgs, Logger log) {
+  KnowledgeBaseOptions options;
+  options.clingoArgs = std::move(clingoArgs);
+  options.log = std::move(log);
+  return options;
 }
 }  // namespace
 
+KnowledgeBase::KnowledgeBase(KnowledgeBaseOptions options) : worker_(std::make_unique<Worker>()) {
+  // The Control is created on the worker thread that will own it.
+  core_ = worker_->run([&] { return std::make_unique<KnowledgeBaseCore>(std::move(options)); });
+}
+
 KnowledgeBase::KnowledgeBase(std::vector<std::string> clingoArgs, Logger log)
-    : log_(std::move(log)),
-      control_(makeControl(clingoArgs, [this](Clingo::WarningCode, char const* message) {
-        messages_.emplace_back(message);
-      })) {}
+    : KnowledgeBase(withArgs(std::move(clingoArgs), std::move(log))) {}
+
+KnowledgeBase::~KnowledgeBase() {
+  worker_->run([this] { core_.reset(); });
+}
 
 void KnowledgeBase::add(std::string_view section, const std::vector<std::string>& params,
                         std::string_view program, std::string_view origin) {
-  messages_.clear();
-  std::string name(section);
-  std::string text(program);
-  // A failed Control::add leaves the Control unusable, so the text is parsed on its own first.
-  try {
-    Clingo::parse_program(
-        text.c_str(), [](Clingo::AST::Statement const&) {},
-        [this](Clingo::WarningCode, char const* message) { messages_.emplace_back(message); });
-  } catch (const std::exception& e) {
-    // clingo names text given to it "<string>"; say where it really came from.
-    std::string message = joined(messages_, e.what());
-    for (auto pos = message.find("<string>"); pos != std::string::npos;
-         pos = message.find("<string>", pos + origin.size())) {
-      message.replace(pos, 8, origin);
-    }
-    throw InputError(message, Location::ofElement(name));
-  }
-  messages_.clear();
-  auto paramPtrs = argv(params);
-  control_.add(name.c_str(), Clingo::StringSpan{paramPtrs.data(), paramPtrs.size()}, text.c_str());
-  for (const auto& m : messages_) {
-    log_.warn("{}: {}", origin, m);
-  }
+  worker_->run(
+      [&] { core_->add(std::string(section), params, std::string(program), std::string(origin)); });
 }
 
 void KnowledgeBase::ground(std::string_view section, const std::vector<Clingo::Symbol>& args) {
-  messages_.clear();
-  std::string name(section);
-  try {
-    control_.ground({{name.c_str(), Clingo::SymbolSpan{args.data(), args.size()}}});
-  } catch (const std::exception& e) {
-    throw InputError(joined(messages_, e.what()), Location::ofElement(name));
-  }
-  for (const auto& m : messages_) {
-    log_.warn("{}", m);
-  }
+  worker_->run([&] { core_->ground(std::string(section), args); });
+}
+
+void KnowledgeBase::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
+  worker_->run([&] { core_->assignExternal(atom, value); });
+}
+
+void KnowledgeBase::releaseExternal(Clingo::Symbol atom) {
+  worker_->run([&] { core_->releaseExternal(atom); });
+}
+
+SolveResult KnowledgeBase::solve(const SolveOptions& options) {
+  return worker_->run([&] { return core_->solve(options); });
 }
 
 SolveResult KnowledgeBase::solve(std::size_t maxModels) {
-  SolveResult result;
-  // clingo stops after one model by default; the limit is applied here instead.
-  control_.configuration()["solve"]["models"] = "0";
-  auto handle = control_.solve();
-  for (const auto& m : handle) {
-    Model model;
-    auto symbols = m.symbols(Clingo::ShowType::Shown);
-    model.symbols.assign(symbols.begin(), symbols.end());
-    auto costs = m.cost();
-    model.costs.assign(costs.begin(), costs.end());
-    model.optimal = m.optimality_proven();
-    model.number = m.number();
-    result.models.push_back(std::move(model));
-    if (maxModels != 0 && result.models.size() >= maxModels) {
-      break;
-    }
+  SolveOptions options;
+  options.models = maxModels;
+  return solve(options);
+}
+
+std::shared_ptr<const Snapshot> KnowledgeBase::snapshot() const {
+  return core_->snapshot();
+}
+
+FilterAnswer KnowledgeBase::filter(const FilterQuery& query) const {
+  return snapshot()->filter(query);
+}
+
+Truth KnowledgeBase::truthValue(Clingo::Symbol literal) const {
+  return snapshot()->truthValue(literal);
+}
+
+QueryId KnowledgeBase::extend(std::string_view rules, const FilterQuery& templates,
+                              Lifetime lifetime, QueryCallback callback, std::string_view origin) {
+  return worker_->run([&] {
+    return core_->extend(std::string(rules), templates, lifetime, std::move(callback),
+                         std::string(origin));
+  });
+}
+
+std::string KnowledgeBase::extensionProgram(QueryId id) const {
+  return worker_->run([&] { return core_->extensionProgram(id); });
+}
+
+void KnowledgeBase::setQueryActive(QueryId id, bool active) {
+  worker_->run([&] { core_->setQueryActive(id, active); });
+}
+
+FilterAnswer KnowledgeBase::extensionAnswer(QueryId id) const {
+  const auto templates = worker_->run([&] { return core_->extensionTemplates(id); });
+  const auto snap = snapshot();
+  FilterAnswer answer;
+  std::vector<IndexedModel> models;
+  for (auto& atoms : snap->extensionAtoms(id)) {
+    models.emplace_back(std::move(atoms));
   }
-  const auto summary = handle.get();
-  result.satisfiable = summary.is_satisfiable();
-  result.exhausted = summary.is_exhausted();
-  return result;
+  if (templates.templates().empty()) {
+    return FilterQuery({wildcard()}).apply(models);
+  }
+  return templates.apply(models);
+}
+
+QueryId KnowledgeBase::registerFilter(FilterQuery query, Lifetime lifetime,
+                                      QueryCallback callback) {
+  return worker_->run(
+      [&] { return core_->registerFilter(std::move(query), lifetime, std::move(callback)); });
+}
+
+void KnowledgeBase::subscribe(QueryId id, QueryCallback callback) {
+  worker_->run([&] { core_->subscribe(id, std::move(callback)); });
+}
+
+void KnowledgeBase::unregister(QueryId id) {
+  worker_->run([&] { core_->unregister(id); });
+}
+
+std::vector<QueryId> KnowledgeBase::registeredQueries() const {
+  return worker_->run([&] { return core_->registeredQueries(); });
+}
+
+void KnowledgeBase::configure(std::string_view key, std::string_view value) {
+  worker_->run([&] { core_->configure(std::string(key), std::string(value)); });
+}
+
+Statistics KnowledgeBase::statistics() const {
+  return worker_->run([&] { return core_->statistics(); });
+}
+
+void KnowledgeBase::compact() {
+  worker_->run([&] { core_->compact(); });
+}
+
+void KnowledgeBase::saveJournal(const std::filesystem::path& path) const {
+  worker_->run([&] { core_->saveJournal(path); });
+}
+
+void KnowledgeBase::loadJournal(const std::filesystem::path& path) {
+  worker_->run([&] { core_->loadJournal(path); });
+}
+
+std::optional<std::string> KnowledgeBase::journalTornTail() const {
+  return worker_->run([&] { return core_->journalTornTail(); });
 }
 
 }  // namespace knowteam::kb

@@ -3,47 +3,144 @@
 #include <clingo.hh>
 
 #include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "knowteam/core/Logger.hpp"
+#include "knowteam/kb/FilterQuery.hpp"
+#include "knowteam/kb/Model.hpp"
+#include "knowteam/kb/Query.hpp"
+#include "knowteam/kb/Statistics.hpp"
 
 namespace knowteam::kb {
 
-// One answer set: its atoms as clingo symbols (never strings) and, for optimisation, its costs.
-struct Model {
-  std::vector<Clingo::Symbol> symbols;
-  std::vector<std::int64_t> costs;
-  bool optimal = false;
-  std::uint64_t number = 0;  // 1-based, in the order clingo found it
+class KnowledgeBaseCore;
+class Worker;
+
+struct KnowledgeBaseOptions {
+  std::vector<std::string> clingoArgs;  // e.g. {"--configuration=handy"}
+  // Append-only journal of every change; replayed when the knowledge base opens. Empty: none.
+  std::filesystem::path journal;
+  bool syncJournal = true;  // fdatasync after every record, so a power cut loses at most one
+  // Compact automatically once this many sections of removed queries are held by clingo; 0: only
+  // when compact() is called.
+  std::size_t compactionThreshold = 256;
+  Logger log;
 };
 
-struct SolveResult {
-  std::vector<Model> models;
-  bool satisfiable = false;
-  bool exhausted = false;  // the search space was fully explored
+// The latest solve, immutable and shared: filtering it never waits for the worker thread. Its
+// models are indexed by signature on first use, so solving stays as fast as plain clingo.
+class Snapshot {
+ public:
+  using ExtensionAtoms = std::map<QueryId, std::vector<std::vector<Clingo::Symbol>>>;
+
+  Snapshot() = default;
+  Snapshot(SolveResult result, ExtensionAtoms extensionAtoms)
+      : result_(std::move(result)), extensionAtoms_(std::move(extensionAtoms)) {}
+
+  const SolveResult& result() const { return result_; }
+  const std::vector<IndexedModel>& models() const;
+  FilterAnswer filter(const FilterQuery& query) const { return query.apply(models()); }
+  Truth truthValue(Clingo::Symbol literal) const { return kb::truthValue(models(), literal); }
+  // An extension query's unwrapped atoms per model; empty if it took no part in this solve.
+  std::vector<std::vector<Clingo::Symbol>> extensionAtoms(QueryId id) const;
+
+ private:
+  SolveResult result_;
+  ExtensionAtoms extensionAtoms_;
+  mutable std::once_flag indexed_;
+  mutable std::vector<IndexedModel> models_;
 };
 
-// A knowledge base on one clingo Control: program sections are added and grounded, then solved.
+// A dynamic knowledge base on one clingo Control (thesis ch. 7). The Control lives on the
+// knowledge base's own worker thread; every call is handed to it and waited for, so any number of
+// threads may call one knowledge base, and several live in one process (one per agent).
+//
+// Every change is all-or-nothing: input clingo refuses throws knowteam::InputError with clingo's
+// message and the line and column in the submitted text, and the knowledge base is exactly as it
+// was before the call.
 class KnowledgeBase {
  public:
+  explicit KnowledgeBase(KnowledgeBaseOptions options);
   explicit KnowledgeBase(std::vector<std::string> clingoArgs = {}, Logger log = {});
+  ~KnowledgeBase();
   KnowledgeBase(const KnowledgeBase&) = delete;
   KnowledgeBase& operator=(const KnowledgeBase&) = delete;
 
-  // Adds rules to a section. A syntax error throws knowteam::InputError with clingo's message
-  // and location and leaves the knowledge base as it was. `origin` names the source in errors.
+  // --- program sections ---------------------------------------------------------------------
+  // Adds rules to a section with parameters (`#program section(params...)`). `origin` names the
+  // source in errors, e.g. a file name.
   void add(std::string_view section, const std::vector<std::string>& params,
            std::string_view program, std::string_view origin = "<program>");
+  // Grounds a section with arguments for its parameters.
   void ground(std::string_view section, const std::vector<Clingo::Symbol>& args = {});
-  // maxModels 0: all models.
+
+  // --- externals ----------------------------------------------------------------------------
+  // Sets an external's truth value (True, False, or Free: left open to the solver). The atom
+  // must be a grounded external; otherwise StateError and nothing changes.
+  void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
+  // Makes the external permanently false and no longer an external.
+  void releaseExternal(Clingo::Symbol atom);
+
+  // --- solving ------------------------------------------------------------------------------
+  SolveResult solve(const SolveOptions& options);
   SolveResult solve(std::size_t maxModels = 0);
+  // The latest solve (empty before the first).
+  std::shared_ptr<const Snapshot> snapshot() const;
+
+  // --- filter queries (on the latest solve) -------------------------------------------------
+  FilterAnswer filter(const FilterQuery& query) const;
+  Truth truthValue(Clingo::Symbol literal) const;
+
+  // --- extension queries (thesis Algorithm 1) -----------------------------------------------
+  // Adds `rules` temporarily in their own section, rewritten on clingo's AST so that the module
+  // property holds; `templates` filter its (unwrapped) results, empty: all of them. The query is
+  // on after this call and lives until unregistered or its lifetime ends.
+  QueryId extend(std::string_view rules, const FilterQuery& templates = {},
+                 Lifetime lifetime = Lifetime::untilUnregistered(), QueryCallback callback = {},
+                 std::string_view origin = "<query>");
+  // The rewritten program of an extension query, in clingo syntax (Listing 7.9).
+  std::string extensionProgram(QueryId id) const;
+  // Off: its guard is false and its rules take no part; on again: guard true.
+  void setQueryActive(QueryId id, bool active);
+  // An extension query's results on the latest solve, unwrapped and filtered by its templates.
+  FilterAnswer extensionAnswer(QueryId id) const;
+
+  // --- query registry -----------------------------------------------------------------------
+  QueryId registerFilter(FilterQuery query, Lifetime lifetime = Lifetime::untilUnregistered(),
+                         QueryCallback callback = {});
+  // Adds a subscriber to a registered query (e.g. after a restart replayed the registration).
+  void subscribe(QueryId id, QueryCallback callback);
+  // Removes a filter or extension query; an extension query's guard is released.
+  void unregister(QueryId id);
+  std::vector<QueryId> registeredQueries() const;
+
+  // --- configuration, statistics, maintenance ------------------------------------------------
+  // Sets a clingo configuration entry, e.g. ("configuration", "handy") or ("solve.parallel_mode",
+  // "2"). Unknown keys or values: InputError, nothing changes.
+  void configure(std::string_view key, std::string_view value);
+  Statistics statistics() const;
+  // Rebuilds a fresh Control from what is live: removed queries' sections are freed; queries,
+  // externals' truth values and models are kept.
+  void compact();
+  // Writes what is live as a compact journal to `path` (replaces it atomically).
+  void saveJournal(const std::filesystem::path& path) const;
+  // Replays a journal into this knowledge base, record by record; stops at the first record that
+  // fails (InputError naming the file and record line) with the earlier ones applied.
+  void loadJournal(const std::filesystem::path& path);
+  // Why the journal's last record was dropped when this knowledge base opened (a torn write), or
+  // nullopt if it was intact.
+  std::optional<std::string> journalTornTail() const;
 
  private:
-  Logger log_;
-  std::vector<std::string> messages_;  // clingo's messages since the last call
-  Clingo::Control control_;
+  std::unique_ptr<KnowledgeBaseCore> core_;  // used only on the worker thread
+  std::unique_ptr<Worker> worker_;
 };
 
 }  // namespace knowteam::kb

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace knowteam::kb {
+
+struct Statistics {
+  double groundSeconds = 0;  // wall time in ground(), all calls
+  double solveSeconds = 0;   // wall time in solve(), all calls
+  std::uint64_t groundCalls = 0;
+  std::uint64_t solveCalls = 0;
+  std::uint64_t atoms = 0;             // symbolic atoms clingo knows
+  std::uint64_t rules = 0;             // rules of the ground program (clingo's problem.lp.rules)
+  std::uint64_t externals = 0;         // externals assigned and not released
+  std::uint64_t sections = 0;          // program sections with text added and still live
+  std::uint64_t releasedSections = 0;  // sections of removed queries still held by clingo
+  std::uint64_t compactions = 0;
+  std::uint64_t filterQueries = 0;     // registered
+  std::uint64_t extensionQueries = 0;  // registered (active or off)
+
+  // One "name value" pair per line, in a fixed order.
+  std::string toString() const;
+};
+
+}  // namespace knowteam::kb

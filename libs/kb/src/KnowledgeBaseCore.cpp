@@ -1,0 +1,482 @@
+#include "KnowledgeBaseCore.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <regex>
+
+namespace knowteam::kb {
+
+namespace {
+
+using Kind = Operation::Kind;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::vector<char const*> cStrings(const std::vector<std::string>& strings) {
+  std::vector<char const*> out;
+  out.reserve(strings.size());
+  for (const auto& s : strings) {
+    out.push_back(s.c_str());
+  }
+  return out;
+}
+
+bool isIdentifier(const std::string& name) {
+  static const std::regex identifier("_*[a-z][A-Za-z0-9_']*");
+  return std::regex_match(name, identifier);
+}
+
+// Where in `text` a rule defines an atom of signature `wanted`, to say where a redefinition is.
+std::optional<Clingo::Location> definitionOf(const std::string& text, const Signature& wanted) {
+  std::optional<Clingo::Location> found;
+  try {
+    Clingo::parse_program(text.c_str(), [&](const Clingo::AST::Statement& statement) {
+      if (found || !statement.data.is<Clingo::AST::Rule>()) {
+        return;
+      }
+      for (const auto& head : headSignatures(statement.data.get<Clingo::AST::Rule>())) {
+        if (std::string_view(head.name) == wanted.name && head.arity == wanted.arity &&
+            head.positive == wanted.positive) {
+          found = statement.location;
+        }
+      }
+    });
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  return found;
+}
+
+}  // namespace
+
+KnowledgeBaseCore::KnowledgeBaseCore(KnowledgeBaseOptions options)
+    : options_(std::move(options)), log_(options_.log), control_(makeControl()) {
+  if (options_.journal.empty()) {
+    return;
+  }
+  auto contents = Journal::read(options_.journal);
+  replaying_ = true;
+  for (std::size_t i = 0; i < contents.records.size(); ++i) {
+    try {
+      apply(contents.records[i], nullptr);
+    } catch (const Error& e) {
+      replaying_ = false;
+      throw InputError("journal record cannot be replayed: " + e.message(),
+                       Location{options_.journal.string(), contents.lines[i]});
+    }
+  }
+  replaying_ = false;
+  if (contents.tornTail) {
+    tornTail_ = contents.tornTail;
+    log_.warn("{}: dropped a torn last record ({}); everything before it was replayed",
+              options_.journal.string(), *contents.tornTail);
+  }
+  journal_ = std::make_unique<Journal>(options_.journal, contents.goodBytes, options_.syncJournal);
+}
+
+KnowledgeBaseCore::~KnowledgeBaseCore() = default;
+
+std::unique_ptr<Clingo::Control> KnowledgeBaseCore::makeControl() {
+  auto args = cStrings(options_.clingoArgs);
+  try {
+    return std::make_unique<Clingo::Control>(Clingo::StringSpan{args.data(), args.size()},
+                                             messages_.logger(), 20);
+  } catch (const std::exception& e) {
+    throw InputError(std::string("clingo refused its options: ") + e.what());
+  }
+}
+
+// ---- program sections ------------------------------------------------------------------------
+
+void KnowledgeBaseCore::check(const std::function<void(Clingo::Control&)>& addTo,
+                              const std::string& origin, const std::string& section) {
+  MessageLog log;
+  Clingo::Control scratch({}, log.logger(), 20);
+  try {
+    addTo(scratch);
+    scratch.ground({});
+  } catch (const std::exception& e) {
+    throw clingoInputError(renameOrigin(log.joined(e.what()), origin), origin, section);
+  }
+}
+
+void KnowledgeBaseCore::add(const std::string& section, const std::vector<std::string>& params,
+                            const std::string& text, const std::string& origin) {
+  if (!isIdentifier(section)) {
+    throw InputError("a section name must be an identifier such as 'base' or 'robot', not '" +
+                     section + "'");
+  }
+  for (const auto& p : params) {
+    if (!isIdentifier(p)) {
+      throw InputError("section parameter '" + p + "' is not an identifier",
+                       Location::ofElement("section " + section));
+    }
+  }
+  if (section.rfind("query", 0) == 0 && section.size() > 5 &&
+      std::all_of(section.begin() + 5, section.end(), ::isdigit)) {
+    throw InputError("section names query<N> are reserved for extension queries",
+                     Location::ofElement("section " + section));
+  }
+  // A failed Control::add leaves the Control unusable: parse and check the text on its own first.
+  auto paramPtrs = cStrings(params);
+  const auto addTo = [&](Clingo::Control& control) {
+    control.add(section.c_str(), Clingo::StringSpan{paramPtrs.data(), paramPtrs.size()},
+                text.c_str());
+  };
+  check(addTo, origin, section);
+  messages_.clear();
+  try {
+    addTo(*control_);
+  } catch (const std::exception& e) {
+    const auto message = renameOrigin(messages_.joined(e.what()), origin);
+    rebuild();
+    throw clingoInputError(message, origin, section);
+  }
+  for (const auto& m : messages_.messages()) {
+    log_.warn("{}", renameOrigin(m, origin));
+  }
+  Operation op{
+      .kind = Kind::Add, .section = section, .params = params, .text = text, .origin = origin};
+  sections_.emplace(section, params.size());
+  program_.push_back(op);
+  record(op);
+}
+
+void KnowledgeBaseCore::failGround(const std::exception& e, const std::string& section) {
+  std::string message = messages_.joined(e.what());
+  std::string origin = "<program>";
+  Location where{{}, 0, 0, "section " + section};
+  // clingo says "redefinition of atom <'a(1)',7>" without a position: find the rule that
+  // defines it in the sections being grounded, newest text first.
+  std::smatch match;
+  if (std::regex_search(message, match, std::regex("redefinition of atom <'(.*)',[0-9]+>"))) {
+    message +=
+        " (it is defined in an earlier grounding step, and clingo's module property "
+        "forbids defining it again)";
+    try {
+      const auto atom = Clingo::parse_term(match[1].str().c_str());
+      const auto wanted = Signature::of(atom);
+      for (auto it = program_.rbegin(); it != program_.rend(); ++it) {
+        if (it->kind != Kind::Add || it->section != section) {
+          continue;
+        }
+        if (const auto at = definitionOf(it->text, wanted)) {
+          where = Location{it->origin, at->begin_line(), at->begin_column(), "section " + section};
+          message = it->origin + ":" + std::to_string(at->begin_line()) + ":" +
+                    std::to_string(at->begin_column()) + ": error: " + message;
+          break;
+        }
+      }
+    } catch (const std::exception&) {
+      // The message stays as clingo wrote it.
+    }
+  }
+  rebuild();  // clingo's state after a failed ground is undefined: go back to the last good one
+  throw InputError(message, where);
+}
+
+void KnowledgeBaseCore::ground(const std::string& section,
+                               const std::vector<Clingo::Symbol>& args) {
+  if (section != "base" && !sections_.contains({section, args.size()})) {
+    throw StateError("no section '" + section + "' with " + std::to_string(args.size()) +
+                     " parameter(s) has been added");
+  }
+  messages_.clear();
+  const auto start = Clock::now();
+  try {
+    control_->ground({{section.c_str(), Clingo::SymbolSpan{args.data(), args.size()}}});
+  } catch (const std::exception& e) {
+    failGround(e, section);
+  }
+  groundSeconds_ += secondsSince(start);
+  ++groundCalls_;
+  for (const auto& m : messages_.messages()) {
+    log_.debug("{}", m);
+  }
+  Operation op{.kind = Kind::Ground, .section = section, .symbols = args};
+  program_.push_back(op);
+  record(op);
+}
+
+// ---- externals -------------------------------------------------------------------------------
+
+bool KnowledgeBaseCore::isGuard(Clingo::Symbol atom) const {
+  for (const auto& [id, q] : queries_) {
+    if (q.rewritten && q.rewritten->guard == atom) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void KnowledgeBaseCore::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
+  auto atoms = control_->symbolic_atoms();
+  auto it = atoms.find(atom);
+  if (it == atoms.end() || !it->is_external()) {
+    throw StateError("'" + atom.to_string() + "' is not a grounded external");
+  }
+  if (isGuard(atom)) {
+    throw StateError("'" + atom.to_string() + "' guards an extension query; use setQueryActive");
+  }
+  control_->assign_external(it->literal(), value);
+  externals_[atom] = value;
+  record(Operation{.kind = Kind::Assign, .symbols = {atom}, .truth = value});
+}
+
+void KnowledgeBaseCore::releaseExternal(Clingo::Symbol atom) {
+  auto atoms = control_->symbolic_atoms();
+  auto it = atoms.find(atom);
+  if (it == atoms.end() || !it->is_external()) {
+    throw StateError("'" + atom.to_string() + "' is not a grounded external");
+  }
+  if (isGuard(atom)) {
+    throw StateError("'" + atom.to_string() + "' guards an extension query; use unregister");
+  }
+  control_->release_external(it->literal());
+  externals_.erase(atom);
+  Operation op{.kind = Kind::Release, .symbols = {atom}};
+  program_.push_back(op);
+  record(op);
+}
+
+// ---- configuration ---------------------------------------------------------------------------
+
+void KnowledgeBaseCore::configure(const std::string& key, const std::string& value) {
+  auto entry = control_->configuration();
+  std::string path;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    const auto end = std::min(key.find('.', start), key.size());
+    const auto part = key.substr(start, end - start);
+    auto keys = entry.keys();
+    if (std::find_if(keys.begin(), keys.end(), [&](char const* k) { return part == k; }) ==
+        keys.end()) {
+      throw InputError("clingo has no configuration entry '" + key + "'");
+    }
+    entry = entry[part.c_str()];
+    start = end + 1;
+  }
+  if (!entry.is_value()) {
+    throw InputError("configuration entry '" + key + "' is a group, not a value");
+  }
+  try {
+    entry = value.c_str();
+  } catch (const std::exception& e) {
+    throw InputError("clingo refused " + key + "=" + value + ": " + e.what());
+  }
+  Operation op{.kind = Kind::Configure, .key = key, .value = value};
+  program_.push_back(op);
+  record(op);
+}
+
+// ---- rebuilding ------------------------------------------------------------------------------
+
+void KnowledgeBaseCore::addRewritten(Clingo::Control& control, const RewrittenQuery& query) {
+  control.with_builder([&](Clingo::ProgramBuilder& builder) {
+    for (const auto& statement : query.program) {
+      builder.add(statement);
+    }
+  });
+}
+
+void KnowledgeBaseCore::replay(Clingo::Control& control, const Operation& op) {
+  switch (op.kind) {
+    case Kind::Configure: {
+      auto entry = control.configuration();
+      std::size_t start = 0;
+      while (start <= op.key.size()) {
+        const auto end = std::min(op.key.find('.', start), op.key.size());
+        entry = entry[op.key.substr(start, end - start).c_str()];
+        start = end + 1;
+      }
+      entry = op.value.c_str();
+      break;
+    }
+    case Kind::Add: {
+      auto params = cStrings(op.params);
+      control.add(op.section.c_str(), Clingo::StringSpan{params.data(), params.size()},
+                  op.text.c_str());
+      break;
+    }
+    case Kind::Ground:
+      control.ground(
+          {{op.section.c_str(), Clingo::SymbolSpan{op.symbols.data(), op.symbols.size()}}});
+      break;
+    case Kind::Release:
+      control.release_external(op.symbols.at(0));
+      break;
+    case Kind::Extend: {
+      const auto& q = query(op.id);
+      addRewritten(control, *q.rewritten);
+      control.ground({{q.rewritten->section.c_str(), {}}});
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void KnowledgeBaseCore::rebuild() {
+  auto fresh = makeControl();
+  try {
+    for (const auto& op : program_) {
+      replay(*fresh, op);
+    }
+    for (const auto& [atom, value] : externals_) {
+      fresh->assign_external(atom, value);
+    }
+    for (const auto& [id, q] : queries_) {
+      if (q.rewritten) {
+        fresh->assign_external(q.rewritten->guard,
+                               q.active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+      }
+    }
+  } catch (const std::exception& e) {
+    // Every operation replayed here once succeeded, so this is a bug, not bad input.
+    throw StateError(std::string("rebuilding the knowledge base failed: ") + e.what());
+  }
+  control_ = std::move(fresh);
+}
+
+void KnowledgeBaseCore::compact() {
+  const auto released = releasedSections_;
+  rebuild();
+  releasedSections_ = 0;
+  ++compactions_;
+  if (journal_) {
+    const auto path = journal_->path();
+    journal_.reset();
+    Journal::write(path, liveRecords(), options_.syncJournal);
+    journal_ =
+        std::make_unique<Journal>(path, std::filesystem::file_size(path), options_.syncJournal);
+  }
+  log_.debug("compacted: freed {} released sections", released);
+}
+
+// ---- snapshot --------------------------------------------------------------------------------
+
+std::shared_ptr<const Snapshot> KnowledgeBaseCore::snapshot() const {
+  std::lock_guard lock(snapshotMutex_);
+  return snapshot_ ? snapshot_ : std::make_shared<const Snapshot>();
+}
+
+// ---- journal ---------------------------------------------------------------------------------
+
+void KnowledgeBaseCore::record(const Operation& op) {
+  if (journal_ && !replaying_) {
+    journal_->append(op);
+  }
+}
+
+std::vector<Operation> KnowledgeBaseCore::liveRecords() const {
+  std::vector<Operation> out;
+  for (auto op : program_) {
+    if (op.kind == Kind::Extend) {
+      const auto& q = query(op.id);
+      op.active = q.active;
+      op.lifetime = q.remaining;
+    }
+    out.push_back(std::move(op));
+  }
+  for (const auto& [atom, value] : externals_) {
+    out.push_back(Operation{.kind = Kind::Assign, .symbols = {atom}, .truth = value});
+  }
+  for (const auto& [id, q] : queries_) {
+    if (!q.extension) {
+      out.push_back(Operation{.kind = Kind::RegisterFilter,
+                              .symbols = q.templates.templates(),
+                              .id = id,
+                              .lifetime = q.remaining});
+    }
+  }
+  return out;
+}
+
+void KnowledgeBaseCore::saveJournal(const std::filesystem::path& path) const {
+  Journal::write(path, liveRecords(), options_.syncJournal);
+}
+
+void KnowledgeBaseCore::loadJournal(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) {
+    throw InputError("no such journal file", Location{path.string()});
+  }
+  const auto contents = Journal::read(path);
+  std::map<QueryId, QueryId> remap;
+  for (std::size_t i = 0; i < contents.records.size(); ++i) {
+    try {
+      apply(contents.records[i], &remap);
+    } catch (const Error& e) {
+      throw InputError("journal record cannot be applied: " + e.message(),
+                       Location{path.string(), contents.lines[i]});
+    }
+  }
+  if (contents.tornTail) {
+    log_.warn("{}: ignored a torn last record ({})", path.string(), *contents.tornTail);
+  }
+}
+
+void KnowledgeBaseCore::apply(const Operation& op, std::map<QueryId, QueryId>* remap) {
+  const auto mapped = [&](QueryId id) {
+    if (!remap) {
+      return id;
+    }
+    const auto it = remap->find(id);
+    if (it == remap->end()) {
+      throw InputError("journal refers to query " + std::to_string(id) + " before registering it");
+    }
+    return it->second;
+  };
+  const auto lifetime = op.lifetime ? Lifetime::forSolves(*op.lifetime) : Lifetime{};
+  switch (op.kind) {
+    case Kind::Configure:
+      configure(op.key, op.value);
+      break;
+    case Kind::Add:
+      add(op.section, op.params, op.text, op.origin);
+      break;
+    case Kind::Ground:
+      ground(op.section, op.symbols);
+      break;
+    case Kind::Assign:
+      assignExternal(op.symbols.at(0), op.truth);
+      break;
+    case Kind::Release:
+      releaseExternal(op.symbols.at(0));
+      break;
+    case Kind::Extend: {
+      const QueryId id = remap ? nextId_ : std::max(op.id, nextId_);
+      doExtend(id, op.text, FilterQuery(op.symbols), lifetime, op.active, {}, op.origin);
+      if (remap) {
+        (*remap)[op.id] = id;
+      }
+      break;
+    }
+    case Kind::SetActive:
+      setQueryActive(mapped(op.id), op.active);
+      break;
+    case Kind::RegisterFilter: {
+      if (!remap) {
+        nextId_ = std::max(op.id, nextId_);
+      }
+      const auto id = registerFilter(FilterQuery(op.symbols), lifetime, {});
+      if (remap) {
+        (*remap)[op.id] = id;
+      }
+      break;
+    }
+    case Kind::Unregister:
+      unregister(mapped(op.id));
+      break;
+    case Kind::Lifetime: {
+      auto& q = query(mapped(op.id));
+      q.remaining = op.lifetime;
+      record(op);
+      break;
+    }
+  }
+}
+
+}  // namespace knowteam::kb

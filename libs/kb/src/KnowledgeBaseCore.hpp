@@ -1,0 +1,114 @@
+#pragma once
+
+#include <clingo.hh>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include "ClingoText.hpp"
+#include "Journal.hpp"
+#include "Operation.hpp"
+#include "knowteam/kb/ExtensionRewriter.hpp"
+#include "knowteam/kb/KnowledgeBase.hpp"
+
+namespace knowteam::kb {
+
+// The knowledge base itself, single-threaded: KnowledgeBase runs every call of it on its worker.
+// It keeps the live program as a list of operations, so that a failed change can be undone and
+// released sections freed by rebuilding a fresh Control (rebuild()).
+class KnowledgeBaseCore {
+ public:
+  explicit KnowledgeBaseCore(KnowledgeBaseOptions options);
+  ~KnowledgeBaseCore();
+
+  void add(const std::string& section, const std::vector<std::string>& params,
+           const std::string& text, const std::string& origin);
+  void ground(const std::string& section, const std::vector<Clingo::Symbol>& args);
+  void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
+  void releaseExternal(Clingo::Symbol atom);
+  SolveResult solve(const SolveOptions& options);
+  QueryId extend(const std::string& rules, const FilterQuery& templates, Lifetime lifetime,
+                 QueryCallback callback, const std::string& origin);
+  std::string extensionProgram(QueryId id) const;
+  void setQueryActive(QueryId id, bool active);
+  FilterQuery extensionTemplates(QueryId id) const;
+  QueryId registerFilter(FilterQuery query, Lifetime lifetime, QueryCallback callback);
+  void subscribe(QueryId id, QueryCallback callback);
+  void unregister(QueryId id);
+  std::vector<QueryId> registeredQueries() const;
+  void configure(const std::string& key, const std::string& value);
+  Statistics statistics() const;
+  void compact();
+  void saveJournal(const std::filesystem::path& path) const;
+  void loadJournal(const std::filesystem::path& path);
+  std::optional<std::string> journalTornTail() const { return tornTail_; }
+
+  // Safe from any thread.
+  std::shared_ptr<const Snapshot> snapshot() const;
+
+ private:
+  struct RegisteredQuery {
+    QueryId id = 0;
+    bool extension = false;
+    FilterQuery templates;
+    std::optional<std::uint64_t> remaining;  // solves left; nullopt: until unregistered
+    bool active = true;
+    std::string rules;
+    std::string origin;
+    std::optional<RewrittenQuery> rewritten;
+    std::vector<QueryCallback> callbacks;
+    std::vector<Clingo::Symbol> lastMatches;
+  };
+
+  std::unique_ptr<Clingo::Control> makeControl();
+  // Replays the live program into a fresh Control and swaps it in.
+  void rebuild();
+  void replay(Clingo::Control& control, const Operation& op);
+  void addRewritten(Clingo::Control& control, const RewrittenQuery& query);
+  // Checks a program on a scratch Control (safety is checked when grounding starts), so that the
+  // real one never sees a program it would refuse.
+  void check(const std::function<void(Clingo::Control&)>& addTo, const std::string& origin,
+             const std::string& section);
+  [[noreturn]] void failGround(const std::exception& e, const std::string& section);
+  void record(const Operation& op);
+  std::vector<Operation> liveRecords() const;
+  void apply(const Operation& op, std::map<QueryId, QueryId>* remap);
+  QueryId doExtend(QueryId id, const std::string& rules, const FilterQuery& templates,
+                   Lifetime lifetime, bool active, QueryCallback callback,
+                   const std::string& origin);
+  void removeQuery(QueryId id);
+  RegisteredQuery& query(QueryId id);
+  const RegisteredQuery& query(QueryId id) const;
+  bool isGuard(Clingo::Symbol atom) const;
+  void notify(const Snapshot& snapshot);
+  std::vector<Clingo::Symbol> currentMatches(const RegisteredQuery& q, const Snapshot& s) const;
+
+  KnowledgeBaseOptions options_;
+  Logger log_;
+  MessageLog messages_;
+  std::unique_ptr<Clingo::Control> control_;
+
+  std::vector<Operation> program_;  // Configure, Add, Ground, Release, Extend: in order
+  std::map<Clingo::Symbol, Clingo::TruthValue> externals_;
+  std::map<QueryId, RegisteredQuery> queries_;
+  std::set<std::pair<std::string, std::size_t>> sections_;  // name, number of parameters
+  QueryId nextId_ = 1;
+  std::uint64_t releasedSections_ = 0;
+  std::uint64_t compactions_ = 0;
+  std::uint64_t solveNumber_ = 0;
+  double groundSeconds_ = 0;
+  double solveSeconds_ = 0;
+  std::uint64_t groundCalls_ = 0;
+
+  std::unique_ptr<Journal> journal_;
+  bool replaying_ = false;
+  std::optional<std::string> tornTail_;
+
+  mutable std::mutex snapshotMutex_;
+  std::shared_ptr<const Snapshot> snapshot_;
+};
+
+}  // namespace knowteam::kb

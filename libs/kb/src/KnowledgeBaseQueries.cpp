@@ -1,0 +1,373 @@
+// The solving and query half of KnowledgeBaseCore: solve, extension queries, the query registry.
+#include <algorithm>
+#include <chrono>
+#include <unordered_map>
+
+#include "KnowledgeBaseCore.hpp"
+
+namespace knowteam::kb {
+
+namespace {
+
+using Kind = Operation::Kind;
+using Clock = std::chrono::steady_clock;
+
+std::vector<Clingo::Symbol> sortedDifference(const std::vector<Clingo::Symbol>& a,
+                                             const std::vector<Clingo::Symbol>& b) {
+  std::vector<Clingo::Symbol> out;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+}  // namespace
+
+// ---- solving ---------------------------------------------------------------------------------
+
+SolveResult KnowledgeBaseCore::solve(const SolveOptions& options) {
+  const auto start = Clock::now();
+  auto configuration = control_->configuration();
+  // clingo stops after one model by default; the limit is applied here instead.
+  configuration["solve"]["models"] = "0";
+  configuration["solve"]["opt_mode"] = options.optimalOnly ? "optN" : "opt";
+
+  // Atoms of live extension queries are taken out of the models and handed back unwrapped.
+  std::unordered_map<char const*, QueryId> queryNames;
+  std::unordered_map<char const*, QueryId> guardNames;
+  for (const auto& [id, q] : queries_) {
+    if (q.rewritten) {
+      queryNames.emplace(Clingo::add_string(q.rewritten->section.c_str()), id);
+      guardNames.emplace(q.rewritten->guard.name(), id);
+    }
+  }
+  const auto internal = [&](Clingo::Symbol s) {
+    if (s.type() != Clingo::SymbolType::Function) {
+      return false;
+    }
+    const auto arity = s.arguments().size();
+    return (arity == 1 && queryNames.contains(s.name())) ||
+           (arity == 0 && guardNames.contains(s.name()));
+  };
+
+  std::vector<Clingo::SymbolicLiteral> assumptions;
+  for (const auto& [atom, positive] : options.assumptions) {
+    assumptions.emplace_back(atom, positive);
+  }
+  SolveResult result;
+  Snapshot::ExtensionAtoms extensionAtoms;
+  messages_.clear();
+  try {
+    auto handle =
+        control_->solve(Clingo::SymbolicLiteralSpan{assumptions.data(), assumptions.size()});
+    for (const auto& m : handle) {
+      auto costs = m.cost();
+      if (options.optimalOnly && !costs.empty() && !m.optimality_proven()) {
+        continue;  // an intermediate model on the way to the optimum
+      }
+      Model model;
+      model.costs.assign(costs.begin(), costs.end());
+      model.optimal = costs.empty() || m.optimality_proven();
+      model.number = m.number();
+      const auto shown = m.symbols(Clingo::ShowType::Shown);
+      if (queryNames.empty()) {
+        model.symbols.assign(shown.begin(), shown.end());
+      } else {
+        for (auto s : shown) {
+          if (!internal(s)) {
+            model.symbols.push_back(s);
+          }
+        }
+        for (auto& [id, q] : queries_) {
+          if (q.rewritten) {
+            extensionAtoms[id].emplace_back();
+          }
+        }
+        for (auto s : m.symbols(Clingo::ShowType::Atoms)) {
+          if (s.type() == Clingo::SymbolType::Function && s.arguments().size() == 1) {
+            const auto it = queryNames.find(s.name());
+            if (it != queryNames.end()) {
+              extensionAtoms[it->second].back().push_back(s.arguments()[0]);
+            }
+          }
+        }
+      }
+      result.models.push_back(std::move(model));
+      if (options.models != 0 && result.models.size() >= options.models) {
+        break;
+      }
+    }
+    const auto summary = handle.get();
+    result.satisfiable = summary.is_satisfiable();
+    result.exhausted = summary.is_exhausted();
+  } catch (const std::exception& e) {
+    throw StateError("clingo failed to solve: " + messages_.joined(e.what()));
+  }
+  result.solveNumber = ++solveNumber_;
+  solveSeconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+
+  auto next = std::make_shared<const Snapshot>(result, std::move(extensionAtoms));
+  {
+    std::lock_guard lock(snapshotMutex_);
+    snapshot_ = next;
+  }
+  notify(*next);
+  return result;
+}
+
+// ---- extension queries -----------------------------------------------------------------------
+
+QueryId KnowledgeBaseCore::extend(const std::string& rules, const FilterQuery& templates,
+                                  Lifetime lifetime, QueryCallback callback,
+                                  const std::string& origin) {
+  return doExtend(nextId_, rules, templates, lifetime, true, std::move(callback), origin);
+}
+
+QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
+                                    const FilterQuery& templates, Lifetime lifetime, bool active,
+                                    QueryCallback callback, const std::string& origin) {
+  auto rewritten = rewriteExtensionQuery(rules, id, origin);
+  check([&](Clingo::Control& scratch) { addRewritten(scratch, rewritten); }, origin,
+        rewritten.section);
+
+  RegisteredQuery q;
+  q.id = id;
+  q.extension = true;
+  q.templates = templates;
+  q.remaining = lifetime.solves;
+  q.active = active;
+  q.rules = rules;
+  q.origin = origin;
+  q.rewritten = std::move(rewritten);
+  if (callback) {
+    q.callbacks.push_back(std::move(callback));
+  }
+  const auto& added = queries_.emplace(id, std::move(q)).first->second;
+  Operation op{.kind = Kind::Extend,
+               .text = rules,
+               .origin = origin,
+               .symbols = templates.templates(),
+               .id = id,
+               .active = active,
+               .lifetime = lifetime.solves};
+  program_.push_back(op);
+  messages_.clear();
+  try {
+    replay(*control_, op);
+    control_->assign_external(added.rewritten->guard,
+                              active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+  } catch (const std::exception& e) {
+    const auto message = messages_.joined(e.what());
+    program_.pop_back();
+    queries_.erase(id);
+    rebuild();
+    throw InputError("extension query refused: " + message, Location::ofElement(origin));
+  }
+  nextId_ = id + 1;
+  record(op);
+  return id;
+}
+
+std::string KnowledgeBaseCore::extensionProgram(QueryId id) const {
+  const auto& q = query(id);
+  if (!q.rewritten) {
+    throw StateError("query " + std::to_string(id) + " is a filter query, not an extension query");
+  }
+  return q.rewritten->text();
+}
+
+FilterQuery KnowledgeBaseCore::extensionTemplates(QueryId id) const {
+  return query(id).templates;
+}
+
+void KnowledgeBaseCore::setQueryActive(QueryId id, bool active) {
+  auto& q = query(id);
+  if (!q.rewritten) {
+    throw StateError("query " + std::to_string(id) +
+                     " is a filter query; only extension "
+                     "queries are turned on and off");
+  }
+  control_->assign_external(q.rewritten->guard,
+                            active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+  q.active = active;
+  record(Operation{.kind = Kind::SetActive, .id = id, .active = active});
+}
+
+// ---- registry --------------------------------------------------------------------------------
+
+KnowledgeBaseCore::RegisteredQuery& KnowledgeBaseCore::query(QueryId id) {
+  const auto it = queries_.find(id);
+  if (it == queries_.end()) {
+    throw StateError("no registered query " + std::to_string(id));
+  }
+  return it->second;
+}
+
+const KnowledgeBaseCore::RegisteredQuery& KnowledgeBaseCore::query(QueryId id) const {
+  const auto it = queries_.find(id);
+  if (it == queries_.end()) {
+    throw StateError("no registered query " + std::to_string(id));
+  }
+  return it->second;
+}
+
+QueryId KnowledgeBaseCore::registerFilter(FilterQuery filter, Lifetime lifetime,
+                                          QueryCallback callback) {
+  if (filter.templates().empty()) {
+    throw InputError("a filter query needs at least one template literal");
+  }
+  const QueryId id = nextId_++;
+  RegisteredQuery q;
+  q.id = id;
+  q.templates = std::move(filter);
+  q.remaining = lifetime.solves;
+  if (callback) {
+    q.callbacks.push_back(std::move(callback));
+  }
+  record(Operation{.kind = Kind::RegisterFilter,
+                   .symbols = q.templates.templates(),
+                   .id = id,
+                   .lifetime = lifetime.solves});
+  queries_.emplace(id, std::move(q));
+  return id;
+}
+
+void KnowledgeBaseCore::subscribe(QueryId id, QueryCallback callback) {
+  if (!callback) {
+    throw InputError("subscribe needs a callback");
+  }
+  auto& q = query(id);
+  // A new subscriber learns everything the query matches on the next solve.
+  if (q.callbacks.empty()) {
+    q.lastMatches.clear();
+  }
+  q.callbacks.push_back(std::move(callback));
+}
+
+void KnowledgeBaseCore::removeQuery(QueryId id) {
+  auto& q = query(id);
+  if (q.rewritten) {
+    control_->release_external(q.rewritten->guard);
+    program_.erase(std::remove_if(program_.begin(), program_.end(),
+                                  [id](const Operation& op) {
+                                    return op.kind == Kind::Extend && op.id == id;
+                                  }),
+                   program_.end());
+    ++releasedSections_;
+  }
+  queries_.erase(id);
+  record(Operation{.kind = Kind::Unregister, .id = id});
+  if (options_.compactionThreshold != 0 && releasedSections_ >= options_.compactionThreshold) {
+    compact();
+  }
+}
+
+void KnowledgeBaseCore::unregister(QueryId id) {
+  removeQuery(id);
+}
+
+std::vector<QueryId> KnowledgeBaseCore::registeredQueries() const {
+  std::vector<QueryId> out;
+  for (const auto& [id, q] : queries_) {
+    out.push_back(id);
+  }
+  return out;
+}
+
+std::vector<Clingo::Symbol> KnowledgeBaseCore::currentMatches(const RegisteredQuery& q,
+                                                              const Snapshot& s) const {
+  if (!q.rewritten) {
+    return s.filter(q.templates).inSome;
+  }
+  std::vector<Clingo::Symbol> out;
+  for (const auto& atoms : s.extensionAtoms(q.id)) {
+    if (q.templates.templates().empty()) {
+      out.insert(out.end(), atoms.begin(), atoms.end());
+    } else {
+      const auto matches = q.templates.apply(IndexedModel(atoms));
+      out.insert(out.end(), matches.begin(), matches.end());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void KnowledgeBaseCore::notify(const Snapshot& snapshot) {
+  std::vector<QueryId> ids = registeredQueries();
+  for (const auto id : ids) {
+    auto it = queries_.find(id);
+    if (it == queries_.end()) {
+      continue;  // a callback unregistered it
+    }
+    auto& q = it->second;
+    bool expired = false;
+    if (q.remaining) {
+      *q.remaining = *q.remaining > 0 ? *q.remaining - 1 : 0;
+      expired = *q.remaining == 0;
+      if (!expired) {
+        record(Operation{.kind = Kind::Lifetime, .id = id, .lifetime = q.remaining});
+      }
+    }
+    if (!q.callbacks.empty()) {
+      QueryUpdate update;
+      update.id = id;
+      update.solveNumber = snapshot.result().solveNumber;
+      update.current = currentMatches(q, snapshot);
+      update.added = sortedDifference(update.current, q.lastMatches);
+      update.removed = sortedDifference(q.lastMatches, update.current);
+      update.expired = expired;
+      q.lastMatches = update.current;
+      if (!update.added.empty() || !update.removed.empty() || expired) {
+        const auto callbacks = q.callbacks;  // a callback may change the registry
+        for (const auto& callback : callbacks) {
+          try {
+            callback(update);
+          } catch (const std::exception& e) {
+            log_.error("subscriber of query {} failed: {}", id, e.what());
+          }
+        }
+      }
+    }
+    if (expired && queries_.contains(id)) {
+      removeQuery(id);
+    }
+  }
+}
+
+// ---- statistics ------------------------------------------------------------------------------
+
+Statistics KnowledgeBaseCore::statistics() const {
+  Statistics s;
+  s.groundSeconds = groundSeconds_;
+  s.solveSeconds = solveSeconds_;
+  s.groundCalls = groundCalls_;
+  s.solveCalls = solveNumber_;
+  s.atoms = control_->symbolic_atoms().length();
+  try {
+    const auto stats = control_->statistics();
+    s.rules = static_cast<std::uint64_t>(stats["problem"]["lp"]["rules"].value());
+  } catch (const std::exception&) {
+    s.rules = 0;  // clingo has statistics only after the first solve
+  }
+  s.externals = 0;
+  for (auto it = control_->symbolic_atoms().begin(); it != control_->symbolic_atoms().end(); ++it) {
+    if (it->is_external()) {
+      ++s.externals;
+    }
+  }
+  std::set<std::pair<std::string, std::size_t>> live;
+  for (const auto& op : program_) {
+    if (op.kind == Kind::Add) {
+      live.emplace(op.section, op.params.size());
+    }
+  }
+  s.sections = live.size();
+  s.releasedSections = releasedSections_;
+  s.compactions = compactions_;
+  for (const auto& [id, q] : queries_) {
+    ++(q.rewritten ? s.extensionQueries : s.filterQueries);
+  }
+  s.sections += s.extensionQueries;
+  return s;
+}
+
+}  // namespace knowteam::kb

@@ -1,0 +1,16 @@
+#include "knowteam/kb/Statistics.hpp"
+
+#include <fmt/format.h>
+
+namespace knowteam::kb {
+
+std::string Statistics::toString() const {
+  return fmt::format(
+      "ground_seconds {:.6f}\nsolve_seconds {:.6f}\nground_calls {}\nsolve_calls {}\natoms {}\n"
+      "rules {}\nexternals {}\nsections {}\nreleased_sections {}\ncompactions {}\n"
+      "filter_queries {}\nextension_queries {}\n",
+      groundSeconds, solveSeconds, groundCalls, solveCalls, atoms, rules, externals, sections,
+      releasedSections, compactions, filterQueries, extensionQueries);
+}
+
+}  // namespace knowteam::kb
