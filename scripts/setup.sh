@@ -21,12 +21,16 @@ packages=(
   # libraries (DESIGN.md §4)
   gringo libzmq3-dev cppzmq-dev capnproto libcapnp-dev libsqlite3-dev sqlite3
   nlohmann-json3-dev libcpp-httplib-dev libfmt-dev libcli11-dev zlib1g-dev
+  # kb: line editing and history in the `knowteam kb` shell
+  libedit-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang-format clang-tidy
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
   # network tests: namespaces, veth, netem
   iproute2
+  # commonsense: WordNet 3.0 database for `knowteam cn import-wordnet`
+  wordnet-base
   # bench/net_rtt peers only (libs/net never links them): ROS 1 and Fast DDS
   libroscpp-dev libstd-msgs-dev python3-rosmaster libfastrtps-dev
 )
