@@ -1,0 +1,69 @@
+# libs/net: pub/sub middleware on ZeroMQ and Cap'n Proto (DESIGN.md §2 "net").
+
+# Generated schema code lands in <build>/libs/net/generated/knowteam/net/schemas/, included as
+# "knowteam/net/schemas/<Name>.capnp.h".
+set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR}/schemas)
+set(CAPNPC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/knowteam/net/schemas)
+file(MAKE_DIRECTORY ${CAPNPC_OUTPUT_DIR})
+capnp_generate_cpp(net_schema_srcs net_schema_hdrs
+  schemas/NetStats.capnp
+  schemas/EngineMessages.capnp)
+
+knowteam_add_library(net
+  SOURCES
+    src/Address.cpp
+    src/Context.cpp
+    src/CurveKeyPair.cpp
+    src/Decoder.cpp
+    src/DropReason.cpp
+    src/Envelope.cpp
+    src/Publisher.cpp
+    src/SchemaNames.cpp
+    src/Sockets.cpp
+    src/StatsReporter.cpp
+    src/Subscriber.cpp
+    src/TeamKeyStore.cpp
+    src/TrafficMonitor.cpp
+    src/ZapAuthenticator.cpp
+    ${net_schema_srcs}
+  DEPS knowteam::core cppzmq CapnProto::capnp)
+target_include_directories(knowteam_net PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The decoder's fuzz body, shared by the libFuzzer target and the test that replays the corpus.
+add_library(knowteam_net_fuzzbody STATIC fuzz/DecoderFuzzBody.cpp)
+target_link_libraries(knowteam_net_fuzzbody PUBLIC knowteam::net)
+knowteam_target_options(knowteam_net_fuzzbody)
+
+if(COMMAND knowteam_add_fuzzer)
+  knowteam_add_fuzzer(net_decoder_fuzzer
+    SOURCES fuzz/DecoderFuzzer.cpp fuzz/DecoderFuzzBody.cpp
+    DEPS knowteam::net)
+endif()
+
+if(KNOWTEAM_BUILD_TESTS)
+  set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set(CAPNPC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/knowteam/net/test)
+  file(MAKE_DIRECTORY ${CAPNPC_OUTPUT_DIR})
+  capnp_generate_cpp(net_test_srcs net_test_hdrs tests/TestMessages.capnp)
+  knowteam_add_test(net_tests LABEL net
+    SOURCES
+      tests/AddressTest.cpp
+      tests/NetTestSupport.cpp
+      tests/CurveTest.cpp
+      tests/DecoderTest.cpp
+      tests/FuzzCorpusTest.cpp
+      tests/MulticastTest.cpp
+      tests/PubSubTest.cpp
+      tests/StatsTest.cpp
+      tests/TeamKeyStoreTest.cpp
+      tests/ThreeHostsTest.cpp
+      ${net_test_srcs}
+    DEPS knowteam::net knowteam_net_fuzzbody)
+  target_compile_definitions(net_tests PRIVATE
+    KNOWTEAM_NET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+endif()
+
+# Writes the seed corpus of the decoder fuzzer (committed in fuzz/corpus/).
+add_executable(net_make_seed_corpus EXCLUDE_FROM_ALL fuzz/MakeSeedCorpus.cpp)
+target_link_libraries(net_make_seed_corpus PRIVATE knowteam::net)
+knowteam_target_options(net_make_seed_corpus)

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <capnp/message.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace knowteam::net {
+
+// The wire format of one KnowTeam message: a single ZeroMQ frame (docs/formats/net-envelope.md)
+//
+//   topic bytes | 0x00 | zero padding to a multiple of 8 | 32-byte header | Cap'n Proto message
+//
+// The topic comes first and ends with a NUL so that ZeroMQ's prefix filter, given "topic\0",
+// matches exactly one topic. The header carries the root struct's schema id, so the receiver learns
+// the type at runtime. Everything after the topic starts at a multiple of 8, so the Cap'n Proto
+// words can be read in place whenever ZeroMQ's buffer itself is 8-aligned.
+struct Envelope {
+  static constexpr std::uint8_t kMagic[4] = {'K', 'T', 'N', 'M'};
+  static constexpr std::uint8_t kVersion = 1;
+  static constexpr std::size_t kHeaderBytes = 32;
+  static constexpr std::size_t kMaxTopicBytes = 255;
+
+  std::string_view topic;
+  std::uint64_t schemaId = 0;  // capnp::typeId<T>() of the root struct
+  std::uint64_t senderId = 0;  // random per publisher, so a subscriber can tell senders apart
+  std::uint64_t sequence = 0;  // 1, 2, 3, ... per publisher; gaps are lost messages
+
+  // Offset of the header: the topic, its NUL and the padding.
+  static std::size_t headerOffset(std::size_t topicBytes) {
+    return (topicBytes + 1 + 7) & ~std::size_t{7};
+  }
+};
+
+// Throws InputError when the topic is too long or holds a NUL byte.
+void checkTopic(std::string_view topic);
+
+// Bytes that encodeEnvelope() writes for this topic and message.
+std::size_t encodedSize(std::string_view topic, capnp::MessageBuilder& message);
+
+// Writes the frame into `out`, which must be exactly encodedSize() bytes.
+void encodeEnvelope(const Envelope& envelope, capnp::MessageBuilder& message,
+                    std::span<std::byte> out);
+
+}  // namespace knowteam::net

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <capnp/generated-header-support.h>
+#include <capnp/message.h>
+#include <zmq.hpp>
+
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "knowteam/net/Context.hpp"
+#include "knowteam/net/Counters.hpp"
+#include "knowteam/net/CurveKeyPair.hpp"
+
+namespace knowteam::net {
+
+struct PublisherOptions {
+  std::string name = "publisher";
+  int sendQueueLimit = 1000;                 // messages per subscriber before ZeroMQ drops (SNDHWM)
+  std::size_t maxMessageBytes = 64u << 20;   // larger messages are refused with InputError
+  int lingerMs = 100;                        // how long closing waits for queued messages
+  int multicastRateKbps = 1000000;           // epgm/pgm/norm send rate (ZeroMQ's default: 100)
+  std::optional<CurveKeyPair> curveTeamKey;  // encrypt; let in only holders of this team key
+};
+
+// Sends Cap'n Proto messages, each with its own topic, to every address it is bound or
+// connected to. No broker: subscribers connect to it, or it connects to them, or both join a
+// multicast group. Thread-safe: several threads may publish on one Publisher.
+class Publisher {
+ public:
+  explicit Publisher(Context& context, PublisherOptions options = {});
+  Publisher(const Publisher&) = delete;
+  Publisher& operator=(const Publisher&) = delete;
+
+  // Returns the endpoint ZeroMQ bound (tcp://127.0.0.1:* gives the real port).
+  std::string bind(std::string_view address);
+  void connect(std::string_view address);
+
+  // Sends `message`, whose root is a T. Throws InputError for a bad topic or an oversized
+  // message; the message is then not sent (and counted as dropped).
+  template <typename T>
+  void publish(std::string_view topic, capnp::MessageBuilder& message) {
+    publishAs(topic, capnp::typeId<T>(), message);
+  }
+  void publishAs(std::string_view topic, std::uint64_t schemaId, capnp::MessageBuilder& message);
+
+  PublisherCounters counters() const;
+  const std::string& name() const { return options_.name; }
+  std::vector<std::string> addresses() const;
+  std::uint64_t senderId() const { return senderId_; }
+
+ private:
+  PublisherOptions options_;
+  mutable std::mutex mutex_;  // a ZeroMQ socket is not thread-safe
+  zmq::socket_t socket_;
+  std::vector<std::string> addresses_;
+  std::uint64_t senderId_;
+  std::uint64_t sequence_ = 0;
+  PublisherCounters counters_;
+};
+
+}  // namespace knowteam::net

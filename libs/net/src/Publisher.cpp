@@ -1,0 +1,82 @@
+#include "knowteam/net/Publisher.hpp"
+
+#include <fmt/format.h>
+
+#include <random>
+
+#include "Sockets.hpp"
+#include "knowteam/core/Error.hpp"
+#include "knowteam/net/Envelope.hpp"
+
+namespace knowteam::net {
+
+namespace {
+
+std::uint64_t randomSenderId() {
+  std::random_device device;
+  return (static_cast<std::uint64_t>(device()) << 32) ^ device();
+}
+
+}  // namespace
+
+Publisher::Publisher(Context& context, PublisherOptions options)
+    : options_(std::move(options)),
+      socket_(context.zmq(), zmq::socket_type::pub),
+      senderId_(randomSenderId()) {
+  socket_.set(zmq::sockopt::sndhwm, options_.sendQueueLimit);
+  socket_.set(zmq::sockopt::linger, options_.lingerMs);
+  socket_.set(zmq::sockopt::rate, options_.multicastRateKbps);
+  if (options_.curveTeamKey) {
+    detail::makeCurveServer(context, socket_, *options_.curveTeamKey);
+  }
+}
+
+std::string Publisher::bind(std::string_view address) {
+  std::lock_guard lock(mutex_);
+  std::string endpoint = detail::bindChecked(socket_, address, options_.curveTeamKey.has_value());
+  addresses_.push_back(endpoint);
+  return endpoint;
+}
+
+void Publisher::connect(std::string_view address) {
+  std::lock_guard lock(mutex_);
+  detail::connectChecked(socket_, address, options_.curveTeamKey.has_value());
+  addresses_.emplace_back(address);
+}
+
+void Publisher::publishAs(std::string_view topic, std::uint64_t schemaId,
+                          capnp::MessageBuilder& message) {
+  checkTopic(topic);
+  const std::size_t size = encodedSize(topic, message);
+  std::lock_guard lock(mutex_);
+  if (size > options_.maxMessageBytes) {
+    ++counters_.dropped;
+    throw InputError(fmt::format("message of {} bytes is larger than the publisher's limit of {} "
+                                 "(PublisherOptions::maxMessageBytes)",
+                                 size, options_.maxMessageBytes),
+                     Location::ofElement(options_.name + " topic '" + std::string(topic) + "'"));
+  }
+  zmq::message_t frame(size);
+  encodeEnvelope(Envelope{topic, schemaId, senderId_, ++sequence_}, message,
+                 std::span(static_cast<std::byte*>(frame.data()), size));
+  // PUB never blocks: a subscriber whose queue is full misses the message (its sequence gap
+  // counts it as lost); EAGAIN only comes when ZeroMQ cannot take it at all.
+  if (socket_.send(frame, zmq::send_flags::dontwait)) {
+    ++counters_.sent;
+    counters_.bytes += size;
+  } else {
+    ++counters_.dropped;
+  }
+}
+
+PublisherCounters Publisher::counters() const {
+  std::lock_guard lock(mutex_);
+  return counters_;
+}
+
+std::vector<std::string> Publisher::addresses() const {
+  std::lock_guard lock(mutex_);
+  return addresses_;
+}
+
+}  // namespace knowteam::net
