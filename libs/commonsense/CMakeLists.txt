@@ -1,0 +1,25 @@
+knowteam_add_library(commonsense
+  SOURCES
+    src/AspName.cpp
+    src/AssistanceSearch.cpp
+    src/ConceptNetJson.cpp
+    src/ConceptNormaliser.cpp
+    src/ConceptStore.cpp
+    src/ConceptUri.cpp
+    src/DumpImporter.cpp
+    src/Edge.cpp
+    src/EdgeQuery.cpp
+    src/LineReader.cpp
+    src/RestServer.cpp
+    src/SearchPath.cpp
+    src/Sqlite.cpp
+    src/TypicalLocationSearch.cpp
+    src/WordNetImporter.cpp
+  DEPS knowteam::core knowteam::kb nlohmann_json::nlohmann_json
+  PRIVATE_DEPS SQLite::SQLite3 ZLIB::ZLIB PkgConfig::httplib Threads::Threads)
+
+knowteam_add_test(commonsense_tests LABEL commonsense
+  SOURCES
+    tests/AspNameTest.cpp
+    tests/ConceptStoreTest.cpp
+  DEPS knowteam::commonsense ZLIB::ZLIB)

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "knowteam/commonsense/Edge.hpp"
+#include "knowteam/commonsense/EdgeQuery.hpp"
+
+namespace knowteam::commonsense {
+
+// One finished import, as the store's `imports` table keeps it.
+struct ImportRecord {
+  std::string source;      // file path or "wordnet:<dir>"
+  std::string format;      // "dump", "triples", "wordnet"
+  std::string finishedAt;  // UTC, ISO 8601
+  std::uint64_t lines = 0;
+  std::uint64_t added = 0;
+  std::uint64_t duplicates = 0;
+  std::uint64_t filtered = 0;
+  std::uint64_t malformed = 0;
+};
+
+struct StoreStats {
+  std::uint64_t edges = 0;
+  std::uint64_t concepts = 0;
+  std::vector<std::pair<std::string, std::uint64_t>> relations;  // most edges first
+  std::vector<std::pair<std::string, std::uint64_t>> datasets;
+  std::vector<std::pair<std::string, std::uint64_t>> languages;  // of start concepts
+  std::vector<ImportRecord> imports;
+  std::uintmax_t fileBytes = 0;
+};
+
+// ConceptNet edges in an SQLite file (schema: docs/formats/conceptnet.md). One store is used by
+// one thread at a time; open several stores on the same file for several threads.
+class ConceptStore {
+ public:
+  enum class Mode { ReadOnly, ReadWrite };
+
+  // ReadWrite creates the file and its schema when missing. Throws knowteam::InputError when the
+  // file is not a KnowTeam ConceptNet store, SystemError when SQLite cannot open it.
+  explicit ConceptStore(const std::filesystem::path& file, Mode mode = Mode::ReadWrite);
+  ~ConceptStore();
+  ConceptStore(ConceptStore&&) noexcept;
+  ConceptStore& operator=(ConceptStore&&) noexcept;
+
+  std::vector<Edge> query(const EdgeQuery& query);
+  // True when an edge rel(start, end) exists (same concept matching as EdgeQuery).
+  bool contains(const std::string& rel, const std::string& start, const std::string& end,
+                bool normalised = false);
+  StoreStats stats();
+  const std::filesystem::path& file() const;
+
+  // Adds edges inside one transaction: nothing is visible to others, and nothing stays in the
+  // file, until commit(). Destroying a writer that was not committed rolls everything back.
+  class Writer {
+   public:
+    ~Writer();
+    Writer(Writer&&) noexcept;
+    Writer& operator=(Writer&&) = delete;
+    // False when an edge with this URI is already stored (re-imports add nothing twice).
+    bool add(const Edge& edge);
+    void record(const ImportRecord& record);
+    void commit();
+
+   private:
+    friend class ConceptStore;
+    struct State;
+    explicit Writer(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
+  };
+  Writer writer();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace knowteam::commonsense

@@ -1,0 +1,435 @@
+#include "knowteam/commonsense/ConceptStore.hpp"
+
+#include <unordered_map>
+
+#include "Sqlite.hpp"
+#include "knowteam/commonsense/ConceptNormaliser.hpp"
+#include "knowteam/commonsense/ConceptUri.hpp"
+#include "knowteam/core/Error.hpp"
+
+namespace knowteam::commonsense {
+
+namespace {
+
+constexpr const char* kSchemaName = "knowteam-conceptnet";
+constexpr const char* kSchemaVersion = "1";
+
+// docs/formats/conceptnet.md describes every table and index.
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS relations (id INTEGER PRIMARY KEY, uri TEXT NOT NULL UNIQUE);
+CREATE TABLE IF NOT EXISTS datasets (id INTEGER PRIMARY KEY, uri TEXT NOT NULL UNIQUE);
+CREATE TABLE IF NOT EXISTS concepts (
+  id INTEGER PRIMARY KEY,
+  uri TEXT NOT NULL UNIQUE,
+  term TEXT NOT NULL,
+  language TEXT NOT NULL,
+  norm TEXT NOT NULL);
+CREATE INDEX IF NOT EXISTS concepts_term ON concepts(term);
+CREATE INDEX IF NOT EXISTS concepts_norm ON concepts(norm);
+CREATE TABLE IF NOT EXISTS edges (
+  id INTEGER PRIMARY KEY,
+  uri TEXT NOT NULL UNIQUE,
+  rel_id INTEGER NOT NULL REFERENCES relations(id),
+  start_id INTEGER NOT NULL REFERENCES concepts(id),
+  end_id INTEGER NOT NULL REFERENCES concepts(id),
+  weight REAL NOT NULL,
+  dataset_id INTEGER REFERENCES datasets(id),
+  license TEXT,
+  sources TEXT,
+  surface_text TEXT,
+  surface_start TEXT,
+  surface_end TEXT);
+CREATE INDEX IF NOT EXISTS edges_start_rel ON edges(start_id, rel_id);
+CREATE INDEX IF NOT EXISTS edges_end_rel ON edges(end_id, rel_id);
+CREATE TABLE IF NOT EXISTS imports (
+  id INTEGER PRIMARY KEY,
+  source TEXT NOT NULL,
+  format TEXT NOT NULL,
+  finished_at TEXT NOT NULL,
+  lines INTEGER NOT NULL,
+  added INTEGER NOT NULL,
+  duplicates INTEGER NOT NULL,
+  filtered INTEGER NOT NULL,
+  malformed INTEGER NOT NULL);
+)sql";
+
+constexpr const char* kSelectEdges =
+    "SELECT e.uri, r.uri, s.uri, t.uri, e.weight, d.uri, e.license, e.sources, e.surface_text, "
+    "e.surface_start, e.surface_end FROM edges e JOIN relations r ON r.id = e.rel_id "
+    "JOIN concepts s ON s.id = e.start_id JOIN concepts t ON t.id = e.end_id "
+    "LEFT JOIN datasets d ON d.id = e.dataset_id WHERE ";
+
+std::string optionalText(const sqlite::Statement& s, int column) {
+  return s.isNull(column) ? std::string() : s.text(column);
+}
+
+void bindOptional(sqlite::Statement& s, int index, const std::string& text) {
+  if (text.empty()) {
+    s.bindNull(index);
+  } else {
+    s.bind(index, text);
+  }
+}
+
+}  // namespace
+
+struct ConceptStore::Impl {
+  Impl(const std::filesystem::path& f, Mode m) : file(f), mode(m), db(f, m == Mode::ReadOnly) {}
+
+  std::filesystem::path file;
+  Mode mode;
+  sqlite::Database db;
+  ConceptNormaliser normaliser;
+  std::unordered_map<std::string, sqlite::Statement> statements;  // by SQL text
+  // Ids of rows that are committed or belong to the open writer; cleared on rollback.
+  std::unordered_map<std::string, std::int64_t> conceptIds, relationIds, datasetIds;
+  bool writerOpen = false;
+
+  sqlite::Statement& statement(const std::string& sql) {
+    auto it = statements.find(sql);
+    if (it == statements.end()) {
+      it = statements.emplace(sql, sqlite::Statement(db.get(), sql)).first;
+    }
+    it->second.reset();
+    return it->second;
+  }
+
+  void checkSchema() {
+    sqlite::Statement tables(db.get(), "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
+    tables.step();
+    const bool empty = tables.integer(0) == 0;
+    if (empty && mode == Mode::ReadWrite) {
+      db.exec(kSchema);
+      db.exec(std::string("INSERT INTO meta VALUES ('schema', '") + kSchemaName +
+              "'), ('version', '" + kSchemaVersion + "')");
+      return;
+    }
+    std::string name, version;
+    try {
+      sqlite::Statement meta(db.get(), "SELECT key, value FROM meta");
+      while (meta.step()) {
+        const auto key = meta.text(0);
+        if (key == "schema") {
+          name = meta.text(1);
+        } else if (key == "version") {
+          version = meta.text(1);
+        }
+      }
+    } catch (const Error&) {
+      name.clear();
+    }
+    if (name != kSchemaName) {
+      throw InputError("not a KnowTeam ConceptNet store (no 'meta' table naming " +
+                           std::string(kSchemaName) + ")",
+                       Location(file.string()));
+    }
+    if (version != kSchemaVersion) {
+      throw InputError(
+          "store schema version " + version + " is not the supported version " + kSchemaVersion,
+          Location(file.string()));
+    }
+  }
+
+  // SQL for "this column holds one of the concepts that `given` names", binding its values.
+  std::string conceptCondition(const std::string& column, const std::string& given, bool normalised,
+                               std::vector<std::string>& binds) {
+    const std::string uri = conceptUri(given);
+    if (normalised) {
+      binds.push_back(normaliser.normaliseUri(uri));
+      return column + " IN (SELECT id FROM concepts WHERE norm = ?)";
+    }
+    const auto parsed = ConceptUri::parse(uri);
+    if (parsed && parsed->pos.empty() && parsed->sense.empty()) {
+      binds.push_back(parsed->term());
+      return column + " IN (SELECT id FROM concepts WHERE term = ?)";
+    }
+    std::string base = uri;
+    while (base.ends_with("/")) {
+      base.pop_back();
+    }
+    binds.push_back(base);
+    binds.push_back(base + "/");
+    binds.push_back(base + "0");  // '0' follows '/': the range holds exactly base/...
+    return column + " IN (SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?))";
+  }
+
+  std::vector<Edge> run(const EdgeQuery& q) {
+    std::vector<std::string> binds;
+    std::vector<std::string> where;
+    if (!q.start.empty()) {
+      where.push_back(conceptCondition("e.start_id", q.start, q.normalised, binds));
+    }
+    if (!q.end.empty()) {
+      where.push_back(conceptCondition("e.end_id", q.end, q.normalised, binds));
+    }
+    if (!q.rel.empty()) {
+      where.push_back("e.rel_id = (SELECT id FROM relations WHERE uri = ?)");
+      binds.push_back(relationUri(q.rel));
+    }
+    if (!q.node.empty()) {
+      // Two indexed halves instead of one OR, so each half uses its (concept, rel) index.
+      std::string both = "e.id IN (";
+      for (int half = 0; half < 2; ++half) {
+        const std::string here = half == 0 ? "start_id" : "end_id";
+        const std::string there = half == 0 ? "end_id" : "start_id";
+        both += half == 0 ? "SELECT id FROM edges WHERE " : " UNION SELECT id FROM edges WHERE ";
+        both += conceptCondition(here, q.node, q.normalised, binds);
+        if (!q.other.empty()) {
+          both += " AND " + conceptCondition(there, q.other, q.normalised, binds);
+        }
+        if (!q.rel.empty()) {
+          both += " AND rel_id = (SELECT id FROM relations WHERE uri = ?)";
+          binds.push_back(relationUri(q.rel));
+        }
+      }
+      where.push_back(both + ")");
+    } else if (!q.other.empty()) {
+      throw InputError("'other' needs 'node': other names the far end of node's edges");
+    }
+    std::string sql = kSelectEdges;
+    if (where.empty()) {
+      sql += "1";
+    }
+    for (std::size_t i = 0; i < where.size(); ++i) {
+      sql += (i ? " AND " : "") + where[i];
+    }
+    sql += " ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?";
+    auto& s = statement(sql);
+    int index = 1;
+    for (const auto& b : binds) {
+      s.bind(index++, b);
+    }
+    s.bind(index++, q.limit == 0 ? std::int64_t{-1} : static_cast<std::int64_t>(q.limit));
+    s.bind(index, static_cast<std::int64_t>(q.offset));
+    std::vector<Edge> edges;
+    while (s.step()) {
+      Edge e;
+      e.uri = s.text(0);
+      e.rel = s.text(1);
+      e.start = s.text(2);
+      e.end = s.text(3);
+      e.weight = s.real(4);
+      e.dataset = optionalText(s, 5);
+      e.license = optionalText(s, 6);
+      e.sources = optionalText(s, 7);
+      e.surfaceText = optionalText(s, 8);
+      e.surfaceStart = optionalText(s, 9);
+      e.surfaceEnd = optionalText(s, 10);
+      edges.push_back(std::move(e));
+    }
+    s.reset();
+    return edges;
+  }
+
+  std::int64_t idOf(std::unordered_map<std::string, std::int64_t>& cache, const char* table,
+                    const std::string& uri) {
+    if (auto it = cache.find(uri); it != cache.end()) {
+      return it->second;
+    }
+    auto& find = statement(std::string("SELECT id FROM ") + table + " WHERE uri = ?");
+    find.bind(1, uri);
+    std::int64_t id = 0;
+    if (find.step()) {
+      id = find.integer(0);
+    } else {
+      auto& insert = statement(std::string("INSERT INTO ") + table + "(uri) VALUES (?)");
+      insert.bind(1, uri);
+      insert.step();
+      id = sqlite3_last_insert_rowid(db.get());
+    }
+    find.reset();
+    cache.emplace(uri, id);
+    return id;
+  }
+
+  std::int64_t conceptId(const std::string& uri) {
+    if (auto it = conceptIds.find(uri); it != conceptIds.end()) {
+      return it->second;
+    }
+    auto& find = statement("SELECT id FROM concepts WHERE uri = ?");
+    find.bind(1, uri);
+    std::int64_t id = 0;
+    if (find.step()) {
+      id = find.integer(0);
+    } else {
+      const auto parsed = ConceptUri::parse(uri);
+      if (!parsed) {
+        throw InputError("not a concept URI: '" + uri + "'");
+      }
+      auto& insert =
+          statement("INSERT INTO concepts(uri, term, language, norm) VALUES (?, ?, ?, ?)");
+      insert.bind(1, uri).bind(2, parsed->term()).bind(3, parsed->language);
+      insert.bind(4, normaliser.normaliseUri(uri));
+      insert.step();
+      id = sqlite3_last_insert_rowid(db.get());
+    }
+    find.reset();
+    conceptIds.emplace(uri, id);
+    return id;
+  }
+
+  bool add(const Edge& e) {
+    const auto rel = idOf(relationIds, "relations", e.rel);
+    const auto start = conceptId(e.start);
+    const auto end = conceptId(e.end);
+    auto& insert = statement(
+        "INSERT OR IGNORE INTO edges(uri, rel_id, start_id, end_id, weight, dataset_id, license, "
+        "sources, surface_text, surface_start, surface_end) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+    insert.bind(1, e.uri).bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
+    if (e.dataset.empty()) {
+      insert.bindNull(6);
+    } else {
+      insert.bind(6, idOf(datasetIds, "datasets", e.dataset));
+    }
+    bindOptional(insert, 7, e.license);
+    bindOptional(insert, 8, e.sources);
+    bindOptional(insert, 9, e.surfaceText);
+    bindOptional(insert, 10, e.surfaceStart);
+    bindOptional(insert, 11, e.surfaceEnd);
+    insert.step();
+    return db.changes() == 1;
+  }
+
+  std::vector<std::pair<std::string, std::uint64_t>> counts(const std::string& sql) {
+    std::vector<std::pair<std::string, std::uint64_t>> out;
+    auto& s = statement(sql);
+    while (s.step()) {
+      out.emplace_back(optionalText(s, 0), static_cast<std::uint64_t>(s.integer(1)));
+    }
+    return out;
+  }
+};
+
+ConceptStore::ConceptStore(const std::filesystem::path& file, Mode mode) {
+  if (mode == Mode::ReadOnly && !std::filesystem::exists(file)) {
+    throw InputError("no ConceptNet store here; create one with 'knowteam cn import'",
+                     Location(file.string()));
+  }
+  impl_ = std::make_unique<Impl>(file, mode);
+  impl_->db.exec("PRAGMA cache_size = -131072; PRAGMA temp_store = MEMORY");
+  if (mode == Mode::ReadWrite) {
+    impl_->db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = NORMAL");
+  }
+  impl_->checkSchema();
+}
+
+ConceptStore::~ConceptStore() = default;
+ConceptStore::ConceptStore(ConceptStore&&) noexcept = default;
+ConceptStore& ConceptStore::operator=(ConceptStore&&) noexcept = default;
+
+std::vector<Edge> ConceptStore::query(const EdgeQuery& query) {
+  return impl_->run(query);
+}
+
+bool ConceptStore::contains(const std::string& rel, const std::string& start,
+                            const std::string& end, bool normalised) {
+  EdgeQuery q = EdgeQuery::relBetween(rel, start, end);
+  q.normalised = normalised;
+  q.limit = 1;
+  return !impl_->run(q).empty();
+}
+
+const std::filesystem::path& ConceptStore::file() const {
+  return impl_->file;
+}
+
+StoreStats ConceptStore::stats() {
+  StoreStats s;
+  auto& edges = impl_->statement("SELECT count(*) FROM edges");
+  edges.step();
+  s.edges = static_cast<std::uint64_t>(edges.integer(0));
+  edges.reset();
+  auto& concepts = impl_->statement("SELECT count(*) FROM concepts");
+  concepts.step();
+  s.concepts = static_cast<std::uint64_t>(concepts.integer(0));
+  concepts.reset();
+  s.relations = impl_->counts(
+      "SELECT r.uri, count(*) AS n FROM edges e JOIN relations r ON r.id = e.rel_id "
+      "GROUP BY e.rel_id ORDER BY n DESC, r.uri");
+  s.datasets = impl_->counts(
+      "SELECT d.uri, count(*) AS n FROM edges e LEFT JOIN datasets d ON d.id = e.dataset_id "
+      "GROUP BY e.dataset_id ORDER BY n DESC, d.uri");
+  s.languages = impl_->counts(
+      "SELECT c.language, count(*) AS n FROM edges e JOIN concepts c ON c.id = e.start_id "
+      "GROUP BY c.language ORDER BY n DESC, c.language");
+  auto& imports = impl_->statement(
+      "SELECT source, format, finished_at, lines, added, duplicates, filtered, malformed "
+      "FROM imports ORDER BY id");
+  while (imports.step()) {
+    ImportRecord r;
+    r.source = imports.text(0);
+    r.format = imports.text(1);
+    r.finishedAt = imports.text(2);
+    r.lines = static_cast<std::uint64_t>(imports.integer(3));
+    r.added = static_cast<std::uint64_t>(imports.integer(4));
+    r.duplicates = static_cast<std::uint64_t>(imports.integer(5));
+    r.filtered = static_cast<std::uint64_t>(imports.integer(6));
+    r.malformed = static_cast<std::uint64_t>(imports.integer(7));
+    s.imports.push_back(std::move(r));
+  }
+  std::error_code ec;
+  s.fileBytes = std::filesystem::file_size(impl_->file, ec);
+  return s;
+}
+
+struct ConceptStore::Writer::State {
+  Impl* impl = nullptr;
+  bool done = false;
+};
+
+ConceptStore::Writer ConceptStore::writer() {
+  if (impl_->mode == Mode::ReadOnly) {
+    throw StateError("the store is open read-only", Location(impl_->file.string()));
+  }
+  if (impl_->writerOpen) {
+    throw StateError("another writer is open on this store", Location(impl_->file.string()));
+  }
+  impl_->db.exec("BEGIN IMMEDIATE");
+  impl_->writerOpen = true;
+  auto state = std::make_unique<Writer::State>();
+  state->impl = impl_.get();
+  return Writer(std::move(state));
+}
+
+ConceptStore::Writer::Writer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ConceptStore::Writer::Writer(Writer&&) noexcept = default;
+
+ConceptStore::Writer::~Writer() {
+  if (!state_ || state_->done) {
+    return;
+  }
+  try {
+    state_->impl->db.exec("ROLLBACK");
+  } catch (const Error&) {
+    // Nothing else can be done in a destructor: SQLite rolls back on close as well.
+  }
+  state_->impl->conceptIds.clear();
+  state_->impl->relationIds.clear();
+  state_->impl->datasetIds.clear();
+  state_->impl->writerOpen = false;
+}
+
+bool ConceptStore::Writer::add(const Edge& edge) {
+  return state_->impl->add(edge);
+}
+
+void ConceptStore::Writer::record(const ImportRecord& r) {
+  auto& s = state_->impl->statement(
+      "INSERT INTO imports(source, format, finished_at, lines, added, duplicates, filtered, "
+      "malformed) VALUES (?,?,?,?,?,?,?,?)");
+  s.bind(1, r.source).bind(2, r.format).bind(3, r.finishedAt);
+  s.bind(4, static_cast<std::int64_t>(r.lines)).bind(5, static_cast<std::int64_t>(r.added));
+  s.bind(6, static_cast<std::int64_t>(r.duplicates));
+  s.bind(7, static_cast<std::int64_t>(r.filtered));
+  s.bind(8, static_cast<std::int64_t>(r.malformed));
+  s.step();
+}
+
+void ConceptStore::Writer::commit() {
+  state_->impl->db.exec("COMMIT");
+  state_->done = true;
+  state_->impl->writerOpen = false;
+}
+
+}  // namespace knowteam::commonsense

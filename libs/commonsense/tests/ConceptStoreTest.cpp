@@ -1,0 +1,320 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <zlib.h>
+
+#include "TestData.hpp"
+#include "knowteam/commonsense/ConceptStore.hpp"
+#include "knowteam/commonsense/DumpImporter.hpp"
+#include "knowteam/core/Error.hpp"
+
+namespace knowteam::commonsense {
+namespace {
+
+using test::ScratchDir;
+using test::sharedData;
+
+std::string readAll(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+void gzipTo(const std::string& text, const std::filesystem::path& file) {
+  gzFile gz = gzopen(file.c_str(), "wb");
+  ASSERT_NE(gz, nullptr);
+  ASSERT_EQ(gzwrite(gz, text.data(), static_cast<unsigned>(text.size())),
+            static_cast<int>(text.size()));
+  gzclose(gz);
+}
+
+std::vector<std::string> ends(const std::vector<Edge>& edges) {
+  std::vector<std::string> out;
+  for (const auto& e : edges) {
+    out.push_back(e.end);
+  }
+  return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+TEST(DumpImport, HouseholdCountsMatchTheData) {
+  ScratchDir dir("household");
+  ConceptStore store(dir / "cn.db");
+  const auto report = importDump(store, sharedData("household.csv"));
+  EXPECT_EQ(report.format, DumpFormat::Dump);
+  EXPECT_EQ(report.lines, 2853u);
+  EXPECT_EQ(report.added, 2853u);
+  EXPECT_EQ(report.malformed, 0u);
+  const auto stats = store.stats();
+  EXPECT_EQ(stats.edges, 2853u);
+  // SOURCES.md: RelatedTo 1207, AtLocation 544, IsA 273.
+  ASSERT_GE(stats.relations.size(), 3u);
+  EXPECT_EQ(stats.relations[0], (std::pair<std::string, std::uint64_t>{"/r/RelatedTo", 1207}));
+  EXPECT_EQ(stats.relations[1], (std::pair<std::string, std::uint64_t>{"/r/AtLocation", 544}));
+  EXPECT_EQ(stats.relations[2], (std::pair<std::string, std::uint64_t>{"/r/IsA", 273}));
+  ASSERT_EQ(stats.imports.size(), 1u);
+  EXPECT_EQ(stats.imports[0].added, 2853u);
+}
+
+TEST(DumpImport, OfficialFixtureWithLanguageFilterAndExternalUrls) {
+  ScratchDir dir("fixture");
+  ConceptStore store(dir / "cn.db");
+  // 764 edges, 82 of them ExternalURL; 96 English-English (SOURCES.md).
+  const auto all = importDump(store, sharedData("format-sample-assertions.csv"));
+  EXPECT_EQ(all.added, 764u - 82u);
+  EXPECT_EQ(all.filtered, 82u);
+  ConceptStore english(dir / "en.db");
+  ImportOptions options;
+  options.languages = {"en"};
+  const auto en = importDump(english, sharedData("format-sample-assertions.csv"), options);
+  EXPECT_EQ(en.added, 96u);
+  // A fixture edge keeps every field of the dump's json.
+  const auto wheat = english.query(EdgeQuery::relBetween("AtLocation", "wheat", "field"));
+  if (!wheat.empty()) {
+    EXPECT_EQ(wheat[0].dataset, "/d/conceptnet/4/en");
+  }
+  const auto any = english.query(EdgeQuery{});
+  ASSERT_FALSE(any.empty());
+  EXPECT_FALSE(any[0].license.empty());
+  EXPECT_EQ(any[0].sources.front(), '[');
+}
+
+TEST(DumpImport, RealDumpHeadWithRelationAndWeightFilters) {
+  ScratchDir dir("kgtk");
+  const auto file = sharedData("raw/usc-isi-i2__kgtk/tests/data/conceptnet.csv");
+  ConceptStore store(dir / "cn.db");
+  ImportOptions options;
+  options.languages = {"en"};
+  const auto report = importDump(store, file, options);
+  EXPECT_EQ(report.added, 77u);  // SOURCES.md: 77 English-English lines
+  ConceptStore none(dir / "none.db");
+  options.relations = {"IsA"};
+  EXPECT_EQ(importDump(none, file, options).added, 0u);  // all 100 are Antonym
+  ConceptStore heavy(dir / "heavy.db");
+  ImportOptions weights;
+  weights.minWeight = 1000.0;
+  EXPECT_EQ(importDump(heavy, file, weights).added, 0u);
+  EXPECT_EQ(importDump(heavy, file, {}).added, 100u);
+}
+
+TEST(DumpImport, GzipIsReadLikePlainText) {
+  ScratchDir dir("gz");
+  gzipTo(readAll(sharedData("household.csv")), dir / "household.csv.gz");
+  ConceptStore store(dir / "cn.db");
+  std::vector<ImportProgress> seen;
+  ImportOptions options;
+  options.progressEvery = 1000;
+  options.progress = [&](const ImportProgress& p) { seen.push_back(p); };
+  const auto report = importDump(store, dir / "household.csv.gz", options);
+  EXPECT_EQ(report.added, 2853u);
+  ASSERT_EQ(seen.size(), 3u);  // lines 1000, 2000 and the end
+  EXPECT_EQ(seen.back().lines, 2853u);
+  EXPECT_EQ(seen.back().bytesRead, seen.back().fileBytes);
+}
+
+TEST(DumpImport, ReimportIsIdempotent) {
+  ScratchDir dir("again");
+  ConceptStore store(dir / "cn.db");
+  importDump(store, sharedData("household.csv"));
+  const auto again = importDump(store, sharedData("household.csv"));
+  EXPECT_EQ(again.added, 0u);
+  EXPECT_EQ(again.duplicates, 2853u);
+  EXPECT_EQ(store.stats().edges, 2853u);
+  EXPECT_EQ(store.stats().imports.size(), 2u);
+}
+
+TEST(DumpImport, MalformedLinesAreReportedWithTheirLineNumberAndSkipped) {
+  ScratchDir dir("bad");
+  const std::string good =
+      "/a/[/r/AtLocation/,/c/en/cup/,/c/en/table/]\t/r/AtLocation\t/c/en/cup\t/c/en/table\t"
+      "{\"weight\": 4.0}\n";
+  const std::string text =
+      good + "/a/[/r/IsA/,/c/en/cup/,/c/en/container/]\t/r/IsA\t/c/en/cup\n" +
+      "/a/[/r/IsA/,/c/en/mug/,/c/en/cup/]\t/r/IsA\t/c/en/mug\t/c/en/cup\t{oops\n" + "\n" +
+      "/a/[/r/IsA/,/c/en/mug/,/c/en/cup/]\t/r/IsA\tmug\t/c/en/cup\t{}\n" +
+      "/a/[/r/IsA/,/c/en/mug/,/c/en/cup/]\t/r/IsA\t/c/en/mug\t/c/en/cup\t"
+      "{\"weight\": \"heavy\"}\n" +
+      "/a/[/r/IsA/,/c/en/mug/,/c/en/cup/]\t/r/IsA\t/c/en/mug\t/c/en/cup\t"
+      "{\"weight\": 2.0}";  // last line without '\n'
+  test::writeFile(dir / "dump.csv", text);
+  ConceptStore store(dir / "cn.db");
+  const auto report = importDump(store, dir / "dump.csv");
+  EXPECT_EQ(report.lines, 7u);
+  EXPECT_EQ(report.added, 2u);
+  EXPECT_EQ(report.malformed, 4u);
+  ASSERT_EQ(report.problems.size(), 4u);
+  EXPECT_EQ(report.problems[0].line, 2u);
+  EXPECT_NE(report.problems[0].message.find("5 tab-separated columns"), std::string::npos);
+  EXPECT_EQ(report.problems[1].line, 3u);
+  EXPECT_NE(report.problems[1].message.find("not JSON"), std::string::npos);
+  EXPECT_EQ(report.problems[2].line, 5u);
+  EXPECT_NE(report.problems[2].message.find("'mug' is not a concept URI"), std::string::npos);
+  EXPECT_EQ(report.problems[3].line, 6u);
+  EXPECT_NE(report.problems[3].message.find("weight is not a number"), std::string::npos);
+  EXPECT_EQ(store.query(EdgeQuery::relBetween("IsA", "mug", "cup")).at(0).weight, 2.0);
+}
+
+TEST(DumpImport, CorruptGzipChangesNothing) {
+  ScratchDir dir("corrupt");
+  gzipTo(readAll(sharedData("household.csv")), dir / "ok.csv.gz");
+  auto bytes = readAll(dir / "ok.csv.gz");
+  bytes.resize(bytes.size() / 2);  // a download cut in half
+  test::writeFile(dir / "cut.csv.gz", bytes);
+  ConceptStore store(dir / "cn.db");
+  importDump(store, sharedData("raw/usc-isi-i2__kgtk/tests/data/conceptnet.csv"));
+  try {
+    importDump(store, dir / "cut.csv.gz");
+    FAIL() << "a truncated .gz was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.csv.gz"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(store.stats().edges, 100u);
+  EXPECT_EQ(store.stats().imports.size(), 1u);
+  EXPECT_THROW(importDump(store, dir / "missing.csv"), InputError);
+}
+
+TEST(DumpImport, Cn100kTriples) {
+  ScratchDir dir("cn100k");
+  ConceptStore store(dir / "cn.db");
+  std::uint64_t lines = 0;
+  for (const auto* part : {"train.txt", "valid.txt", "test.txt"}) {
+    const auto report = importDump(store, test::cn100k(part));
+    EXPECT_EQ(report.format, DumpFormat::Triples);
+    EXPECT_EQ(report.malformed, 0u);
+    lines += report.added + report.duplicates;
+  }
+  EXPECT_EQ(lines, 102400u);
+  const auto cup = store.query(EdgeQuery::relBetween("AtLocation", "cup", "kitchen"));
+  ASSERT_EQ(cup.size(), 1u);
+  EXPECT_EQ(cup[0].dataset, "/d/cn100k");
+  EXPECT_EQ(cup[0].uri, "/a/[/r/AtLocation/,/c/en/cup/,/c/en/kitchen/]");
+}
+
+TEST(DumpImport, Li2016LabelsSkipNegatives) {
+  ScratchDir dir("li");
+  ConceptStore store(dir / "cn.db");
+  const auto report = importDump(
+      store,
+      sharedData("raw/Lorraine333__ACL_CKBC/commonsendata/Eval/conceptnet/new_omcs_dev1.txt"));
+  EXPECT_EQ(report.lines, 1200u);
+  EXPECT_EQ(report.filtered, 600u);  // half the lines are label 0
+  EXPECT_EQ(report.added + report.duplicates, 600u);
+}
+
+class HouseholdStore : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir("queries");
+    ConceptStore store(*dir_ / "cn.db");
+    importDump(store, sharedData("household.csv"));
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  ConceptStore store_{*dir_ / "cn.db", ConceptStore::Mode::ReadOnly};
+  static ScratchDir* dir_;
+};
+ScratchDir* HouseholdStore::dir_ = nullptr;
+
+TEST_F(HouseholdStore, ConceptQuery) {
+  const auto edges = store_.query(EdgeQuery::connected("cup"));
+  EXPECT_EQ(edges.size(), 24u + 0u + 0u) << "SOURCES.md: 24 edges on cup";
+  for (const auto& e : edges) {
+    EXPECT_TRUE(e.start.starts_with("/c/en/cup") || e.end.starts_with("/c/en/cup")) << e.uri;
+  }
+  for (std::size_t i = 1; i < edges.size(); ++i) {
+    EXPECT_GE(edges[i - 1].weight, edges[i].weight);
+  }
+}
+
+TEST_F(HouseholdStore, WildcardQueryFindsBothDirections) {
+  const auto edges = store_.query(EdgeQuery::wildcard("cup", "coffee"));
+  ASSERT_FALSE(edges.empty());
+  for (const auto& e : edges) {
+    const bool forward = e.start == "/c/en/cup" && e.end == "/c/en/coffee";
+    const bool backward = e.start == "/c/en/coffee" && e.end == "/c/en/cup";
+    EXPECT_TRUE(forward || backward) << e.uri;
+  }
+  EXPECT_TRUE(store_.query(EdgeQuery::wildcard("cup", "/c/en/ocean")).empty());
+}
+
+TEST_F(HouseholdStore, RelFromConcept) {
+  const auto edges = store_.query(EdgeQuery::relFrom("AtLocation", "cup"));
+  EXPECT_EQ(edges.size(), 15u);
+  EXPECT_EQ(edges[0].end, "/c/en/table");  // weight 4.0, the highest (thesis Listing 8.1)
+  EXPECT_EQ(edges[0].weight, 4.0);
+  EXPECT_TRUE(has(ends(edges), "/c/en/kitchen"));
+  EXPECT_TRUE(has(ends(edges), "/c/en/shelf"));
+}
+
+TEST_F(HouseholdStore, RelToConcept) {
+  const auto edges = store_.query(EdgeQuery::relTo("AtLocation", "cup"));
+  ASSERT_EQ(edges.size(), 1u);
+  EXPECT_EQ(edges[0].start, "/c/en/coffee");  // thesis Listing 8.1: cs_AtLocation(coffee,cup,2)
+  EXPECT_EQ(edges[0].weight, 2.0);
+}
+
+TEST_F(HouseholdStore, RelBetweenConcepts) {
+  const auto edges = store_.query(EdgeQuery::relBetween("AtLocation", "cup", "kitchen"));
+  ASSERT_EQ(edges.size(), 1u);
+  EXPECT_EQ(edges[0].surfaceText, "You are likely to find [[a cup]] in [[the kitchen]]");
+  EXPECT_TRUE(store_.query(EdgeQuery::relBetween("AtLocation", "kitchen", "cup")).empty());
+  EXPECT_TRUE(store_.contains("AtLocation", "cup", "table"));
+  EXPECT_FALSE(store_.contains("UsedFor", "cup", "table"));
+}
+
+TEST_F(HouseholdStore, RelAnyIsTheUnionOfBothDirections) {
+  const auto any = store_.query(EdgeQuery::relAny("AtLocation", "cup"));
+  EXPECT_EQ(any.size(), store_.query(EdgeQuery::relFrom("AtLocation", "cup")).size() +
+                            store_.query(EdgeQuery::relTo("AtLocation", "cup")).size());
+}
+
+TEST_F(HouseholdStore, SensesAndPaging) {
+  // /c/en/glass matches every sense; /c/en/glass/n/wn/artifact only that one.
+  const auto all = store_.query(EdgeQuery::relFrom("IsA", "glass"));
+  EdgeQuery sense = EdgeQuery::relFrom("IsA", "/c/en/glass/n/wn/artifact");
+  const auto some = store_.query(sense);
+  EXPECT_LT(some.size(), all.size());
+  ASSERT_FALSE(some.empty());
+  for (const auto& e : some) {
+    EXPECT_TRUE(e.start.starts_with("/c/en/glass/n/wn/artifact")) << e.start;
+  }
+  EdgeQuery page = EdgeQuery::connected("glass");
+  page.limit = 10;
+  page.offset = 5;
+  const auto paged = store_.query(page);
+  const auto full = store_.query(EdgeQuery::connected("glass"));
+  ASSERT_EQ(paged.size(), 10u);
+  EXPECT_EQ(paged[0], full[5]);
+  // SOURCES.md counts 461 edge ends on glass; two edges link two senses of glass itself.
+  EXPECT_EQ(full.size(), 459u);
+}
+
+TEST_F(HouseholdStore, NormalisedMatching) {
+  EdgeQuery forks = EdgeQuery::relFrom("AtLocation", "forks");
+  EXPECT_TRUE(store_.query(forks).empty());
+  forks.normalised = true;
+  EXPECT_EQ(store_.query(forks).size(),
+            store_.query(EdgeQuery::relFrom("AtLocation", "fork")).size());
+}
+
+TEST_F(HouseholdStore, ReadOnlyAndForeignFiles) {
+  EXPECT_THROW(store_.writer(), StateError);
+  ScratchDir dir("foreign");
+  test::writeFile(dir / "text.db", "this is not a database at all, just some text............");
+  EXPECT_THROW(ConceptStore(dir / "text.db"), InputError);
+  EXPECT_THROW(ConceptStore(dir / "missing.db", ConceptStore::Mode::ReadOnly), InputError);
+  EdgeQuery otherOnly;
+  otherOnly.other = "cup";
+  EXPECT_THROW(store_.query(otherOnly), InputError);
+}
+
+}  // namespace
+}  // namespace knowteam::commonsense
