@@ -56,5 +56,6 @@ if(KNOWTEAM_BUILD_APPS)
 endif()
 if(KNOWTEAM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+  find_package(Ceres REQUIRED)  # bench/csp_suite's baseline only
   add_subdirectory(bench)
 endif()

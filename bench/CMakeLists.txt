@@ -7,3 +7,6 @@ function(knowteam_add_bench name)
 endfunction()
 
 knowteam_add_bench(bench_core bench_core.cpp)
+
+knowteam_add_bench(csp_suite csp_suite.cpp)
+target_link_libraries(csp_suite PRIVATE knowteam::solvers Ceres::ceres)

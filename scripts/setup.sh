@@ -33,6 +33,8 @@ packages=(
   wordnet-base
   # bench/net_rtt peers only (libs/net never links them): ROS 1 and Fast DDS
   libroscpp-dev libstd-msgs-dev python3-rosmaster libfastrtps-dev
+  # bench/csp_* peer only: Ceres (least-squares baseline for the continuous CSP solver)
+  libceres-dev
 )
 
 say() { printf 'setup: %s\n' "$*"; }
