@@ -29,8 +29,9 @@ test-tsan: setup
 	@cmake --build $(BUILD)/tsan -j $(JOBS)
 	@cd $(BUILD)/tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
 
+# Every benchmark program in build/bin/bench; each prints its table and writes results to build/bench.
 bench: build
-	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; "$$b" $(BUILD)/bench || exit 1; done
+	@for b in $(BUILD)/bin/bench/*; do echo "== $$b"; "$$b" $(BUILD)/bench || exit 1; done
 
 # The longest real end-to-end path the project has so far: an ASP program through the knowledge
 # base library, printing its answer sets.
