@@ -79,4 +79,15 @@ class Term {
   std::shared_ptr<const TermNode> node_;
 };
 
+// Declared here too so that they can be named (csp::sin, &csp::max), not only found by ADL.
+Term pow(const Term& base, const Term& exponent);
+Term sin(const Term& a);
+Term cos(const Term& a);
+Term exp(const Term& a);
+Term log(const Term& a);
+Term sqrt(const Term& a);
+Term abs(const Term& a);
+Term min(const Term& a, const Term& b);
+Term max(const Term& a, const Term& b);
+
 }  // namespace knowteam::solvers::csp
