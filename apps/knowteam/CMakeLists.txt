@@ -1,7 +1,10 @@
 add_executable(knowteam
   src/main.cpp
-  src/KbCommands.cpp)
+  src/KbCommands.cpp
+  src/PlanCommands.cpp
+  src/PlanRun.cpp)
 target_link_libraries(knowteam PRIVATE knowteam::core knowteam::kb CLI11::CLI11)
+target_link_libraries(knowteam PRIVATE knowteam::engine)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
 knowteam_target_options(knowteam)
 
@@ -23,3 +26,15 @@ knowteam_add_cli_test(cli.kb_solve_syntax_error LABEL kb EXIT 1
   COMMAND kb solve ${_asp}/broken.lp)
 knowteam_add_cli_test(cli.kb_solve_missing_file LABEL kb EXIT 2 MATCH "/nonexistent/x.lp"
   COMMAND kb solve /nonexistent/x.lp)
+
+# knowteam plan (engine)
+set(_alica ${CMAKE_SOURCE_DIR}/../shared/alica-compat)
+knowteam_add_cli_test(cli.plan_check_2020 LABEL engine EXIT 0 MATCH "ok: 14 files, 5 plans"
+  COMMAND plan check ${_alica}/service-robot-ai)
+knowteam_add_cli_test(cli.plan_check_2023 LABEL engine EXIT 0 MATCH "ok: [0-9]+ files, 75 plans"
+  COMMAND plan check ${_alica}/rapyuta-alica-tests)
+knowteam_add_cli_test(cli.plan_check_missing LABEL engine EXIT 1 MATCH "no such file or directory"
+  COMMAND plan check /nonexistent/plans)
+knowteam_add_cli_test(cli.plan_show LABEL engine EXIT 0
+  MATCH "plan ServeMaster .*task Default.*behaviour Stop"
+  COMMAND plan show ${_alica}/service-robot-ai --master ServeMaster)

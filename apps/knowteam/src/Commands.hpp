@@ -7,5 +7,6 @@
 namespace knowteam::cli {
 
 void addKbCommands(CLI::App& app);
+void addPlanCommands(CLI::App& app);
 
 }  // namespace knowteam::cli

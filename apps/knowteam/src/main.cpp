@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
 
   addHelpCommand(app);
   knowteam::cli::addKbCommands(app);
+  knowteam::cli::addPlanCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,18 @@
+# The ALICA engine (DESIGN.md §2 "engine"): model/, io/, runtime/, allocation/, team/, sync/.
+# It knows nothing of clingo or ZeroMQ: those come in through its interfaces.
+knowteam_add_library(engine
+  SOURCES
+    src/model/Model.cpp
+    src/model/ModelBuilder.cpp
+    src/io/CanonicalWriter.cpp
+    src/io/Diagnostic.cpp
+    src/io/JsonFields.cpp
+    src/io/ModelValidator.cpp
+    src/io/PlanFileParser.cpp
+    src/io/PlanLoader.cpp
+  DEPS knowteam::core nlohmann_json::nlohmann_json)
+
+knowteam_add_test(engine_tests LABEL engine
+  SOURCES
+    tests/PlanLoaderTest.cpp
+  DEPS knowteam::engine)
