@@ -1,10 +1,13 @@
 add_executable(knowteam
   src/main.cpp
+  src/KeysCommands.cpp
+  src/NetCommands.cpp
   src/KbCommands.cpp
   src/PlanCommands.cpp
   src/PlanRun.cpp)
 target_link_libraries(knowteam PRIVATE knowteam::core knowteam::kb CLI11::CLI11)
 target_link_libraries(knowteam PRIVATE knowteam::engine)
+target_link_libraries(knowteam PRIVATE knowteam::net)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
 knowteam_target_options(knowteam)
 
@@ -38,3 +41,18 @@ knowteam_add_cli_test(cli.plan_check_missing LABEL engine EXIT 1 MATCH "no such 
 knowteam_add_cli_test(cli.plan_show LABEL engine EXIT 0
   MATCH "plan ServeMaster .*task Default.*behaviour Stop"
   COMMAND plan show ${_alica}/service-robot-ai --master ServeMaster)
+
+# knowteam keys / net (libs/net)
+set(_keys ${CMAKE_BINARY_DIR}/cli-test-keys)
+knowteam_add_cli_test(cli.keys_make LABEL net EXIT 0 MATCH "team turtles\npublic key [^\n]+\nstored in [^\n]*turtles.key"
+  COMMAND keys make turtles --replace --dir ${_keys})
+knowteam_add_cli_test(cli.keys_make_bad_name LABEL net EXIT 1 MATCH "team name '../x' must be"
+  COMMAND keys make ../x --dir ${_keys})
+knowteam_add_cli_test(cli.keys_list_empty LABEL net EXIT 0 MATCH "no team keys in /nonexistent/keys"
+  COMMAND keys list --dir /nonexistent/keys)
+knowteam_add_cli_test(cli.net_monitor_bad_address LABEL net EXIT 1
+  MATCH "udp://x:1.*unknown transport 'udp'" COMMAND net monitor udp://x:1)
+knowteam_add_cli_test(cli.net_monitor_quiet LABEL net EXIT 0 MATCH "no traffic yet"
+  COMMAND net monitor tcp://127.0.0.1:9 --interval 0.05 --count 1)
+knowteam_add_cli_test(cli.net_monitor_missing_team_key LABEL net EXIT 1 MATCH "nobody.key"
+  COMMAND net monitor tcp://127.0.0.1:9 --team nobody --key-dir ${_keys})

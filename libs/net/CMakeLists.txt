@@ -34,11 +34,11 @@ add_library(knowteam_net_fuzzbody STATIC fuzz/DecoderFuzzBody.cpp)
 target_link_libraries(knowteam_net_fuzzbody PUBLIC knowteam::net)
 knowteam_target_options(knowteam_net_fuzzbody)
 
-if(COMMAND knowteam_add_fuzzer)
-  knowteam_add_fuzzer(net_decoder_fuzzer
-    SOURCES fuzz/DecoderFuzzer.cpp fuzz/DecoderFuzzBody.cpp
-    DEPS knowteam::net)
-endif()
+knowteam_add_fuzzer(net_decoder_fuzzer
+  SOURCES fuzz/DecoderFuzzer.cpp fuzz/DecoderFuzzBody.cpp
+  DEPS knowteam::net
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+  LABEL net RUNS 50000 SECONDS 60)
 
 if(KNOWTEAM_BUILD_TESTS)
   set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR}/tests)

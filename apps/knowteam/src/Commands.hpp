@@ -7,6 +7,8 @@
 namespace knowteam::cli {
 
 void addKbCommands(CLI::App& app);
+void addKeysCommands(CLI::App& app);
+void addNetCommands(CLI::App& app);
 void addPlanCommands(CLI::App& app);
 
 }  // namespace knowteam::cli

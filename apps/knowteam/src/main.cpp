@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
 
   addHelpCommand(app);
   knowteam::cli::addKbCommands(app);
+  knowteam::cli::addKeysCommands(app);
+  knowteam::cli::addNetCommands(app);
   knowteam::cli::addPlanCommands(app);
 
   try {
