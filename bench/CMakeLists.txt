@@ -13,3 +13,30 @@ knowteam_add_bench(bench_core bench_core.cpp)
 
 knowteam_add_bench(csp_suite csp_suite.cpp)
 target_link_libraries(csp_suite PRIVATE knowteam::solvers Ceres::ceres)
+
+# net: round-trip time against raw ZeroMQ, ROS 1 and Fast DDS (bench/net_rtt*, libs/net never links
+# the peers). The peers live in bin/bench-peers so that `make bench` runs only net_rtt itself.
+set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR})
+set(CAPNPC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${CAPNPC_OUTPUT_DIR})
+capnp_generate_cpp(net_rtt_capnp_srcs net_rtt_capnp_hdrs net_rtt.capnp)
+knowteam_add_bench(net_rtt net_rtt.cpp net_rtt_zmq.cpp ${net_rtt_capnp_srcs})
+target_link_libraries(net_rtt PRIVATE knowteam::net)
+target_include_directories(net_rtt PRIVATE ${CAPNPC_OUTPUT_DIR})
+target_compile_definitions(net_rtt PRIVATE KNOWTEAM_NET_RTT_PEERS="${CMAKE_BINARY_DIR}/bin/bench-peers")
+pkg_check_modules(roscpp IMPORTED_TARGET roscpp std_msgs)
+if(roscpp_FOUND)
+  add_executable(net_rtt_ros net_rtt_ros.cpp)
+  # ROS 1 headers use std::allocator<void>::rebind, which C++20 removed.
+  set_target_properties(net_rtt_ros PROPERTIES CXX_STANDARD 17
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench-peers)
+  target_link_libraries(net_rtt_ros PRIVATE PkgConfig::roscpp)
+  add_dependencies(net_rtt net_rtt_ros)
+endif()
+find_package(fastrtps QUIET)
+if(fastrtps_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/net_rtt_fastdds.cpp)
+  add_executable(net_rtt_fastdds net_rtt_fastdds.cpp)
+  set_target_properties(net_rtt_fastdds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench-peers)
+  target_link_libraries(net_rtt_fastdds PRIVATE fastrtps fastcdr)
+  add_dependencies(net_rtt net_rtt_fastdds)
+endif()
