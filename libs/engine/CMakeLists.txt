@@ -10,9 +10,21 @@ knowteam_add_library(engine
     src/io/ModelValidator.cpp
     src/io/PlanFileParser.cpp
     src/io/PlanLoader.cpp
-  DEPS knowteam::core nlohmann_json::nlohmann_json)
+    src/allocation/LocalTaskAllocator.cpp
+    src/allocation/StaticRoleAllocator.cpp
+    src/runtime/BehaviourRun.cpp
+    src/runtime/Blackboard.cpp
+    src/runtime/Engine.cpp
+    src/runtime/ImplementationRegistry.cpp
+    src/runtime/Rule.cpp
+    src/runtime/RuleBook.cpp
+    src/runtime/RunningPlan.cpp
+    src/runtime/Snapshot.cpp
+    src/runtime/StandardLibrary.cpp
+  DEPS knowteam::core nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
 knowteam_add_test(engine_tests LABEL engine
   SOURCES
     tests/PlanLoaderTest.cpp
+    tests/RuleBookTest.cpp
   DEPS knowteam::engine)

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "knowteam/core/AgentId.hpp"
+#include "knowteam/core/Time.hpp"
+
+namespace knowteam::engine {
+
+enum class BehaviourThreading {
+  Inline,   // behaviours run on the engine thread, inside step(): deterministic (tests, simulation)
+  Threads,  // each running behaviour on a thread of its own, at its frequency
+};
+
+struct EngineOptions {
+  AgentId agent{1};
+  std::string masterPlan;  // name of the top-level plan
+  std::string role;        // role name; empty: the first role of the default role set
+  BehaviourThreading threading = BehaviourThreading::Inline;
+  // Rule applications per running plan and iteration (ALICA's MaxRuleApplications).
+  int maxRuleApplications = 20;
+  // Retry counts of the repair rules: BRedo restarts a failed behaviour this many times before
+  // BProp; PRedo restarts a failed plan's task this many times, PReplace then re-allocates this
+  // many times, before PProp hands the failure to the parent.
+  int behaviourRetries = 1;
+  int planRedoRetries = 1;
+  int planReplaceRetries = 1;
+  // Adapt re-evaluates allocations this often (0: never).
+  Duration adaptPeriod = std::chrono::seconds(1);
+  // Utility weights of the priority and similarity summands (thesis §3.4.3).
+  double priorityWeight = 1.0;
+  double similarityWeight = 0.1;
+  // Placeholder name -> name of the plan or behaviour that implements it.
+  std::map<std::string, std::string> placeholders;
+  // Fallbacks for elements without an implementation (e.g. "Idle", "AlwaysFalse"); empty: a
+  // missing implementation is an error at start.
+  std::string defaultBehaviour;
+  std::string defaultCondition;
+  // When true, a plan without a registered utility function is reported at start.
+  bool requireUtilityFunctions = false;
+};
+
+}  // namespace knowteam::engine

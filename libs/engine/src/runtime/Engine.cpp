@@ -1,0 +1,101 @@
+#include "knowteam/engine/runtime/Engine.hpp"
+
+#include "RuleBook.hpp"
+
+namespace knowteam::engine {
+
+Engine::Engine(const model::Model& model, const ImplementationRegistry& registry, Clock& clock,
+               EngineOptions options, Logger logger, EngineSeams seams)
+    : model_(model),
+      registry_(registry),
+      clock_(clock),
+      options_(std::move(options)),
+      logger_(std::move(logger)),
+      seams_(seams) {
+  if (seams_.taskAllocator == nullptr) {
+    ownTaskAllocator_ = std::make_unique<LocalTaskAllocator>();
+    seams_.taskAllocator = ownTaskAllocator_.get();
+  }
+  if (seams_.roleAllocator == nullptr) {
+    ownRoleAllocator_ = std::make_unique<StaticRoleAllocator>(options_.role);
+    seams_.roleAllocator = ownRoleAllocator_.get();
+    // Fail at construction, not in the first iteration, for an unknown role name.
+    ownRoleAllocator_->allocate(model_, options_.agent);
+  }
+  if (seams_.syncModule == nullptr) {
+    ownSyncModule_ = std::make_unique<LocalSyncModule>();
+    seams_.syncModule = ownSyncModule_.get();
+  }
+  rules_ = std::make_unique<RuleBook>(*this);
+  if (seams_.teamChannel != nullptr) {
+    seams_.teamChannel->setReceiver([this](const TeamMessage&) {
+      std::lock_guard lock(mutex_);
+      ++received_;
+    });
+  }
+}
+
+Engine::~Engine() {
+  stop();
+  if (seams_.teamChannel != nullptr) {
+    seams_.teamChannel->setReceiver({});
+  }
+}
+
+void Engine::step() {
+  std::lock_guard lock(mutex_);
+  rules_->iterate();
+}
+
+void Engine::start(double frequency) {
+  if (frequency <= 0.0) {
+    throw InputError("engine frequency must be positive, not " + std::to_string(frequency));
+  }
+  stop();
+  const auto period =
+      std::chrono::duration_cast<Duration>(std::chrono::duration<double>(1.0 / frequency));
+  runner_ = std::jthread([this, period](std::stop_token stop) {
+    TimePoint next = clock_.now();
+    while (!stop.stop_requested()) {
+      step();
+      next += period;
+      if (!clock_.sleepUntil(next, stop)) {
+        return;
+      }
+    }
+  });
+}
+
+void Engine::stop() {
+  if (runner_.joinable()) {
+    runner_.request_stop();
+    runner_.join();
+  }
+}
+
+void Engine::notifyTeamChanged() {
+  std::lock_guard lock(mutex_);
+  rules_->teamChanged();
+}
+
+Snapshot Engine::snapshot() const {
+  std::lock_guard lock(mutex_);
+  return rules_->snapshot();
+}
+
+std::uint64_t Engine::iteration() const {
+  std::lock_guard lock(mutex_);
+  return rules_->iteration();
+}
+
+const model::Role* Engine::role() const {
+  std::lock_guard lock(mutex_);
+  return rules_->role();
+}
+
+std::size_t Engine::receivedMessages() const {
+  std::lock_guard lock(mutex_);
+  return received_;
+}
+
+}  // namespace knowteam::engine
