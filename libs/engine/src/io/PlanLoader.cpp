@@ -41,8 +41,10 @@ std::vector<fs::path> PlanLoader::findFiles(const std::vector<fs::path>& roots) 
 
 namespace {
 
+// `diagnostics` is the vector the parser reports into: taken by reference, so that what resolve()
+// finds lands in it.
 LoadResult finish(model::ModelBuilder& builder, detail::PlanFileParser& parser,
-                  std::vector<Diagnostic> diagnostics, std::size_t files) {
+                  std::vector<Diagnostic>& diagnostics, std::size_t files) {
   parser.resolve();
   detail::validateModel(builder.view(), diagnostics);
   // Keep each file's findings together, in the order they were found.
@@ -107,7 +109,7 @@ LoadResult PlanLoader::load(const std::vector<fs::path>& roots) const {
                            0,
                            0});
   }
-  return finish(builder, parser, std::move(diagnostics), count);
+  return finish(builder, parser, diagnostics, count);
 }
 
 LoadResult PlanLoader::loadTexts(const std::vector<PlanText>& texts) const {
@@ -117,7 +119,7 @@ LoadResult PlanLoader::loadTexts(const std::vector<PlanText>& texts) const {
   for (const auto& t : texts) {
     parser.parseFile(t.name, t.text);
   }
-  return finish(builder, parser, std::move(diagnostics), texts.size());
+  return finish(builder, parser, diagnostics, texts.size());
 }
 
 }  // namespace knowteam::engine::io
