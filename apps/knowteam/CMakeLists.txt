@@ -3,9 +3,14 @@ add_executable(knowteam
   src/KeysCommands.cpp
   src/NetCommands.cpp
   src/KbCommands.cpp
+  src/KbSession.cpp
+  src/KbShell.cpp
   src/PlanCommands.cpp
   src/PlanRun.cpp)
 target_link_libraries(knowteam PRIVATE knowteam::core knowteam::kb CLI11::CLI11)
+# The kb shell's line editing and history.
+pkg_check_modules(libedit REQUIRED IMPORTED_TARGET libedit)
+target_link_libraries(knowteam PRIVATE PkgConfig::libedit)
 target_link_libraries(knowteam PRIVATE knowteam::engine)
 target_link_libraries(knowteam PRIVATE knowteam::net)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
@@ -20,13 +25,35 @@ knowteam_add_cli_test(cli.help_kb_solve LABEL core EXIT 0 MATCH "--models" COMMA
 knowteam_add_cli_test(cli.help_unknown LABEL core EXIT 1 MATCH "no command 'frob'"
   COMMAND help frob)
 knowteam_add_cli_test(cli.unknown_command LABEL core EXIT 2 COMMAND frobnicate)
-knowteam_add_cli_test(cli.kb_solve LABEL kb EXIT 0 MATCH "Answer: 6\n.*SATISFIABLE\nModels: 6\n"
+# `kb solve` prints each answer set as one line of sorted atoms, the lines sorted.
+set(_colourings
+  "assign\\(1,blue\\) assign\\(2,green\\) assign\\(3,red\\) assign\\(4,green\\)\n"
+  "assign\\(1,blue\\) assign\\(2,red\\) assign\\(3,green\\) assign\\(4,red\\)\n"
+  "assign\\(1,green\\) assign\\(2,blue\\) assign\\(3,red\\) assign\\(4,blue\\)\n"
+  "assign\\(1,green\\) assign\\(2,red\\) assign\\(3,blue\\) assign\\(4,red\\)\n"
+  "assign\\(1,red\\) assign\\(2,blue\\) assign\\(3,green\\) assign\\(4,blue\\)\n"
+  "assign\\(1,red\\) assign\\(2,green\\) assign\\(3,blue\\) assign\\(4,green\\)\n")
+string(JOIN "" _colourings ${_colourings})
+knowteam_add_cli_test(cli.kb_solve LABEL kb EXIT 0 MATCH "^${_colourings}$"
   COMMAND kb solve ${_asp}/colouring.lp --models 0)
-knowteam_add_cli_test(cli.kb_solve_limit LABEL kb EXIT 0 MATCH "Models: 2\\+"
+knowteam_add_cli_test(cli.kb_solve_limit LABEL kb EXIT 0 MATCH "^assign[^\n]*\nassign[^\n]*\n$"
   COMMAND kb solve ${_asp}/colouring.lp -n 2)
+knowteam_add_cli_test(cli.kb_solve_optimal LABEL kb EXIT 0 MATCH "^apartment\\(a1\\)\napartment\\(a3\\)\n$"
+  COMMAND kb solve ${_asp}/apartment.lp)
+knowteam_add_cli_test(cli.kb_solve_unsatisfiable LABEL kb EXIT 0 MATCH "^UNSATISFIABLE\n$"
+  COMMAND kb solve ${_asp}/dark.lp)
 knowteam_add_cli_test(cli.kb_solve_syntax_error LABEL kb EXIT 1
-  MATCH "broken.lp:3:[0-9]+-[0-9]+: error: syntax error"
+  MATCH "broken.lp:3:10 \\[section base\\]: error: syntax error, unexpected :-"
   COMMAND kb solve ${_asp}/broken.lp)
+knowteam_add_cli_test(cli.kb_run_tasks LABEL kb EXIT 0
+  MATCH "\ntrue\nunknown\nquery 1\nnotify 1 \\+filteredTask\\(t1\\) \\+filteredTask\\(t3\\)\n.*notify 1 -filteredTask\\(t1\\) -filteredTask\\(t3\\)\n"
+  COMMAND kb run ${_asp}/tasks.kb)
+knowteam_add_cli_test(cli.kb_run_robots LABEL kb EXIT 0
+  MATCH "^mobile\\(leonardo\\) robot\\(leonardo\\)\n-mobile\\(leonardo\\) robot\\(leonardo\\)\nmobile\\(leonardo\\) robot\\(leonardo\\)\n$"
+  COMMAND kb run ${_asp}/robots.kb)
+knowteam_add_cli_test(cli.kb_run_bad_command LABEL kb EXIT 1
+  MATCH "bad_command.kb:3: .*syntax error"
+  COMMAND kb run ${CMAKE_SOURCE_DIR}/libs/kb/tests/data/bad_command.kb)
 knowteam_add_cli_test(cli.kb_solve_missing_file LABEL kb EXIT 2 MATCH "/nonexistent/x.lp"
   COMMAND kb solve /nonexistent/x.lp)
 

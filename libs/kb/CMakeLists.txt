@@ -22,5 +22,18 @@ target_precompile_headers(knowteam_kb PRIVATE <clingo.hh>)
 
 knowteam_add_test(kb_tests LABEL kb
   SOURCES
+    tests/CompactionTest.cpp
+    tests/ConcurrencyTest.cpp
+    tests/ExtensionRewriterTest.cpp
+    tests/FilterQueryTest.cpp
+    tests/JournalTest.cpp
     tests/KnowledgeBaseTest.cpp
-  DEPS knowteam::kb)
+    tests/QueryRegistryTest.cpp
+    tests/ThesisListingsTest.cpp
+  DEPS knowteam::kb nlohmann_json::nlohmann_json)
+# The journal's record format is tested directly.
+if(TARGET kb_tests)
+  target_include_directories(kb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(kb_tests PRIVATE -Wno-missing-field-initializers)
+  target_precompile_headers(kb_tests PRIVATE <clingo.hh>)
+endif()

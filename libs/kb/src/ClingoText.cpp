@@ -87,6 +87,7 @@ std::string renameOrigin(std::string message, std::string_view origin) {
 InputError clingoInputError(std::string message, std::string_view origin,
                             std::string_view section) {
   Location where;
+  where.file = std::string(origin);
   where.element = "section " + std::string(section);
   // clingo's positions read "origin:line:column[-column]" or "origin:line:column-line:column".
   std::string pattern;
@@ -100,6 +101,11 @@ InputError clingoInputError(std::string message, std::string_view origin,
   if (std::regex_search(message, match, std::regex(pattern + ":([0-9]+):([0-9]+)"))) {
     where.line = std::stoul(match[1].str());
     where.column = std::stoul(match[2].str());
+  }
+  // The location leads the error's text already; drop clingo's copy of it at the very start.
+  if (std::regex_search(message, match,
+                        std::regex("^" + pattern + ":[0-9]+:[0-9]+(-[0-9:]+)?: "))) {
+    message = message.substr(static_cast<std::size_t>(match.length(0)));
   }
   return InputError(std::move(message), where);
 }

@@ -33,7 +33,11 @@ void KnowledgeBase::add(std::string_view section, const std::vector<std::string>
 }
 
 void KnowledgeBase::ground(std::string_view section, const std::vector<Clingo::Symbol>& args) {
-  worker_->run([&] { core_->ground(std::string(section), args); });
+  ground({ProgramPart{std::string(section), args}});
+}
+
+void KnowledgeBase::ground(const std::vector<ProgramPart>& parts) {
+  worker_->run([&] { core_->ground(parts); });
 }
 
 void KnowledgeBase::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {

@@ -141,32 +141,62 @@ void KnowledgeBaseCore::add(const std::string& section, const std::vector<std::s
   Operation op{
       .kind = Kind::Add, .section = section, .params = params, .text = text, .origin = origin};
   sections_.emplace(section, params.size());
+  // `#program name(params).` inside the text opens further sections.
+  Clingo::parse_program(text.c_str(), [this](const Clingo::AST::Statement& statement) {
+    if (statement.data.is<Clingo::AST::Program>()) {
+      const auto& program = statement.data.get<Clingo::AST::Program>();
+      sections_.emplace(program.name, program.parameters.size());
+    }
+  });
   program_.push_back(op);
   record(op);
 }
 
-void KnowledgeBaseCore::failGround(const std::exception& e, const std::string& section) {
+namespace {
+std::vector<Clingo::Part> clingoParts(const std::vector<ProgramPart>& parts) {
+  std::vector<Clingo::Part> out;
+  for (const auto& p : parts) {
+    out.emplace_back(p.section.c_str(), Clingo::SymbolSpan{p.args.data(), p.args.size()});
+  }
+  return out;
+}
+
+std::string partsText(const std::vector<ProgramPart>& parts) {
+  std::string out;
+  for (const auto& p : parts) {
+    std::string args;
+    for (auto a : p.args) {
+      args += (args.empty() ? "" : ",") + a.to_string();
+    }
+    out += (out.empty() ? "" : " ") + p.section + (args.empty() ? "" : "(" + args + ")");
+  }
+  return out;
+}
+}  // namespace
+
+void KnowledgeBaseCore::failGround(const std::exception& e, const std::vector<ProgramPart>& parts) {
   std::string message = messages_.joined(e.what());
-  std::string origin = "<program>";
-  Location where{{}, 0, 0, "section " + section};
+  Location where{{}, 0, 0, "ground " + partsText(parts)};
   // clingo says "redefinition of atom <'a(1)',7>" without a position: find the rule that
   // defines it in the sections being grounded, newest text first.
   std::smatch match;
   if (std::regex_search(message, match, std::regex("redefinition of atom <'(.*)',[0-9]+>"))) {
-    message +=
-        " (it is defined in an earlier grounding step, and clingo's module property "
-        "forbids defining it again)";
+    message = "error: " + message +
+              " (it is defined in an earlier grounding step, and clingo's module property "
+              "forbids defining it again)";
     try {
-      const auto atom = Clingo::parse_term(match[1].str().c_str());
-      const auto wanted = Signature::of(atom);
+      const auto wanted = Signature::of(Clingo::parse_term(match[1].str().c_str()));
+      const auto grounded = [&](const std::string& section) {
+        return std::any_of(parts.begin(), parts.end(),
+                           [&](const ProgramPart& p) { return p.section == section; });
+      };
       for (auto it = program_.rbegin(); it != program_.rend(); ++it) {
-        if (it->kind != Kind::Add || it->section != section) {
+        if (it->kind != Kind::Add || !grounded(it->section)) {
           continue;
         }
         if (const auto at = definitionOf(it->text, wanted)) {
-          where = Location{it->origin, at->begin_line(), at->begin_column(), "section " + section};
-          message = it->origin + ":" + std::to_string(at->begin_line()) + ":" +
-                    std::to_string(at->begin_column()) + ": error: " + message;
+          where =
+              Location{it->origin, at->begin_line(), at->begin_column(), "section " + it->section};
           break;
         }
       }
@@ -178,25 +208,26 @@ void KnowledgeBaseCore::failGround(const std::exception& e, const std::string& s
   throw InputError(message, where);
 }
 
-void KnowledgeBaseCore::ground(const std::string& section,
-                               const std::vector<Clingo::Symbol>& args) {
-  if (section != "base" && !sections_.contains({section, args.size()})) {
-    throw StateError("no section '" + section + "' with " + std::to_string(args.size()) +
-                     " parameter(s) has been added");
+void KnowledgeBaseCore::ground(const std::vector<ProgramPart>& parts) {
+  for (const auto& p : parts) {
+    if (p.section != "base" && !sections_.contains({p.section, p.args.size()})) {
+      throw StateError("no section '" + p.section + "' with " + std::to_string(p.args.size()) +
+                       " parameter(s) has been added");
+    }
   }
   messages_.clear();
   const auto start = Clock::now();
   try {
-    control_->ground({{section.c_str(), Clingo::SymbolSpan{args.data(), args.size()}}});
+    control_->ground(clingoParts(parts));
   } catch (const std::exception& e) {
-    failGround(e, section);
+    failGround(e, parts);
   }
   groundSeconds_ += secondsSince(start);
   ++groundCalls_;
   for (const auto& m : messages_.messages()) {
     log_.debug("{}", m);
   }
-  Operation op{.kind = Kind::Ground, .section = section, .symbols = args};
+  Operation op{.kind = Kind::Ground, .parts = parts};
   program_.push_back(op);
   record(op);
 }
@@ -302,8 +333,7 @@ void KnowledgeBaseCore::replay(Clingo::Control& control, const Operation& op) {
       break;
     }
     case Kind::Ground:
-      control.ground(
-          {{op.section.c_str(), Clingo::SymbolSpan{op.symbols.data(), op.symbols.size()}}});
+      control.ground(clingoParts(op.parts));
       break;
     case Kind::Release:
       control.release_external(op.symbols.at(0));
@@ -438,7 +468,7 @@ void KnowledgeBaseCore::apply(const Operation& op, std::map<QueryId, QueryId>* r
       add(op.section, op.params, op.text, op.origin);
       break;
     case Kind::Ground:
-      ground(op.section, op.symbols);
+      ground(op.parts);
       break;
     case Kind::Assign:
       assignExternal(op.symbols.at(0), op.truth);

@@ -26,7 +26,7 @@ class KnowledgeBaseCore {
 
   void add(const std::string& section, const std::vector<std::string>& params,
            const std::string& text, const std::string& origin);
-  void ground(const std::string& section, const std::vector<Clingo::Symbol>& args);
+  void ground(const std::vector<ProgramPart>& parts);
   void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
   void releaseExternal(Clingo::Symbol atom);
   SolveResult solve(const SolveOptions& options);
@@ -72,7 +72,7 @@ class KnowledgeBaseCore {
   // real one never sees a program it would refuse.
   void check(const std::function<void(Clingo::Control&)>& addTo, const std::string& origin,
              const std::string& section);
-  [[noreturn]] void failGround(const std::exception& e, const std::string& section);
+  [[noreturn]] void failGround(const std::exception& e, const std::vector<ProgramPart>& parts);
   void record(const Operation& op);
   std::vector<Operation> liveRecords() const;
   void apply(const Operation& op, std::map<QueryId, QueryId>* remap);

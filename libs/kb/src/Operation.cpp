@@ -91,8 +91,10 @@ nlohmann::json toJson(const Operation& op) {
       j["origin"] = op.origin;
       break;
     case Kind::Ground:
-      j["section"] = op.section;
-      j["args"] = symbolsJson(op.symbols);
+      j["parts"] = nlohmann::json::array();
+      for (const auto& part : op.parts) {
+        j["parts"].push_back({{"section", part.section}, {"args", symbolsJson(part.args)}});
+      }
       break;
     case Kind::Assign:
       j["atom"] = op.symbols.at(0).to_string();
@@ -155,8 +157,9 @@ Operation operationFromJson(const nlohmann::json& j) {
         op.origin = j.at("origin").get<std::string>();
         break;
       case Kind::Ground:
-        op.section = j.at("section").get<std::string>();
-        op.symbols = symbolsFrom(j.at("args"));
+        for (const auto& part : j.at("parts")) {
+          op.parts.push_back({part.at("section").get<std::string>(), symbolsFrom(part.at("args"))});
+        }
         break;
       case Kind::Assign:
         op.symbols = {parseSymbol(j.at("atom").get<std::string>(), "journal atom")};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "knowteam/kb/Model.hpp"
 #include "knowteam/kb/Query.hpp"
 
 namespace knowteam::kb {
@@ -17,7 +18,7 @@ struct Operation {
   enum class Kind {
     Configure,       // key, value
     Add,             // section, params, text, origin
-    Ground,          // section, symbols = arguments
+    Ground,          // parts
     Assign,          // symbols[0] = atom, truth
     Release,         // symbols[0] = atom
     Extend,          // id, text = rules, origin, symbols = templates, lifetime
@@ -33,6 +34,7 @@ struct Operation {
   std::string text;
   std::string origin;
   std::vector<Clingo::Symbol> symbols;
+  std::vector<ProgramPart> parts;
   Clingo::TruthValue truth = Clingo::TruthValue::False;
   std::string key;
   std::string value;

@@ -80,6 +80,9 @@ class KnowledgeBase {
            std::string_view program, std::string_view origin = "<program>");
   // Grounds a section with arguments for its parameters.
   void ground(std::string_view section, const std::vector<Clingo::Symbol>& args = {});
+  // Grounds several sections in one step, so rules of each see the atoms of all (thesis §7.1
+  // grounds `tasks`, `robots` and `query` together).
+  void ground(const std::vector<ProgramPart>& parts);
 
   // --- externals ----------------------------------------------------------------------------
   // Sets an external's truth value (True, False, or Free: left open to the solver). The atom

@@ -3,6 +3,7 @@
 #include <clingo.hh>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace knowteam::kb {
@@ -14,6 +15,13 @@ struct Model {
   std::vector<std::int64_t> costs;
   bool optimal = false;      // clingo proved this model optimal (always true without optimisation)
   std::uint64_t number = 0;  // 1-based, in the order clingo found it
+};
+
+// A section with arguments for its parameters, as grounded: robot(leonardo) is {"robot",
+// {leonardo}}.
+struct ProgramPart {
+  std::string section;
+  std::vector<Clingo::Symbol> args;
 };
 
 struct SolveOptions {

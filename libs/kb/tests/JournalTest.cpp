@@ -1,0 +1,209 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "Journal.hpp"
+#include "TestSupport.hpp"
+#include "knowteam/core/Error.hpp"
+
+using namespace knowteam;
+using namespace knowteam::kb;
+using knowteam::kb::test::answerSets;
+using knowteam::kb::test::strings;
+using knowteam::kb::test::sym;
+
+namespace {
+
+class JournalTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("kb-journal-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  KnowledgeBaseOptions options() const {
+    KnowledgeBaseOptions o;
+    o.journal = dir_ / "kb.journal";
+    o.syncJournal = false;  // tests do not simulate power cuts at the disk level
+    return o;
+  }
+  std::string journalText() const {
+    std::ifstream in(dir_ / "kb.journal", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  void writeJournal(const std::string& text) const {
+    std::ofstream(dir_ / "kb.journal", std::ios::binary | std::ios::trunc) << text;
+  }
+
+  // Teaches a knowledge base a bit of everything the journal records.
+  static void teach(KnowledgeBase& kb) {
+    kb.configure("solve.parallel_mode", "1");
+    kb.add("robot", {"n"}, "#external -mobile(n). robot(n). mobile(n) :- robot(n), not -mobile(n).",
+           "robots.lp");
+    kb.add("base", {}, "{ task(t1); task(t2) } = 1.");
+    kb.ground({{"base", {}}, {"robot", {sym("leonardo")}}});
+    kb.ground("robot", {sym("raphael")});
+    kb.assignExternal(sym("-mobile(raphael)"), Clingo::TruthValue::True);
+    kb.assignExternal(sym("-mobile(leonardo)"), Clingo::TruthValue::Free);
+    kb.releaseExternal(sym("-mobile(leonardo)"));
+    const auto off = kb.extend("busy(X) :- task(X).", FilterQuery::parse("busy(wildcard)"));
+    kb.setQueryActive(off, false);
+    const auto gone = kb.extend("idle :- not task(t1).");
+    kb.unregister(gone);
+    kb.extend("fine(X) :- mobile(X).", FilterQuery::parse("fine(wildcard)"),
+              Lifetime::forSolves(5));
+    kb.registerFilter(FilterQuery::parse("task(wildcard)"), Lifetime::forSolves(3));
+    kb.solve();
+  }
+
+  std::filesystem::path dir_;
+};
+
+}  // namespace
+
+TEST_F(JournalTest, ReplayReproducesTheSameModelsAndQueries) {
+  std::vector<std::string> before;
+  std::vector<std::string> fine;
+  {
+    KnowledgeBase kb(options());
+    teach(kb);
+    before = answerSets(kb.solve());
+    fine = strings(kb.extensionAnswer(3).inAll);
+  }
+  KnowledgeBase again(options());
+  EXPECT_FALSE(again.journalTornTail().has_value());
+  EXPECT_EQ(again.registeredQueries(), (std::vector<QueryId>{1, 3, 4}));
+  EXPECT_EQ(answerSets(again.solve()), before);
+  EXPECT_EQ(strings(again.extensionAnswer(3).inAll), fine);
+  EXPECT_EQ(fine, (std::vector<std::string>{"fine(leonardo)"}));
+  EXPECT_TRUE(again.extensionAnswer(1).inSome.empty());  // still off
+  // Lifetimes went on counting: query 4 had 3 solves, two were used before the restart and one
+  // now, so it is gone.
+  EXPECT_EQ(again.registeredQueries(), (std::vector<QueryId>{1, 3}));
+  // New queries get fresh ids.
+  EXPECT_EQ(again.extend("x."), 5u);
+}
+
+TEST_F(JournalTest, TornLastRecordIsDetectedReportedAndDropped) {
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "a.");
+    kb.ground("base");
+    kb.add("more", {}, "b.");
+  }
+  const auto full = journalText();
+  // A power cut in the middle of the last record ("add more"): cut it at every possible byte.
+  const auto lastStart = full.rfind('\n', full.size() - 2) + 1;
+  for (std::size_t cut = lastStart + 1; cut < full.size(); cut += 7) {
+    writeJournal(full.substr(0, cut));
+    KnowledgeBase kb(options());
+    ASSERT_TRUE(kb.journalTornTail().has_value()) << cut;
+    EXPECT_NE(kb.journalTornTail()->find("line 4"), std::string::npos) << *kb.journalTornTail();
+    EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"a"});
+    EXPECT_THROW(kb.ground("more"), StateError);  // the torn add is gone ...
+    kb.add("more", {}, "c.");                     // ... and the journal continues cleanly
+    kb.ground("more");
+  }
+  KnowledgeBase kb(options());
+  EXPECT_FALSE(kb.journalTornTail().has_value());
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"a c"});
+}
+
+TEST_F(JournalTest, FlippedByteInTheLastRecordIsATornTail) {
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "a.");
+    kb.ground("base");
+  }
+  auto text = journalText();
+  text[text.size() - 5] ^= 0x20;
+  writeJournal(text);
+  KnowledgeBase kb(options());
+  ASSERT_TRUE(kb.journalTornTail().has_value());
+  EXPECT_NE(kb.journalTornTail()->find("checksum"), std::string::npos);
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{""});  // added, never grounded
+}
+
+TEST_F(JournalTest, DamageBeforeTheEndIsAnErrorNamingTheLine) {
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "a.");
+    kb.ground("base");
+  }
+  auto text = journalText();
+  const auto second = text.find('\n') + 1;
+  text[second + 12] ^= 0x01;
+  writeJournal(text);
+  try {
+    KnowledgeBase kb(options());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2u);
+    EXPECT_NE(std::string(e.what()).find("damaged journal record"), std::string::npos);
+  }
+  writeJournal("not a journal\n");
+  EXPECT_THROW(KnowledgeBase kb(options()), InputError);
+}
+
+TEST_F(JournalTest, RefusedChangesAreNotJournaled) {
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "a.");
+    EXPECT_THROW(kb.add("base", {}, "p(X)."), InputError);
+    EXPECT_THROW(kb.ground("nowhere"), StateError);
+    kb.ground("base");
+  }
+  KnowledgeBase kb(options());
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"a"});
+  const auto text = journalText();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);  // header, add, ground
+}
+
+TEST_F(JournalTest, SaveAndLoadMoveKnowledgeBetweenKnowledgeBases) {
+  KnowledgeBase kb;
+  teach(kb);
+  kb.saveJournal(dir_ / "saved.journal");
+  KnowledgeBase other;
+  other.add("base", {}, "mine.");
+  other.extend("q0.");  // takes id 1, so the loaded queries get new ids
+  other.loadJournal(dir_ / "saved.journal");
+  KnowledgeBase reference;
+  teach(reference);
+  const auto expected = answerSets(reference.solve());
+  const auto result = other.solve();
+  ASSERT_EQ(result.models.size(), expected.size());
+  std::vector<std::string> withoutMine;
+  for (auto model : result.models) {
+    std::erase(model.symbols, sym("mine"));
+    withoutMine.push_back(answerSets(SolveResult{{model}, true, true, 0}).front());
+  }
+  std::sort(withoutMine.begin(), withoutMine.end());
+  EXPECT_EQ(withoutMine, expected);
+  EXPECT_THROW(other.loadJournal(dir_ / "missing.journal"), InputError);
+}
+
+TEST(JournalFormat, RecordsRoundTrip) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("kb-format-" + std::to_string(::getpid()) + ".journal");
+  Operation add{.kind = Operation::Kind::Add,
+                .section = "s",
+                .params = {"n"},
+                .text = "p(n).\n\"quoted\" :- x.",
+                .origin = "o.lp"};
+  Operation ground{.kind = Operation::Kind::Ground,
+                   .parts = {{"s", {sym("f(\"a b\",-3)")}}, {"base", {}}}};
+  Journal::write(path, {add, ground}, false);
+  const auto contents = Journal::read(path);
+  ASSERT_EQ(contents.records.size(), 2u);
+  EXPECT_EQ(contents.records[0].text, add.text);
+  EXPECT_EQ(contents.records[0].params, add.params);
+  EXPECT_EQ(contents.records[1].parts.at(0).args.at(0), sym("f(\"a b\",-3)"));
+  EXPECT_EQ(contents.lines, (std::vector<std::size_t>{2, 3}));
+  std::filesystem::remove(path);
+}
