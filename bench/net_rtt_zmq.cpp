@@ -61,9 +61,14 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   sub.connect(ping ? e.echoPublishes : e.pingPublishes);
   sub.subscribe(ping ? "pong" : "ping");
 
+  // Cap'n Proto builds into caller-provided scratch space when given some (zeroed; the builder
+  // zeroes what it used when it is destroyed), so large messages do not cost a fresh allocation
+  // and its page faults each time: what an application sending large messages would do.
+  kj::Array<capnp::word> scratch = kj::heapArray<capnp::word>((1u << 20) / 2 + 64);
+  std::memset(scratch.begin(), 0, scratch.size() * sizeof(capnp::word));
   if (!ping) {
     sub.on<Ping>([&](const net::MessageInfo&, Ping::Reader in) {
-      capnp::MallocMessageBuilder reply(static_cast<unsigned>(in.getPayload().size() / 2 + 16));
+      capnp::MallocMessageBuilder reply(scratch.asPtr());
       reply.setRoot(in);  // a real echo reads the message and builds its answer
       pub.publish<Ping>("pong", reply);
     });
@@ -77,7 +82,7 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   return runPing(
       options,
       [&](std::uint32_t id, std::size_t ints) {
-        capnp::MallocMessageBuilder message(static_cast<unsigned>(ints / 2 + 16));
+        capnp::MallocMessageBuilder message(scratch.asPtr());
         auto p = message.initRoot<Ping>();
         p.setId(id);
         auto payload = p.initPayload(static_cast<unsigned>(ints));
@@ -117,7 +122,10 @@ int runRawZmq(const std::string& role, const std::string& transport, int argc, c
     while (true) {
       zmq::message_t message;
       if (sub.recv(message)) {
-        pub.send(message, zmq::send_flags::none);
+        // Like the KnowTeam echo, it builds its answer from what it read instead of bouncing
+        // ZeroMQ's buffer back untouched.
+        zmq::message_t reply(message.data(), message.size());
+        pub.send(reply, zmq::send_flags::none);
       }
     }
   }

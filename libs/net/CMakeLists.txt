@@ -17,6 +17,7 @@ knowteam_add_library(net
     src/Decoder.cpp
     src/DropReason.cpp
     src/Envelope.cpp
+    src/FramePool.cpp
     src/Publisher.cpp
     src/SchemaNames.cpp
     src/Sockets.cpp

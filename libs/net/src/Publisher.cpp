@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "FramePool.hpp"
 #include "Sockets.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/net/Envelope.hpp"
@@ -22,7 +23,8 @@ std::uint64_t randomSenderId() {
 Publisher::Publisher(Context& context, PublisherOptions options)
     : options_(std::move(options)),
       socket_(context.zmq(), zmq::socket_type::pub),
-      senderId_(randomSenderId()) {
+      senderId_(randomSenderId()),
+      frames_(std::make_unique<detail::FramePool>()) {
   socket_.set(zmq::sockopt::sndhwm, options_.sendQueueLimit);
   socket_.set(zmq::sockopt::linger, options_.lingerMs);
   socket_.set(zmq::sockopt::rate, options_.multicastRateKbps);
@@ -30,6 +32,8 @@ Publisher::Publisher(Context& context, PublisherOptions options)
     detail::makeCurveServer(context, socket_, *options_.curveTeamKey);
   }
 }
+
+Publisher::~Publisher() = default;
 
 std::string Publisher::bind(std::string_view address) {
   std::lock_guard lock(mutex_);
@@ -56,7 +60,7 @@ void Publisher::publishAs(std::string_view topic, std::uint64_t schemaId,
                                  size, options_.maxMessageBytes),
                      Location::ofElement(options_.name + " topic '" + std::string(topic) + "'"));
   }
-  zmq::message_t frame(size);
+  zmq::message_t frame = frames_->make(size);
   encodeEnvelope(Envelope{topic, schemaId, senderId_, ++sequence_}, message,
                  std::span(static_cast<std::byte*>(frame.data()), size));
   // PUB never blocks: a subscriber whose queue is full misses the message (its sequence gap

@@ -362,3 +362,46 @@ TEST(PubSub, BadAddressesAndOversizedMessagesAreRefusedClearly) {
 
 }  // namespace
 }  // namespace knowteam::net
+
+namespace knowteam::net {
+namespace {
+
+// Large frames come out of ZeroMQ in their own 8-aligned allocation, so the subscriber reads them
+// in place; the counters say which path each message took.
+TEST(PubSub, LargeMessagesAreReadInPlace) {
+  Context context;
+  Publisher pub(context);
+  const std::string address = pub.bind("tcp://127.0.0.1:*");
+  Subscriber sub(context);
+  test::Inbox<std::size_t> sizes;
+  sub.on<net::test::Greeting>([&](const MessageInfo& info, net::test::Greeting::Reader g) {
+    sizes.push(g.getPayload().size());
+    EXPECT_EQ(info.zeroCopy,
+              reinterpret_cast<std::uintptr_t>(g.getPayload().begin()) % 8 == 0 && info.zeroCopy);
+  });
+  sub.connect(address);
+  sub.subscribe("big");
+  sub.start();
+  auto sendBig = [&] {
+    capnp::MallocMessageBuilder message;
+    auto payload = message.initRoot<net::test::Greeting>().initPayload(256 * 1024);
+    for (std::size_t i = 0; i < payload.size(); ++i) {
+      payload[static_cast<unsigned>(i)] = static_cast<capnp::byte>(i);
+    }
+    pub.publish<net::test::Greeting>("big", message);
+  };
+  ASSERT_TRUE(
+      test::primeUntil(sendBig, [&](std::chrono::milliseconds t) { return sizes.waitFor(1, t); }));
+  for (int i = 0; i < 5; ++i) {
+    sendBig();
+  }
+  ASSERT_TRUE(sizes.waitFor(6));
+  sub.stop();
+  const auto c = sub.counters();
+  EXPECT_EQ(c.zeroCopy + c.copied, c.received);
+  EXPECT_GE(c.zeroCopy, 5u);
+  EXPECT_EQ(sizes.items().back(), 256u * 1024u);
+}
+
+}  // namespace
+}  // namespace knowteam::net

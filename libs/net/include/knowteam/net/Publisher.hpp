@@ -5,6 +5,7 @@
 #include <zmq.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -16,6 +17,10 @@
 #include "knowteam/net/CurveKeyPair.hpp"
 
 namespace knowteam::net {
+
+namespace detail {
+class FramePool;
+}
 
 struct PublisherOptions {
   std::string name = "publisher";
@@ -32,6 +37,7 @@ struct PublisherOptions {
 class Publisher {
  public:
   explicit Publisher(Context& context, PublisherOptions options = {});
+  ~Publisher();
   Publisher(const Publisher&) = delete;
   Publisher& operator=(const Publisher&) = delete;
 
@@ -60,6 +66,7 @@ class Publisher {
   std::uint64_t senderId_;
   std::uint64_t sequence_ = 0;
   PublisherCounters counters_;
+  std::unique_ptr<detail::FramePool> frames_;
 };
 
 }  // namespace knowteam::net
