@@ -27,6 +27,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev clang-format clang-tidy
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
+  # dialogue: sealed speech acts
+  libsodium-dev
   # network tests: namespaces, veth, netem
   iproute2
   # commonsense: WordNet 3.0 database for `knowteam cn import-wordnet`

@@ -1,0 +1,34 @@
+# libs/dialogue: speech acts and the dialogue manager (DESIGN.md §2 "dialogue").
+set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR}/schemas)
+set(CAPNPC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/knowteam/dialogue/schemas)
+file(MAKE_DIRECTORY ${CAPNPC_OUTPUT_DIR})
+capnp_generate_cpp(dialogue_schema_srcs dialogue_schema_hdrs schemas/SpeechAct.capnp)
+
+pkg_check_modules(sodium REQUIRED IMPORTED_TARGET libsodium)
+
+knowteam_add_library(dialogue
+  SOURCES
+    src/AccessPolicy.cpp
+    src/BeliefStore.cpp
+    src/DialogueAgent.cpp
+    src/DialogueManager.cpp
+    src/GuardedProgram.cpp
+    src/Identity.cpp
+    src/OpenDialogues.cpp
+    src/Sealer.cpp
+    src/SpeechAct.cpp
+    src/TaskQueue.cpp
+    ${dialogue_schema_srcs}
+  DEPS knowteam::kb knowteam::net CapnProto::capnp
+  PRIVATE_DEPS PkgConfig::sodium)
+target_include_directories(knowteam_dialogue PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+knowteam_add_test(dialogue_tests LABEL dialogue
+  SOURCES
+    tests/BeliefStoreTest.cpp
+    tests/DialogueManagerTest.cpp
+    tests/DialogueOverNetworkTest.cpp
+    tests/GuardedProgramTest.cpp
+    tests/OpenDialoguesTest.cpp
+    tests/SpeechActTest.cpp
+  DEPS knowteam::dialogue)

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <atomic>
+#include <future>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "knowteam/core/Clock.hpp"
+#include "knowteam/core/Logger.hpp"
+#include "knowteam/dialogue/BeliefStore.hpp"
+#include "knowteam/dialogue/DialogueManager.hpp"
+#include "knowteam/dialogue/Identity.hpp"
+#include "knowteam/dialogue/OpenDialogues.hpp"
+#include "knowteam/dialogue/SpeechAct.hpp"
+#include "knowteam/dialogue/schemas/SpeechAct.capnp.h"
+#include "knowteam/net/Context.hpp"
+#include "knowteam/net/Publisher.hpp"
+#include "knowteam/net/Subscriber.hpp"
+
+namespace knowteam::dialogue {
+
+struct DialogueAgentOptions {
+  std::optional<net::CurveKeyPair> teamKey;  // encrypt the transport too (libs/net CURVE)
+  Duration defaultTimeout = std::chrono::seconds(5);
+};
+
+// One participant in dialogues over the middleware: a robot with a knowledge base (give it a
+// DialogueManager) or a human at `knowteam teach` (no manager: it only asks and listens).
+// It publishes sealed speech acts on the topic "act/<receiver id>" and subscribes to its own,
+// opens every act it receives, drops those from unknown keys or with a forged sender, hands
+// replies to the dialogue they answer and requests to the manager, whose reply it sends back.
+class DialogueAgent {
+ public:
+  DialogueAgent(net::Context& context, Identity self, Directory peers, Clock& clock,
+                DialogueManager* manager = nullptr, DialogueAgentOptions options = {},
+                Logger log = {});
+  ~DialogueAgent();
+  DialogueAgent(const DialogueAgent&) = delete;
+  DialogueAgent& operator=(const DialogueAgent&) = delete;
+
+  // Where others connect to hear this agent; returns the bound endpoint.
+  std::string bind(const std::string& address);
+  // Listen to a peer's bound address.
+  void connect(const std::string& address);
+  void start();
+  void stop();
+
+  // Opens a dialogue with `to`; the future holds its reply or throws DialogueTimeout.
+  std::future<SpeechAct> request(AgentId to, Performative performative, Content content,
+                                 std::optional<Duration> timeout = {});
+  // Sends without waiting for a reply.
+  void send(const SpeechAct& act);
+
+  // Knowledge-based cooperation: asks every teammate the same filter query, waits for their
+  // answers (until the timeout), and merges the literals they hold in every model into `beliefs`
+  // with who said it and when. Returns how many teammates answered.
+  std::size_t askTeam(const std::string& templates, BeliefStore& beliefs,
+                      std::optional<Duration> timeout = {});
+
+  const Identity& identity() const { return self_; }
+  std::uint64_t dropped() const { return dropped_.load(); }
+
+ private:
+  void receive(const net::MessageInfo& info, schema::SealedAct::Reader sealed);
+  std::uint64_t nextId();
+
+  Identity self_;
+  Directory peers_;
+  Clock& clock_;
+  DialogueManager* manager_;
+  DialogueAgentOptions options_;
+  Logger log_;
+  OpenDialogues open_;
+  net::Publisher publisher_;
+  net::Subscriber subscriber_;
+  std::mutex idMutex_;
+  std::mt19937_64 ids_;
+  std::atomic<std::uint64_t> dropped_{0};
+};
+
+}  // namespace knowteam::dialogue

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <clingo.hh>
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "knowteam/core/Clock.hpp"
+#include "knowteam/core/Logger.hpp"
+#include "knowteam/dialogue/AccessPolicy.hpp"
+#include "knowteam/dialogue/Identity.hpp"
+#include "knowteam/dialogue/SpeechAct.hpp"
+#include "knowteam/dialogue/TaskQueue.hpp"
+#include "knowteam/kb/KnowledgeBase.hpp"
+
+namespace knowteam::dialogue {
+
+// Answers the speech acts an agent receives (thesis §9.2, Figure 9.2):
+//  - Inform with rules: checked against the access policy, added to the knowledge base in a
+//    section of its own behind a guard external (so it survives restarts through the knowledge
+//    base's journal, and can be taken back), and kept only if the knowledge base stays
+//    consistent. An Inform marked as exception may override earlier taught knowledge: the
+//    newest conflicting Informs are switched off until the knowledge base is consistent again.
+//    Answered with an accepting Status, or a refusing one carrying clingo's message or the reason;
+//    a refused Inform leaves the models exactly as they were.
+//  - Query (filter or extension query): answered with an Inform of the matches.
+//  - Command: put into the task queue and acknowledged.
+// Thread-safe; requests are handled one at a time.
+class DialogueManager {
+ public:
+  DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy, TaskQueue& tasks,
+                  const Clock& clock, Logger log = {});
+
+  // The reply to a request from `from` (whose identity the transport has proven).
+  SpeechAct handle(const SpeechAct& request, const Peer& from);
+
+  // Guards of the Informs taught so far and still in force, oldest first.
+  std::vector<Clingo::Symbol> taught() const;
+
+ private:
+  Status inform(const Program& program, const SpeechAct& request, const Peer& from);
+  Status overrideConflicts(Clingo::Symbol guard, const std::vector<Clingo::Symbol>& earlier);
+  Content query(const SpeechAct& request, const Peer& from);
+  Status command(const Task& task, const SpeechAct& request, const Peer& from);
+  bool consistent();
+
+  AgentId self_;
+  kb::KnowledgeBase& kb_;
+  AccessPolicy policy_;
+  TaskQueue& tasks_;
+  const Clock& clock_;
+  Logger log_;
+  mutable std::mutex mutex_;
+  std::vector<Clingo::Symbol> taught_;  // guards in force, in teaching order
+  std::uint64_t nextReplyId_ = 1;
+};
+
+// The guard external of an Inform: informed("<sender>-<act id>"), unique and stable across
+// restarts, so a replayed journal and the manager agree on it.
+Clingo::Symbol informGuard(AgentId sender, std::uint64_t actId);
+
+}  // namespace knowteam::dialogue

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <clingo.hh>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "knowteam/kb/IndexedModel.hpp"
+
+namespace knowteam::dialogue {
+
+// Taught rules made revocable: every rule and weak constraint gets the external `guard` in its
+// body, declared in the same text. With the guard true the rules hold as written; set false, they
+// take no part, which is how an Inform that turns out inconsistent is taken back (clingo cannot
+// remove rules). Rewritten on clingo's AST, never on strings.
+struct GuardedProgram {
+  std::string text;                  // "#external guard. rule, guard. ..."
+  std::vector<kb::Signature> heads;  // signatures the rules define, for access control
+};
+
+// Throws knowteam::InputError with clingo's message, line and column (naming `origin`) for syntax
+// errors, and for what cannot be taught: #program, #external, #const, #script, #show, theory
+// definitions, heuristics, edges and projections.
+GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin);
+
+}  // namespace knowteam::dialogue

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "knowteam/core/AgentId.hpp"
+
+namespace knowteam::dialogue {
+
+enum class Performative { Command, Query, Inform };
+const char* toString(Performative p);
+
+// Contents, one per kind of act (schemas/SpeechAct.capnp).
+struct Program {  // Inform: teach rules and facts
+  std::string text;
+  bool exception = false;
+};
+struct FilterRequest {  // Query: template literals
+  std::string templates;
+};
+struct ExtensionRequest {  // Query: temporary rules, then templates over their results
+  std::string rules;
+  std::string templates;
+};
+struct Task {  // Command
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> parameters;
+};
+struct Answer {  // Inform answering a Query
+  std::vector<std::string> inAll;
+  std::vector<std::string> inSome;
+  std::uint32_t models = 0;
+};
+struct Status {  // Inform acknowledging or refusing
+  bool accepted = false;
+  std::string reason;
+};
+
+using Content = std::variant<Program, FilterRequest, ExtensionRequest, Task, Answer, Status>;
+
+// A speech act (thesis §9.2): who says what to whom, and which earlier act it answers, so that
+// many dialogues can run at once.
+struct SpeechAct {
+  std::uint64_t id = 0;
+  std::uint64_t answers = 0;  // 0: opens a dialogue
+  AgentId sender;
+  std::vector<AgentId> receivers;
+  Performative performative = Performative::Inform;
+  std::int64_t timeNs = 0;  // sender's wall clock, ns since the Unix epoch
+  Content content;
+};
+
+// Cap'n Proto bytes of a speech act, and back. decode() throws InputError for bytes that are no
+// speech act, or whose performative does not fit its content.
+std::vector<std::byte> encode(const SpeechAct& act);
+SpeechAct decode(std::span<const std::byte> bytes);
+
+// Checks that performative and content fit: Inform carries Program, Answer or Status; Query a
+// filter or an extension; Command a Task. Throws InputError otherwise.
+void checkShape(const SpeechAct& act);
+
+}  // namespace knowteam::dialogue

@@ -1,0 +1,190 @@
+#include "knowteam/dialogue/DialogueAgent.hpp"
+
+#include <capnp/message.h>
+
+#include "knowteam/core/Error.hpp"
+#include "knowteam/dialogue/Sealer.hpp"
+
+namespace knowteam::dialogue {
+
+namespace {
+
+std::string topicOf(AgentId id) {
+  return "act/" + id.toString();
+}
+
+std::int64_t wallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+net::PublisherOptions publisherOptions(const Identity& self, const DialogueAgentOptions& o) {
+  net::PublisherOptions p;
+  p.name = self.name + "/dialogue";
+  p.curveTeamKey = o.teamKey;
+  return p;
+}
+
+net::SubscriberOptions subscriberOptions(const Identity& self, const DialogueAgentOptions& o,
+                                         const Logger& log) {
+  net::SubscriberOptions s;
+  s.name = self.name + "/dialogue";
+  s.curveTeamKey = o.teamKey;
+  s.logger = log;
+  return s;
+}
+
+}  // namespace
+
+DialogueAgent::DialogueAgent(net::Context& context, Identity self, Directory peers, Clock& clock,
+                             DialogueManager* manager, DialogueAgentOptions options, Logger log)
+    : self_(std::move(self)),
+      peers_(std::move(peers)),
+      clock_(clock),
+      manager_(manager),
+      options_(std::move(options)),
+      log_(std::move(log)),
+      open_(clock),
+      publisher_(context, publisherOptions(self_, options_)),
+      subscriber_(context, subscriberOptions(self_, options_, log_)),
+      ids_(std::random_device{}()) {
+  subscriber_.subscribe(topicOf(self_.id));
+  subscriber_.on<schema::SealedAct>(
+      [this](const net::MessageInfo& info, schema::SealedAct::Reader sealed) {
+        receive(info, sealed);
+      });
+}
+
+DialogueAgent::~DialogueAgent() {
+  stop();
+}
+
+std::string DialogueAgent::bind(const std::string& address) {
+  return publisher_.bind(address);
+}
+
+void DialogueAgent::connect(const std::string& address) {
+  subscriber_.connect(address);
+}
+
+void DialogueAgent::start() {
+  if (!subscriber_.running()) {
+    subscriber_.start();
+  }
+}
+
+void DialogueAgent::stop() {
+  if (subscriber_.running()) {
+    subscriber_.stop();
+  }
+}
+
+std::uint64_t DialogueAgent::nextId() {
+  std::lock_guard lock(idMutex_);
+  std::uint64_t id = 0;
+  while (id == 0) {
+    id = ids_();
+  }
+  return id;
+}
+
+void DialogueAgent::send(const SpeechAct& act) {
+  for (AgentId receiver : act.receivers) {
+    const Peer* peer = peers_.find(receiver);
+    if (peer == nullptr) {
+      throw InputError("no peer with id " + receiver.toString() + " is known",
+                       Location::ofElement(self_.name));
+    }
+    capnp::MallocMessageBuilder message;
+    seal(act, self_, peer->publicKey, message);
+    publisher_.publish<schema::SealedAct>(topicOf(receiver), message);
+  }
+}
+
+std::future<SpeechAct> DialogueAgent::request(AgentId to, Performative performative,
+                                              Content content, std::optional<Duration> timeout) {
+  SpeechAct act;
+  act.id = nextId();
+  act.sender = self_.id;
+  act.receivers = {to};
+  act.performative = performative;
+  act.timeNs = wallNowNs();
+  act.content = std::move(content);
+  checkShape(act);
+  auto future = open_.open(act.id, timeout.value_or(options_.defaultTimeout));
+  send(act);
+  return future;
+}
+
+void DialogueAgent::receive(const net::MessageInfo&, schema::SealedAct::Reader sealed) {
+  Opened opened;
+  try {
+    opened = open(sealed, self_);
+  } catch (const Error& e) {
+    ++dropped_;
+    log_.warn("dropped a speech act: {}", e.what());
+    return;
+  }
+  const Peer* from = peers_.findByKey(opened.senderKey);
+  if (from == nullptr) {
+    ++dropped_;
+    log_.warn("dropped a speech act sealed by the unknown key {}", opened.senderKey);
+    return;
+  }
+  const SpeechAct& act = opened.act;
+  if (act.sender != from->id) {
+    ++dropped_;
+    log_.warn("dropped a speech act from {} claiming to be {}", from->name, act.sender.toString());
+    return;
+  }
+  if (act.answers != 0 && open_.resolve(act)) {
+    return;
+  }
+  if (act.answers != 0 && std::holds_alternative<Status>(act.content)) {
+    log_.debug("late or unknown reply {} to {} from {}", act.id, act.answers, from->name);
+    return;
+  }
+  if (manager_ == nullptr) {
+    log_.info("{} from {} ignored: no knowledge base here", toString(act.performative), from->name);
+    return;
+  }
+  try {
+    send(manager_->handle(act, *from));
+  } catch (const Error& e) {
+    log_.error("cannot answer {} from {}: {}", act.id, from->name, e.what());
+  }
+}
+
+std::size_t DialogueAgent::askTeam(const std::string& templates, BeliefStore& beliefs,
+                                   std::optional<Duration> timeout) {
+  std::vector<std::pair<const Peer*, std::future<SpeechAct>>> asked;
+  for (const auto& peer : peers_.peers()) {
+    if (peer.role == PeerRole::Teammate) {
+      asked.emplace_back(&peer,
+                         request(peer.id, Performative::Query, FilterRequest{templates}, timeout));
+    }
+  }
+  std::size_t answered = 0;
+  for (auto& [peer, future] : asked) {
+    try {
+      const SpeechAct reply = future.get();
+      const auto* answer = std::get_if<Answer>(&reply.content);
+      if (answer == nullptr) {
+        continue;
+      }
+      ++answered;
+      // The teammate's clock says when it knew it; translate to our clock by the age of the act.
+      const auto age = std::chrono::nanoseconds(wallNowNs() - reply.timeNs);
+      const TimePoint knownAt = clock_.now() - std::max(age, std::chrono::nanoseconds(0));
+      for (const auto& text : answer->inAll) {
+        beliefs.told(Clingo::parse_term(text.c_str()), peer->id, knownAt);
+      }
+    } catch (const DialogueTimeout&) {
+      log_.info("{} did not answer in time", peer->name);
+    }
+  }
+  return answered;
+}
+
+}  // namespace knowteam::dialogue
