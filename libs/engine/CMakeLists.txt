@@ -26,6 +26,7 @@ knowteam_add_library(engine
 knowteam_add_test(engine_tests LABEL engine
   SOURCES
     tests/BrokenFilesTest.cpp
+    tests/EngineTest.cpp
     tests/PlanLoaderTest.cpp
     tests/RuleBookTest.cpp
   DEPS knowteam::engine)
