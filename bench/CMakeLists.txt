@@ -40,3 +40,12 @@ if(fastrtps_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/net_rtt_fastdds.cpp)
   target_link_libraries(net_rtt_fastdds PRIVATE fastrtps fastcdr)
   add_dependencies(net_rtt net_rtt_fastdds)
 endif()
+
+# commonsense: import rate and query latency on real ConceptNet data (../shared/conceptnet).
+foreach(_cn_bench cn_import cn_query)
+  knowteam_add_bench(${_cn_bench} ${_cn_bench}.cpp)
+  target_link_libraries(${_cn_bench} PRIVATE knowteam::commonsense SQLite::SQLite3 ZLIB::ZLIB
+    PkgConfig::httplib Threads::Threads)
+  target_compile_definitions(${_cn_bench} PRIVATE
+    KNOWTEAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+endforeach()

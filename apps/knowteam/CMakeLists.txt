@@ -1,5 +1,8 @@
 add_executable(knowteam
   src/main.cpp
+  src/CnAspCommand.cpp
+  src/CnCommands.cpp
+  src/CnOutput.cpp
   src/KeysCommands.cpp
   src/NetCommands.cpp
   src/KbCommands.cpp
@@ -13,6 +16,7 @@ pkg_check_modules(libedit REQUIRED IMPORTED_TARGET libedit)
 target_link_libraries(knowteam PRIVATE PkgConfig::libedit)
 target_link_libraries(knowteam PRIVATE knowteam::engine)
 target_link_libraries(knowteam PRIVATE knowteam::net)
+target_link_libraries(knowteam PRIVATE knowteam::commonsense)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
 knowteam_target_options(knowteam)
 
@@ -83,3 +87,25 @@ knowteam_add_cli_test(cli.net_monitor_quiet LABEL net EXIT 0 MATCH "no traffic y
   COMMAND net monitor tcp://127.0.0.1:9 --interval 0.05 --count 1)
 knowteam_add_cli_test(cli.net_monitor_missing_team_key LABEL net EXIT 1 MATCH "nobody.key"
   COMMAND net monitor tcp://127.0.0.1:9 --team nobody --key-dir ${_keys})
+
+# knowteam cn (commonsense): real ConceptNet data from ../shared/conceptnet.
+set(_cn ${CMAKE_SOURCE_DIR}/../shared/conceptnet)
+set(_cndb ${CMAKE_BINARY_DIR}/cli-cn/household.db)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/cli-cn)
+file(REMOVE ${_cndb})
+knowteam_add_cli_test(cli.cn_import LABEL commonsense EXIT 0
+  MATCH "household.csv: 2853 lines \\(dump\\), added [0-9]+, already present [0-9]+, filtered 0, malformed 0"
+  COMMAND cn import ${_cn}/household.csv --db ${_cndb} --quiet)
+knowteam_add_cli_test(cli.cn_stats LABEL commonsense EXIT 0 MATCH "edges: +2853\n.*/r/AtLocation +544"
+  COMMAND cn stats --db ${_cndb})
+knowteam_add_cli_test(cli.cn_query_relfrom LABEL commonsense EXIT 0
+  MATCH "^4.000\tAtLocation\t/c/en/cup\t/c/en/table.*\n15 edges\n$"
+  COMMAND cn query "AtLocation(cup, _)" --db ${_cndb})
+knowteam_add_cli_test(cli.cn_query_bad LABEL commonsense EXIT 1 MATCH "expected Rel\\(c\\)"
+  COMMAND cn query "AtLocation(cup, table, shelf)" --db ${_cndb})
+knowteam_add_cli_test(cli.cn_query_nostore LABEL commonsense EXIT 1 MATCH "no ConceptNet store here"
+  COMMAND cn query cup --db /nonexistent/cn.db)
+knowteam_add_cli_test(cli.cn_asp LABEL commonsense EXIT 0 MATCH "cs_AtLocation\\(cup,table,4\\)\\."
+  COMMAND cn asp "AtLocation(cup, _)" --db ${_cndb})
+set_tests_properties(cli.cn_stats cli.cn_query_relfrom cli.cn_query_bad cli.cn_asp
+  PROPERTIES DEPENDS cli.cn_import)

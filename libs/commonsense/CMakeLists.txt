@@ -1,7 +1,9 @@
 knowteam_add_library(commonsense
   SOURCES
     src/AspName.cpp
+    src/AspTranslator.cpp
     src/AssistanceSearch.cpp
+    src/CommonsenseKnowledge.cpp
     src/ConceptNetJson.cpp
     src/ConceptNormaliser.cpp
     src/ConceptStore.cpp
@@ -21,5 +23,8 @@ knowteam_add_library(commonsense
 knowteam_add_test(commonsense_tests LABEL commonsense
   SOURCES
     tests/AspNameTest.cpp
+    tests/CommonsenseKnowledgeTest.cpp
     tests/ConceptStoreTest.cpp
+    tests/RestServerTest.cpp
+    tests/SearchTest.cpp
   DEPS knowteam::commonsense ZLIB::ZLIB)

@@ -6,6 +6,7 @@
 // A command's callback throws knowteam::Error for anything the user can fix; main() prints it.
 namespace knowteam::cli {
 
+void addCnCommands(CLI::App& app);
 void addKbCommands(CLI::App& app);
 void addKeysCommands(CLI::App& app);
 void addNetCommands(CLI::App& app);

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
 
   addHelpCommand(app);
   knowteam::cli::addKbCommands(app);
+  knowteam::cli::addCnCommands(app);
   knowteam::cli::addKeysCommands(app);
   knowteam::cli::addNetCommands(app);
   knowteam::cli::addPlanCommands(app);

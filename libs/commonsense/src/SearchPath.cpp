@@ -23,12 +23,26 @@ std::size_t SearchPath::count(const std::string& relUri) const {
 }
 
 double SearchPath::score() const {
-  double s = 1.0;
+  if (edges.empty()) {
+    return 0.0;
+  }
+  double s = edges.front().weight;
   for (const auto& e : edges) {
-    s *= e.weight;
+    s = std::min(s, e.weight);
   }
   return s;
 }
+
+namespace {
+
+bool better(const SearchPath& a, const SearchPath& b) {
+  if (a.score() != b.score()) {
+    return a.score() > b.score();
+  }
+  return a.edges.size() < b.edges.size();
+}
+
+}  // namespace
 
 SearchPath SearchPath::extended(const Edge& edge, std::string reachedConcept, bool forwards) const {
   SearchPath p = *this;
@@ -59,12 +73,7 @@ std::vector<Finding> rankFindings(std::vector<std::pair<std::string, SearchPath>
   }
   std::vector<Finding> out;
   for (auto& [uri, f] : byConcept) {
-    std::stable_sort(f.paths.begin(), f.paths.end(), [](const SearchPath& a, const SearchPath& b) {
-      if (a.score() != b.score()) {
-        return a.score() > b.score();
-      }
-      return a.edges.size() < b.edges.size();
-    });
+    std::stable_sort(f.paths.begin(), f.paths.end(), better);
     out.push_back(std::move(f));
   }
   std::stable_sort(out.begin(), out.end(),

@@ -33,6 +33,11 @@ struct EdgeQuery {
   static EdgeQuery relBetween(std::string rel, std::string c1, std::string c2);
   // Rel(c): edges of rel with c at either end (the union of Rel(c, _) and Rel(_, c)).
   static EdgeQuery relAny(std::string rel, std::string c);
+
+  // The thesis's notation: "cup" (Concept), "Wildcard(cup, table)" or "*(cup, table)",
+  // "AtLocation(_, cup)", "AtLocation(cup, _)", "AtLocation(cup, table)", "AtLocation(cup)".
+  // Concepts are text or URIs. Throws knowteam::InputError saying what is wrong.
+  static EdgeQuery parse(const std::string& text);
 };
 
 }  // namespace knowteam::commonsense

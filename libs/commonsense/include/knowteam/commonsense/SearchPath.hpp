@@ -18,7 +18,9 @@ struct SearchPath {
   const std::string& last() const { return concepts.back(); }
   bool visits(const std::string& uri) const;
   std::size_t count(const std::string& relUri) const;
-  // Product of the edge weights: the path's plausibility, used to rank what a search finds.
+  // The weakest link: the smallest edge weight on the path (0 for a path without edges). A path
+  // is as trustworthy as its least trusted edge; a product of ConceptNet weights (mostly >= 1)
+  // would favour long paths.
   double score() const;
   SearchPath extended(const Edge& edge, std::string reached, bool forwards) const;
   // "cup -[AtLocation 2]-> kitchen <-[IsA 1]- ..." for people.
@@ -32,7 +34,8 @@ struct Finding {
   double score() const { return paths.empty() ? 0.0 : paths.front().score(); }
 };
 
-// Findings ordered by their best path's score (highest first), then by URI.
+// Paths ordered by score (highest first), then by length (shortest first); findings by their
+// best path the same way, then by URI.
 std::vector<Finding> rankFindings(std::vector<std::pair<std::string, SearchPath>> found);
 
 struct SearchOptions {

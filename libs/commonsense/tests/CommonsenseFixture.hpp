@@ -1,0 +1,37 @@
+#pragma once
+
+// One store for a test program: household.csv (ConceptNet 5 edges with weights), CN-100K
+// (train, valid, test) and WordNet 3.0 from Debian's wordnet-base, built once per program.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "TestData.hpp"
+#include "knowteam/commonsense/ConceptStore.hpp"
+#include "knowteam/commonsense/DumpImporter.hpp"
+#include "knowteam/commonsense/WordNetImporter.hpp"
+
+namespace knowteam::commonsense::test {
+
+inline const std::filesystem::path kWordNet = "/usr/share/wordnet";
+
+class CommonsenseStore : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<ScratchDir>("fixture");
+    ConceptStore store(*dir_ / "cn.db");
+    importDump(store, sharedData("household.csv"));
+    for (const auto* part : {"train.txt", "valid.txt", "test.txt"}) {
+      importDump(store, cn100k(part));
+    }
+    ASSERT_TRUE(std::filesystem::exists(kWordNet / "data.noun"))
+        << "WordNet is missing: run scripts/setup.sh (Debian package wordnet-base)";
+    importWordNet(store, kWordNet);
+  }
+  static void TearDownTestSuite() { dir_.reset(); }
+
+  ConceptStore store_{*dir_ / "cn.db", ConceptStore::Mode::ReadOnly};
+  static inline std::unique_ptr<ScratchDir> dir_;
+};
+
+}  // namespace knowteam::commonsense::test
