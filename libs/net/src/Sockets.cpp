@@ -1,12 +1,47 @@
 #include "Sockets.hpp"
 
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <netinet/in.h>
+
 #include "knowteam/core/Error.hpp"
 
 namespace knowteam::net::detail {
 namespace {
 
+// OpenPGM names an interface by name or by one of its IPv4 addresses. Checked here because
+// libzmq reports a missing one only as EINVAL (and leaks the parsed address doing so).
+bool interfaceExists(const std::string& name) {
+  ifaddrs* list = nullptr;
+  if (::getifaddrs(&list) != 0) {
+    return true;  // cannot tell; let ZeroMQ decide
+  }
+  bool found = false;
+  for (const ifaddrs* i = list; i != nullptr && !found; i = i->ifa_next) {
+    if (i->ifa_name != nullptr && name == i->ifa_name) {
+      found = true;
+    } else if (i->ifa_addr != nullptr && i->ifa_addr->sa_family == AF_INET) {
+      char text[INET_ADDRSTRLEN] = {};
+      const auto* in = reinterpret_cast<const sockaddr_in*>(i->ifa_addr);
+      found = ::inet_ntop(AF_INET, &in->sin_addr, text, sizeof text) != nullptr && name == text;
+    }
+  }
+  ::freeifaddrs(list);
+  return found;
+}
+
 Address checked(std::string_view address, bool curve) {
   Address parsed = Address::parse(address);
+  if (parsed.transport() == Transport::Epgm || parsed.transport() == Transport::Pgm) {
+    const std::string& text = parsed.text();
+    const auto start = text.find("://") + 3;
+    const std::string interface = text.substr(start, text.find(';') - start);
+    if (!interfaceExists(interface)) {
+      throw SystemError("no network interface '" + interface +
+                            "' here (give its name or IPv4 address; 'ip -br addr' lists them)",
+                        Location::ofElement(text));
+    }
+  }
   if (curve && parsed.isMulticast()) {
     throw StateError(
         "CURVE encryption needs a connection (tcp:// or ipc://); multicast cannot carry it",

@@ -341,7 +341,12 @@ TEST(PubSub, BadAddressesAndOversizedMessagesAreRefusedClearly) {
     EXPECT_NE(std::string(e.what()).find(bound), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("another socket is bound there"), std::string::npos);
   }
-  EXPECT_THROW(pub.connect("epgm://no-such-if0;239.192.1.1:5555"), SystemError);
+  try {
+    pub.connect("epgm://no-such-if0;239.192.1.1:5555");
+    FAIL() << "expected SystemError";
+  } catch (const SystemError& e) {
+    EXPECT_NE(std::string(e.what()).find("no network interface 'no-such-if0'"), std::string::npos);
+  }
 
   capnp::MallocMessageBuilder message;
   auto g = message.initRoot<net::test::Greeting>();
