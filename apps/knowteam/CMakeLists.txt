@@ -69,6 +69,17 @@ knowteam_add_cli_test(cli.plan_check_2023 LABEL engine EXIT 0 MATCH "ok: [0-9]+ 
   COMMAND plan check ${_alica}/rapyuta-alica-tests)
 knowteam_add_cli_test(cli.plan_check_missing LABEL engine EXIT 1 MATCH "no such file or directory"
   COMMAND plan check /nonexistent/plans)
+knowteam_add_cli_test(cli.plan_check_example LABEL engine EXIT 0 MATCH "ok: 5 files, 2 plans"
+  COMMAND plan check ${CMAKE_SOURCE_DIR}/examples/plans/coffee)
+knowteam_add_cli_test(cli.plan_run_example LABEL engine EXIT 0
+  MATCH "Init .*Alloc .*start behaviour RunFor.*Trans +Coffee: Search -> Deliver.*TSuccess +Coffee/Deliver.*TSuccess +Coffee: task Serve succeeded.*plan Coffee task Serve in Served \\[success\\]"
+  COMMAND plan run ${CMAKE_SOURCE_DIR}/examples/plans/coffee --master Coffee --steps 40 --snapshot)
+knowteam_add_cli_test(cli.plan_run_missing_implementations LABEL engine EXIT 1
+  MATCH "26 element\\(s\\) without an implementation:.*behaviour 'Move' \\(1568825137528"
+  COMMAND plan run ${_alica}/service-robot-ai --master ServeMaster --steps 1)
+knowteam_add_cli_test(cli.plan_run_defaults LABEL engine EXIT 0 MATCH "Trans +ServeMaster: Stop -> Spawn"
+  COMMAND plan run ${_alica}/service-robot-ai --master ServeMaster --steps 3
+          --default-behaviour Idle --default-condition AlwaysTrue)
 knowteam_add_cli_test(cli.plan_show LABEL engine EXIT 0
   MATCH "plan ServeMaster .*task Default.*behaviour Stop"
   COMMAND plan show ${_alica}/service-robot-ai --master ServeMaster)

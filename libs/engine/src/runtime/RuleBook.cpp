@@ -113,7 +113,8 @@ void RuleBook::bind() {
     if (factory != nullptr) {
       conditions_[c] = (*factory)();
     } else if (required) {
-      missing.push_back(describe(model::toString(c->role), *c));
+      missing.push_back(describe(model::toString(c->role), *c) +
+                        (c->conditionString.empty() ? "" : ": \"" + c->conditionString + "\""));
     }
   };
 
