@@ -33,6 +33,8 @@ struct Counting {
 TEST(Curve, OnlyHoldersOfTheTeamKeyReceive) {
   const CurveKeyPair team = CurveKeyPair::generate();
   const CurveKeyPair otherTeam = CurveKeyPair::generate();
+  // Handlers' state outlives the subscribers whose receive threads call them.
+  Counting memberInbox, ipcInbox, wrongInbox, plainInbox;
   Context context;
   Publisher pub(context, [&] {
     PublisherOptions o;
@@ -49,7 +51,6 @@ TEST(Curve, OnlyHoldersOfTheTeamKeyReceive) {
     return o;
   }());
   member.connect(tcp);
-  Counting memberInbox;
   memberInbox.attach(member);
 
   Subscriber overIpc(context, [&] {
@@ -58,7 +59,6 @@ TEST(Curve, OnlyHoldersOfTheTeamKeyReceive) {
     return o;
   }());
   overIpc.connect(ipc);
-  Counting ipcInbox;
   ipcInbox.attach(overIpc);
 
   Subscriber wrongTeam(context, [&] {
@@ -67,12 +67,10 @@ TEST(Curve, OnlyHoldersOfTheTeamKeyReceive) {
     return o;
   }());
   wrongTeam.connect(tcp);
-  Counting wrongInbox;
   wrongInbox.attach(wrongTeam);
 
   Subscriber plain(context);
   plain.connect(tcp);
-  Counting plainInbox;
   plainInbox.attach(plain);
 
   // An outsider who knows the team's public key (it is public) but not its secret: the

@@ -35,9 +35,9 @@ void multicastRoundTrip(const std::string& address) {
   Context context;
   Publisher pub(context);
   pub.connect(address);
-  Subscriber sub(context);
   test::Inbox<std::uint32_t> greetings;
   test::Inbox<double> positions;
+  Subscriber sub(context);
   sub.on<net::test::Greeting>([&](const MessageInfo& info, net::test::Greeting::Reader g) {
     EXPECT_EQ(info.topic, "mc");
     greetings.push(g.getCount());
@@ -87,8 +87,8 @@ TEST(Multicast, TcpStillWorksInsideTheNamespace) {
     Context context;
     Publisher pub(context);
     const std::string address = pub.bind("tcp://127.0.0.1:*");
-    Subscriber sub(context);
     test::Inbox<int> got;
+    Subscriber sub(context);
     sub.on<net::test::Greeting>([&](const MessageInfo&, auto) { got.push(1); });
     sub.connect(address);
     sub.subscribeAll();

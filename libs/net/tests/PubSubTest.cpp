@@ -76,13 +76,13 @@ struct GreetingSink {
 
 TEST(PubSub, TypedDispatchOfTwoTypesOverIpc) {
   Context context;
+  Inbox<std::pair<double, double>> positions;
   Publisher pub(context);
   const std::string address = ipcPath("typed");
   pub.bind(address);
-  Subscriber sub(context);
   GreetingSink sink;
+  Subscriber sub(context);
   sink.attach(sub);
-  Inbox<std::pair<double, double>> positions;
   sub.on<net::test::Position>([&](const MessageInfo& info, net::test::Position::Reader p) {
     EXPECT_EQ(info.schemaId, capnp::typeId<net::test::Position>());
     EXPECT_EQ(p.getLabel(), "cup");
@@ -119,8 +119,8 @@ TEST(PubSub, TopicFilteringIsExact) {
   const std::string address = pub.bind("tcp://127.0.0.1:*");
   EXPECT_NE(address.find("127.0.0.1:"), std::string::npos);
   EXPECT_EQ(address.find('*'), std::string::npos);
-  Subscriber sub(context);
   GreetingSink sink;
+  Subscriber sub(context);
   sink.attach(sub);
   sub.connect(address);
   sub.subscribe("robot");
@@ -150,8 +150,8 @@ TEST(PubSub, SubscribeAllAndUnsubscribe) {
   Context context;
   Publisher pub(context);
   const std::string address = pub.bind("tcp://127.0.0.1:*");
-  Subscriber sub(context);
   GreetingSink sink;
+  Subscriber sub(context);
   sink.attach(sub);
   sub.connect(address);
   sub.subscribeAll();
@@ -183,16 +183,14 @@ TEST(PubSub, SeveralAddressesBothWays) {
     return o;
   }());
   const std::string tcp2 = pub2.bind("tcp://127.0.0.1:*");
-
-  Subscriber viaIpc(context);
   GreetingSink ipcSink;
+  Subscriber viaIpc(context);
   ipcSink.attach(viaIpc);
   viaIpc.connect(ipc);
   viaIpc.subscribe("t");
   viaIpc.start();
-
-  Subscriber viaTcp(context);
   GreetingSink tcpSink;
+  Subscriber viaTcp(context);
   tcpSink.attach(viaTcp);
   viaTcp.connect(tcp);
   viaTcp.connect(tcp2);
@@ -222,9 +220,9 @@ TEST(PubSub, PolledFromTheCallersLoop) {
   Context context;
   Publisher pub(context);
   const std::string address = pub.bind("tcp://127.0.0.1:*");
-  Subscriber sub(context);
   std::vector<std::uint32_t> counts;
   bool probed = false;
+  Subscriber sub(context);
   sub.on<net::test::Greeting>([&](const MessageInfo&, net::test::Greeting::Reader g) {
     if (g.getFrom() == "probe") {
       probed = true;
@@ -257,8 +255,8 @@ TEST(PubSub, ConnectWhileRunningAndBadAddressReportedThroughTheThread) {
   Context context;
   Publisher pub(context);
   const std::string address = pub.bind("tcp://127.0.0.1:*");
-  Subscriber sub(context);
   GreetingSink sink;
+  Subscriber sub(context);
   sink.attach(sub);
   sub.start();
   sub.connect(address);
@@ -377,8 +375,8 @@ TEST(PubSub, LargeMessagesAreReadInPlace) {
   Context context;
   Publisher pub(context);
   const std::string address = pub.bind("tcp://127.0.0.1:*");
-  Subscriber sub(context);
   test::Inbox<std::size_t> sizes;
+  Subscriber sub(context);
   sub.on<net::test::Greeting>([&](const MessageInfo& info, net::test::Greeting::Reader g) {
     sizes.push(g.getPayload().size());
     EXPECT_EQ(info.zeroCopy,
