@@ -60,6 +60,24 @@ constexpr const char* kSelectEdges =
     "JOIN concepts s ON s.id = e.start_id JOIN concepts t ON t.id = e.end_id "
     "LEFT JOIN datasets d ON d.id = e.dataset_id WHERE ";
 
+constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
+constexpr const char* kInsertConcept =
+    "INSERT INTO concepts(uri, term, language, norm) VALUES (?, ?, ?, ?)";
+constexpr const char* kInsertEdge =
+    "INSERT OR IGNORE INTO edges(uri, rel_id, start_id, end_id, weight, dataset_id, license, "
+    "sources, surface_text, surface_start, surface_end) VALUES (?,?,?,?,?,?,?,?,?,?,?)";
+
+// Secondary indexes: dropped while an empty store is filled and built once at the end, which is
+// several times faster than keeping them up to date row by row. The UNIQUE edge URI index stays:
+// it is what makes re-imports idempotent.
+constexpr const char* kDropSecondary =
+    "DROP INDEX edges_start_rel; DROP INDEX edges_end_rel; DROP INDEX concepts_term; "
+    "DROP INDEX concepts_norm";
+constexpr const char* kCreateSecondary =
+    "CREATE INDEX edges_start_rel ON edges(start_id, rel_id); "
+    "CREATE INDEX edges_end_rel ON edges(end_id, rel_id); "
+    "CREATE INDEX concepts_term ON concepts(term); CREATE INDEX concepts_norm ON concepts(norm)";
+
 std::string optionalText(const sqlite::Statement& s, int column) {
   return s.isNull(column) ? std::string() : s.text(column);
 }
@@ -82,6 +100,10 @@ struct ConceptStore::Impl {
   sqlite::Database db;
   ConceptNormaliser normaliser;
   std::unordered_map<std::string, sqlite::Statement> statements;  // by SQL text
+  // Statements of the import path, keyed by the address of their (static) SQL text, so that the
+  // hot path does not hash SQL strings.
+  std::unordered_map<const char*, sqlite::Statement> hotStatements;
+  bool bulk = false;  // the open writer fills an empty store: secondary indexes come at commit
   // Ids of rows that are committed or belong to the open writer; cleared on rollback.
   std::unordered_map<std::string, std::int64_t> conceptIds, relationIds, datasetIds;
   bool writerOpen = false;
@@ -90,6 +112,15 @@ struct ConceptStore::Impl {
     auto it = statements.find(sql);
     if (it == statements.end()) {
       it = statements.emplace(sql, sqlite::Statement(db.get(), sql)).first;
+    }
+    it->second.reset();
+    return it->second;
+  }
+
+  sqlite::Statement& hot(const char* sql) {
+    auto it = hotStatements.find(sql);
+    if (it == hotStatements.end()) {
+      it = hotStatements.emplace(sql, sqlite::Statement(db.get(), sql)).first;
     }
     it->second.reset();
     return it->second;
@@ -247,7 +278,7 @@ struct ConceptStore::Impl {
     if (auto it = conceptIds.find(uri); it != conceptIds.end()) {
       return it->second;
     }
-    auto& find = statement("SELECT id FROM concepts WHERE uri = ?");
+    auto& find = hot(kFindConcept);
     find.bind(1, uri);
     std::int64_t id = 0;
     if (find.step()) {
@@ -257,8 +288,7 @@ struct ConceptStore::Impl {
       if (!parsed) {
         throw InputError("not a concept URI: '" + uri + "'");
       }
-      auto& insert =
-          statement("INSERT INTO concepts(uri, term, language, norm) VALUES (?, ?, ?, ?)");
+      auto& insert = hot(kInsertConcept);
       insert.bind(1, uri).bind(2, parsed->term()).bind(3, parsed->language);
       insert.bind(4, normaliser.normaliseUri(uri));
       insert.step();
@@ -273,9 +303,7 @@ struct ConceptStore::Impl {
     const auto rel = idOf(relationIds, "relations", e.rel);
     const auto start = conceptId(e.start);
     const auto end = conceptId(e.end);
-    auto& insert = statement(
-        "INSERT OR IGNORE INTO edges(uri, rel_id, start_id, end_id, weight, dataset_id, license, "
-        "sources, surface_text, surface_start, surface_end) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+    auto& insert = hot(kInsertEdge);
     insert.bind(1, e.uri).bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
     if (e.dataset.empty()) {
       insert.bindNull(6);
@@ -307,7 +335,8 @@ ConceptStore::ConceptStore(const std::filesystem::path& file, Mode mode) {
                      Location(file.string()));
   }
   impl_ = std::make_unique<Impl>(file, mode);
-  impl_->db.exec("PRAGMA cache_size = -131072; PRAGMA temp_store = MEMORY");
+  // 512 MiB of page cache: an import of the English part of the full dump stays in memory.
+  impl_->db.exec("PRAGMA cache_size = -524288; PRAGMA temp_store = MEMORY");
   if (mode == Mode::ReadWrite) {
     impl_->db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = NORMAL");
   }
@@ -387,6 +416,15 @@ ConceptStore::Writer ConceptStore::writer() {
   }
   impl_->db.exec("BEGIN IMMEDIATE");
   impl_->writerOpen = true;
+  auto& any = impl_->statement("SELECT EXISTS (SELECT 1 FROM edges)");
+  any.step();
+  impl_->bulk = any.integer(0) == 0;
+  any.reset();
+  if (impl_->bulk) {
+    impl_->hotStatements.clear();  // prepared statements may refer to the dropped indexes
+    impl_->statements.clear();
+    impl_->db.exec(kDropSecondary);
+  }
   auto state = std::make_unique<Writer::State>();
   state->impl = impl_.get();
   return Writer(std::move(state));
@@ -408,6 +446,9 @@ ConceptStore::Writer::~Writer() {
   state_->impl->relationIds.clear();
   state_->impl->datasetIds.clear();
   state_->impl->writerOpen = false;
+  state_->impl->bulk = false;
+  state_->impl->hotStatements.clear();
+  state_->impl->statements.clear();
 }
 
 bool ConceptStore::Writer::add(const Edge& edge) {
@@ -427,6 +468,10 @@ void ConceptStore::Writer::record(const ImportRecord& r) {
 }
 
 void ConceptStore::Writer::commit() {
+  if (state_->impl->bulk) {
+    state_->impl->db.exec(kCreateSecondary);
+    state_->impl->bulk = false;
+  }
   state_->impl->db.exec("COMMIT");
   state_->done = true;
   state_->impl->writerOpen = false;

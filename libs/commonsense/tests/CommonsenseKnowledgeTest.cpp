@@ -17,14 +17,14 @@ namespace {
 class HouseholdKnowledge : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::make_unique<test::ScratchDir>("asp");
-    ConceptStore store(*dir_ / "cn.db");
-    importDump(store, test::sharedData("household.csv"));
     ASSERT_TRUE(std::filesystem::exists("/usr/share/wordnet/data.adj"))
         << "WordNet is missing: run scripts/setup.sh (Debian package wordnet-base)";
-    importWordNet(store);
+    file_ = test::cachedStore("household-wordnet", [](const std::filesystem::path& file) {
+      ConceptStore store(file);
+      importDump(store, test::sharedData("household.csv"));
+      importWordNet(store);
+    });
   }
-  static void TearDownTestSuite() { dir_.reset(); }
 
   std::vector<std::string> matches(const std::string& templates) {
     std::vector<std::string> out;
@@ -37,9 +37,9 @@ class HouseholdKnowledge : public ::testing::Test {
     return kb_.truthValue(Clingo::parse_term(atom.c_str())) == kb::Truth::True;
   }
 
-  ConceptStore store_{*dir_ / "cn.db", ConceptStore::Mode::ReadOnly};
+  ConceptStore store_{file_, ConceptStore::Mode::ReadOnly};
   kb::KnowledgeBase kb_;
-  static inline std::unique_ptr<test::ScratchDir> dir_;
+  static inline std::filesystem::path file_;
 };
 
 TEST_F(HouseholdKnowledge, FactsAsListing81) {
