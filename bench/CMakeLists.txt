@@ -49,3 +49,6 @@ foreach(_cn_bench cn_import cn_query)
   target_compile_definitions(${_cn_bench} PRIVATE
     KNOWTEAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 endforeach()
+
+knowteam_add_bench(bench_engine_tick engine_tick.cpp)
+target_link_libraries(bench_engine_tick PRIVATE knowteam::engine)

@@ -30,3 +30,8 @@ knowteam_add_test(engine_tests LABEL engine
     tests/PlanLoaderTest.cpp
     tests/RuleBookTest.cpp
   DEPS knowteam::engine)
+
+# The loader against arbitrary bytes: a bounded libFuzzer run is the CTest test fuzz.fuzz_plan_loader.
+knowteam_add_fuzzer(fuzz_plan_loader LABEL engine RUNS 20000 SECONDS 30
+  SOURCES fuzz/PlanLoaderFuzzer.cpp
+  DEPS knowteam::engine)

@@ -151,9 +151,10 @@ json plan(const model::Plan& p) {
       // Constant key-mapping inputs are parameters too; only the others are written twice.
       json params = json::object();
       for (const auto& [k, v] : u.parameters) {
+        const std::string& key = k;  // clang 14 cannot capture structured bindings
         const bool fromMapping =
             std::any_of(u.keyMapping.inputs.begin(), u.keyMapping.inputs.end(),
-                        [&k](const auto& in) { return !in.parentKey && in.childKey == k; });
+                        [&key](const auto& in) { return !in.parentKey && in.childKey == key; });
         if (!fromMapping) {
           params[k] = v;
         }
