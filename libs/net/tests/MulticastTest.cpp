@@ -78,6 +78,11 @@ TEST(Multicast, EpgmInANamespace) {
   inFreshNamespace([] { multicastRoundTrip("epgm://127.0.0.1;239.192.7.1:5601"); });
 }
 
+// PGM straight over IP needs raw sockets: root, which these tests have.
+TEST(Multicast, PgmInANamespace) {
+  inFreshNamespace([] { multicastRoundTrip("pgm://127.0.0.1;239.192.7.3:5603"); });
+}
+
 TEST(Multicast, NormInANamespace) {
   inFreshNamespace([] { multicastRoundTrip("norm://lo;239.192.7.2:5602"); });
 }
