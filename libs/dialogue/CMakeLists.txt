@@ -14,6 +14,7 @@ knowteam_add_library(dialogue
     src/DialogueManager.cpp
     src/GuardedProgram.cpp
     src/Identity.cpp
+    src/IdentityFile.cpp
     src/OpenDialogues.cpp
     src/Sealer.cpp
     src/SpeechAct.cpp

@@ -68,6 +68,14 @@ void DialogueAgent::connect(const std::string& address) {
   subscriber_.connect(address);
 }
 
+std::string DialogueAgent::bindInbox(const std::string& address) {
+  return subscriber_.bind(address);
+}
+
+void DialogueAgent::connectToInbox(const std::string& address) {
+  publisher_.connect(address);
+}
+
 void DialogueAgent::start() {
   if (!subscriber_.running()) {
     subscriber_.start();
@@ -102,8 +110,7 @@ void DialogueAgent::send(const SpeechAct& act) {
   }
 }
 
-std::future<SpeechAct> DialogueAgent::request(AgentId to, Performative performative,
-                                              Content content, std::optional<Duration> timeout) {
+SpeechAct DialogueAgent::makeAct(AgentId to, Performative performative, Content content) {
   SpeechAct act;
   act.id = nextId();
   act.sender = self_.id;
@@ -112,9 +119,32 @@ std::future<SpeechAct> DialogueAgent::request(AgentId to, Performative performat
   act.timeNs = wallNowNs();
   act.content = std::move(content);
   checkShape(act);
+  return act;
+}
+
+std::future<SpeechAct> DialogueAgent::request(AgentId to, Performative performative,
+                                              Content content, std::optional<Duration> timeout) {
+  const SpeechAct act = makeAct(to, performative, std::move(content));
   auto future = open_.open(act.id, timeout.value_or(options_.defaultTimeout));
   send(act);
   return future;
+}
+
+SpeechAct DialogueAgent::requestReliably(AgentId to, Performative performative, Content content,
+                                         Duration timeout, Duration resend) {
+  const SpeechAct act = makeAct(to, performative, std::move(content));
+  auto future = open_.open(act.id, timeout);
+  const TimePoint deadline = clock_.now() + timeout;
+  send(act);
+  // Bounded by the timeout: the future is ready (reply or DialogueTimeout) by the deadline.
+  while (future.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready &&
+         clock_.now() < deadline) {
+    clock_.sleepFor(resend);
+    if (future.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
+      send(act);
+    }
+  }
+  return future.get();
 }
 
 void DialogueAgent::receive(const net::MessageInfo&, schema::SealedAct::Reader sealed) {

@@ -67,6 +67,10 @@ std::vector<Clingo::Symbol> DialogueManager::taught() const {
 
 SpeechAct DialogueManager::handle(const SpeechAct& request, const Peer& from) {
   std::lock_guard lock(mutex_);
+  const auto key = std::make_pair(from.id, request.id);
+  if (auto it = replies_.find(key); it != replies_.end()) {
+    return it->second;
+  }
   SpeechAct reply;
   reply.id = nextReplyId_++;
   reply.answers = request.id;
@@ -91,6 +95,12 @@ SpeechAct DialogueManager::handle(const SpeechAct& request, const Peer& from) {
     }
   } catch (const Error& e) {
     reply.content = Status{false, e.what()};
+  }
+  replies_.emplace(key, reply);
+  replyOrder_.push_back(key);
+  if (replyOrder_.size() > kRememberedReplies) {
+    replies_.erase(replyOrder_.front());
+    replyOrder_.pop_front();
   }
   const auto* status = std::get_if<Status>(&reply.content);
   log_.info("{} {} from {}: {}", toString(request.performative), request.id, from.name,

@@ -40,16 +40,27 @@ class DialogueAgent {
   DialogueAgent(const DialogueAgent&) = delete;
   DialogueAgent& operator=(const DialogueAgent&) = delete;
 
-  // Where others connect to hear this agent; returns the bound endpoint.
+  // Two ways to meet, mixable: peers that all bind and connect to each other (a team), or an
+  // agent that binds both sockets and clients that connect to them (`knowteam teach`).
+  // Where others connect to hear this agent (its publisher); returns the bound endpoint.
   std::string bind(const std::string& address);
-  // Listen to a peer's bound address.
+  // Listen to a peer's bound publisher.
   void connect(const std::string& address);
+  // Where others connect to talk to this agent (its subscriber); returns the bound endpoint.
+  std::string bindInbox(const std::string& address);
+  // Talk to a peer's bound inbox.
+  void connectToInbox(const std::string& address);
   void start();
   void stop();
 
   // Opens a dialogue with `to`; the future holds its reply or throws DialogueTimeout.
   std::future<SpeechAct> request(AgentId to, Performative performative, Content content,
                                  std::optional<Duration> timeout = {});
+  // Like request(), but sends the act again every `resend` until the reply arrives, for links
+  // that may still be coming up (PUB/SUB drops what it sends before a subscription arrives).
+  // The receiver answers a resent act once and repeats its first reply.
+  SpeechAct requestReliably(AgentId to, Performative performative, Content content,
+                            Duration timeout, Duration resend);
   // Sends without waiting for a reply.
   void send(const SpeechAct& act);
 
@@ -65,6 +76,7 @@ class DialogueAgent {
  private:
   void receive(const net::MessageInfo& info, schema::SealedAct::Reader sealed);
   std::uint64_t nextId();
+  SpeechAct makeAct(AgentId to, Performative performative, Content content);
 
   Identity self_;
   Directory peers_;

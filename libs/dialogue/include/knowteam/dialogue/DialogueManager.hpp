@@ -2,6 +2,8 @@
 
 #include <clingo.hh>
 
+#include <deque>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -32,8 +34,11 @@ class DialogueManager {
   DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy, TaskQueue& tasks,
                   const Clock& clock, Logger log = {});
 
-  // The reply to a request from `from` (whose identity the transport has proven).
+  // The reply to a request from `from` (whose identity the transport has proven). A request that
+  // arrives again (a sender resending until it hears back) gets the same reply and is not carried
+  // out twice: the last kRememberedReplies replies are kept.
   SpeechAct handle(const SpeechAct& request, const Peer& from);
+  static constexpr std::size_t kRememberedReplies = 1024;
 
   // Guards of the Informs taught so far and still in force, oldest first.
   std::vector<Clingo::Symbol> taught() const;
@@ -53,6 +58,8 @@ class DialogueManager {
   Logger log_;
   mutable std::mutex mutex_;
   std::vector<Clingo::Symbol> taught_;  // guards in force, in teaching order
+  std::map<std::pair<AgentId, std::uint64_t>, SpeechAct> replies_;  // by (sender, request id)
+  std::deque<std::pair<AgentId, std::uint64_t>> replyOrder_;        // oldest first
   std::uint64_t nextReplyId_ = 1;
 };
 

@@ -1,0 +1,383 @@
+// knowteam identity | agent | teach: identities, an agent that can be taught, and the teaching CLI.
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "Commands.hpp"
+#include "knowteam/core/Error.hpp"
+#include "knowteam/core/SystemClock.hpp"
+#include "knowteam/dialogue/DialogueAgent.hpp"
+#include "knowteam/dialogue/IdentityFile.hpp"
+#include "knowteam/net/TeamKeyStore.hpp"
+
+namespace knowteam::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace dialogue;
+using nlohmann::json;
+
+// --- identity -------------------------------------------------------------------------------
+
+struct IdentityOptions {
+  std::string name;
+  std::string dir;
+  std::string file;
+};
+
+void makeIdentity(const IdentityOptions& o) {
+  const fs::path dir = o.dir.empty() ? defaultIdentityDirectory() : fs::path(o.dir);
+  const fs::path file = dir / (o.name + ".id");
+  if (fs::exists(file)) {
+    throw StateError("an identity already exists; remove it first to make a new one",
+                     Location(file.string()));
+  }
+  if (o.name.empty() || o.name.find_first_of("/ \t\n") != std::string::npos) {
+    throw InputError("identity name '" + o.name + "' must be one word without '/'");
+  }
+  const Identity identity = Identity::generate(o.name);
+  saveIdentity(file, identity);
+  savePublicPart(dir / (o.name + ".pub"), identity);
+  std::cout << "identity " << identity.name << "\nid " << identity.id << "\npublic key "
+            << identity.keys.publicKey << "\nstored in " << file.string() << " (secret) and "
+            << (dir / (o.name + ".pub")).string() << " (to give to peers)\n";
+}
+
+void showIdentity(const IdentityOptions& o) {
+  const Peer peer = loadPeer(o.file, PeerRole::Teammate);
+  std::cout << "identity " << peer.name << "\nid " << peer.id << "\npublic key " << peer.publicKey
+            << "\n";
+}
+
+// --- agent ----------------------------------------------------------------------------------
+
+struct AgentConfig {
+  fs::path file;
+  Identity identity;
+  std::string inbox, outbox;
+  fs::path journal;
+  std::vector<fs::path> programs;
+  Directory peers;
+  AccessPolicy policy;
+  std::optional<net::CurveKeyPair> teamKey;
+};
+
+AgentConfig loadAgentConfig(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) {
+    throw InputError("cannot open the agent configuration", Location(file.string()));
+  }
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError(e.what(), Location(file.string()));
+  }
+  const fs::path base = file.parent_path();
+  const auto path = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? fs::path(p) : base / p;
+  };
+  const auto text = [&](const char* key) -> std::string {
+    if (!j.contains(key) || !j[key].is_string()) {
+      throw InputError(std::string("'") + key + "' must be a string", Location(file.string()));
+    }
+    return j[key].get<std::string>();
+  };
+  AgentConfig c;
+  c.file = file;
+  c.identity = loadIdentity(path(text("identity")));
+  c.inbox = text("inbox");
+  c.outbox = text("outbox");
+  c.journal = path(text("journal"));
+  for (const auto& p : j.value("programs", json::array())) {
+    c.programs.push_back(path(p.get<std::string>()));
+  }
+  for (const auto& p : j.value("peers", json::array())) {
+    const std::string role = p.value("role", "teammate");
+    if (role != "human" && role != "teammate") {
+      throw InputError("peer role '" + role + "' must be 'human' or 'teammate'",
+                       Location(file.string(), 0, 0, p.value("identity", "?")));
+    }
+    c.peers.add(loadPeer(path(p.at("identity").get<std::string>()),
+                         role == "human" ? PeerRole::Human : PeerRole::Teammate));
+  }
+  for (const auto& t : j.value("teachers", json::array())) {
+    const std::string name = t.get<std::string>();
+    const Peer* peer = nullptr;
+    for (const auto& p : c.peers.peers()) {
+      peer = p.name == name ? &p : peer;
+    }
+    if (peer == nullptr) {
+      throw InputError("teacher '" + name + "' is none of the peers", Location(file.string()));
+    }
+    c.policy.teachers.insert(peer->id);
+  }
+  for (const auto& s : j.value("sharedPredicates", json::array())) {
+    c.policy.sharedPredicates.insert(s.get<std::string>());
+  }
+  if (j.contains("team")) {
+    c.teamKey = net::TeamKeyStore(net::TeamKeyStore::defaultDirectory())
+                    .load(j["team"].get<std::string>())
+                    .keys;
+  }
+  return c;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw InputError("cannot open the file", Location(path.string()));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void runAgent(const std::string& configFile) {
+  // Block the stop signals before any thread starts, so that only sigtimedwait below sees them.
+  sigset_t stopSignals;
+  sigemptyset(&stopSignals);
+  sigaddset(&stopSignals, SIGINT);
+  sigaddset(&stopSignals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
+
+  const AgentConfig config = loadAgentConfig(configFile);
+  auto sink = std::make_shared<StreamSink>();
+  const Logger log(config.identity.name, sink);
+  const bool firstStart = !fs::exists(config.journal) || fs::file_size(config.journal) == 0;
+
+  kb::KnowledgeBaseOptions kbOptions;
+  kbOptions.journal = config.journal;
+  kbOptions.log = log.child("kb");
+  kb::KnowledgeBase kb(kbOptions);
+  if (firstStart) {
+    for (const auto& program : config.programs) {
+      kb.add("base", {}, readFile(program), program.string());
+    }
+    kb.ground("base");
+  }
+  SystemClock clock;
+  TaskQueue tasks;
+  DialogueManager manager(config.identity.id, kb, config.policy, tasks, clock,
+                          log.child("dialogue"));
+  net::Context context(log.child("net"));
+  DialogueAgentOptions options;
+  options.teamKey = config.teamKey;
+  DialogueAgent agent(context, config.identity, config.peers, clock, &manager, options,
+                      log.child("dialogue"));
+  const std::string inbox = agent.bindInbox(config.inbox);
+  const std::string outbox = agent.bind(config.outbox);
+  agent.start();
+  std::cout << "agent " << config.identity.name << " (id " << config.identity.id
+            << ") listening: inbox " << inbox << ", outbox " << outbox << "; "
+            << manager.taught().size() << " taught informs in force" << std::endl;
+
+  const timespec tick{0, 100'000'000};
+  for (;;) {
+    while (auto task = tasks.tryPop()) {
+      std::cout << "task " << task->number << " from " << config.peers.find(task->from)->name
+                << ": " << task->task.name;
+      for (const auto& [k, v] : task->task.parameters) {
+        std::cout << " " << k << "=" << v;
+      }
+      std::cout << std::endl;
+    }
+    if (sigtimedwait(&stopSignals, nullptr, &tick) > 0) {
+      break;
+    }
+  }
+  agent.stop();
+  std::cout << "agent " << config.identity.name << " stopped" << std::endl;
+}
+
+// --- teach ----------------------------------------------------------------------------------
+
+struct TeachOptions {
+  std::string identity;
+  std::string to;
+  std::string inbox, outbox;
+  std::string team;
+  double timeoutSeconds = 10;
+  std::vector<std::string> action;
+};
+
+std::optional<std::pair<Performative, Content>> parseAction(const std::vector<std::string>& words) {
+  if (words.empty()) {
+    return std::nullopt;
+  }
+  const std::string& verb = words[0];
+  const auto rest = [&](std::size_t from) {
+    std::string out;
+    for (std::size_t i = from; i < words.size(); ++i) {
+      out += (out.empty() ? "" : " ") + words[i];
+    }
+    return out;
+  };
+  if (verb == "inform")
+    return std::make_pair(Performative::Inform, Content{Program{rest(1), false}});
+  if (verb == "exception")
+    return std::make_pair(Performative::Inform, Content{Program{rest(1), true}});
+  if (verb == "query")
+    return std::make_pair(Performative::Query, Content{FilterRequest{rest(1)}});
+  if (verb == "extend") {
+    const std::string all = rest(1);
+    const auto bar = all.find(" | ");
+    return std::make_pair(
+        Performative::Query,
+        Content{ExtensionRequest{all.substr(0, bar),
+                                 bar == std::string::npos ? "" : all.substr(bar + 3)}});
+  }
+  if (verb == "command" && words.size() >= 2) {
+    Task task{words[1], {}};
+    for (std::size_t i = 2; i < words.size(); ++i) {
+      const auto eq = words[i].find('=');
+      if (eq == std::string::npos) {
+        throw InputError("command parameter '" + words[i] + "' must be key=value");
+      }
+      task.parameters.emplace_back(words[i].substr(0, eq), words[i].substr(eq + 1));
+    }
+    return std::make_pair(Performative::Command, Content{std::move(task)});
+  }
+  throw InputError("unknown action '" + verb +
+                   "': inform TEXT | exception TEXT | query TEMPLATES | extend RULES [| TEMPLATES]"
+                   " | command NAME [key=value...]");
+}
+
+std::vector<std::string> splitWords(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) {
+    words.push_back(w);
+  }
+  return words;
+}
+
+// Prints a reply; true if it was an acceptance or an answer.
+bool printReply(const SpeechAct& reply) {
+  if (const auto* status = std::get_if<Status>(&reply.content)) {
+    std::cout << (status->accepted ? "accepted: " : "refused: ") << status->reason << std::endl;
+    return status->accepted;
+  }
+  if (const auto* answer = std::get_if<Answer>(&reply.content)) {
+    std::cout << "answer: " << answer->models << (answer->models == 1 ? " model" : " models")
+              << "\n";
+    std::cout << "in all models:";
+    for (const auto& l : answer->inAll) {
+      std::cout << " " << l;
+    }
+    std::cout << "\nin some model:";
+    for (const auto& l : answer->inSome) {
+      std::cout << " " << l;
+    }
+    std::cout << std::endl;
+    return true;
+  }
+  std::cout << "unexpected reply" << std::endl;
+  return false;
+}
+
+int runTeach(const TeachOptions& o) {
+  const Identity self = loadIdentity(o.identity);
+  const Peer agentPeer = loadPeer(o.to, PeerRole::Teammate);
+  Directory peers;
+  peers.add(agentPeer);
+  SystemClock clock;
+  net::Context context;
+  DialogueAgentOptions options;
+  if (!o.team.empty()) {
+    options.teamKey = net::TeamKeyStore(net::TeamKeyStore::defaultDirectory()).load(o.team).keys;
+  }
+  DialogueAgent me(context, self, peers, clock, nullptr, options);
+  me.connectToInbox(o.inbox);
+  me.connect(o.outbox);
+  me.start();
+  const auto timeout = fromSeconds(o.timeoutSeconds);
+
+  bool allOk = true;
+  const auto perform = [&](const std::vector<std::string>& words) {
+    const auto action = parseAction(words);
+    if (!action) {
+      return;
+    }
+    try {
+      allOk = printReply(me.requestReliably(agentPeer.id, action->first, action->second, timeout,
+                                            std::chrono::milliseconds(200))) &&
+              allOk;
+    } catch (const DialogueTimeout&) {
+      std::cout << "no reply from " << agentPeer.name << " within " << o.timeoutSeconds << " s"
+                << std::endl;
+      allOk = false;
+    }
+  };
+  if (!o.action.empty()) {
+    perform(o.action);
+  } else {
+    // Interactive, or a script on standard input: one action a line.
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      try {
+        perform(splitWords(line));
+      } catch (const InputError& e) {
+        std::cout << "error: " << e.what() << std::endl;
+        allOk = false;
+      }
+    }
+  }
+  me.stop();
+  return allOk ? 0 : 1;
+}
+
+}  // namespace
+
+void addDialogueCommands(CLI::App& app) {
+  auto identityOptions = std::make_shared<IdentityOptions>();
+  auto* identity =
+      app.add_subcommand("identity", "Identities (CURVE key pairs) of agents and humans");
+  identity->require_subcommand(1);
+  auto* make = identity->add_subcommand("make", "Make an identity: NAME.id (secret) and NAME.pub");
+  make->add_option("name", identityOptions->name, "Name of the agent or human")->required();
+  make->add_option("--dir", identityOptions->dir,
+                   "Directory (default: ~/.config/knowteam/identities)");
+  make->callback([identityOptions] { makeIdentity(*identityOptions); });
+  auto* show =
+      identity->add_subcommand("show", "Show the name, id and public key of an identity file");
+  show->add_option("file", identityOptions->file, "NAME.id or NAME.pub")->required();
+  show->callback([identityOptions] { showIdentity(*identityOptions); });
+
+  auto config = std::make_shared<std::string>();
+  auto* agent = app.add_subcommand(
+      "agent", "Run an agent with a knowledge base that answers speech acts, until SIGINT/SIGTERM");
+  agent->add_option("--config", *config, "Agent configuration (JSON, see the user guide)")
+      ->required();
+  agent->callback([config] { runAgent(*config); });
+
+  auto teach = std::make_shared<TeachOptions>();
+  auto* t = app.add_subcommand(
+      "teach",
+      "Send Inform, Query or Command to an agent and print the replies (exit 1 if any "
+      "was refused or unanswered)");
+  t->add_option("--identity", teach->identity, "Your identity file (NAME.id)")->required();
+  t->add_option("--to", teach->to, "The agent's public identity file (NAME.pub)")->required();
+  t->add_option("--inbox", teach->inbox, "The agent's inbox address")->required();
+  t->add_option("--outbox", teach->outbox, "The agent's outbox address")->required();
+  t->add_option("--team", teach->team, "Team key to encrypt the transport with");
+  t->add_option("--timeout", teach->timeoutSeconds, "Seconds to wait for each reply")
+      ->capture_default_str();
+  t->add_option("action", teach->action,
+                "inform TEXT | exception TEXT | query TEMPLATES | extend RULES [| TEMPLATES] | "
+                "command NAME [key=value...]; none: one action a line from standard input");
+  t->callback([teach] {
+    const int code = runTeach(*teach);
+    if (code != 0) {
+      throw CLI::RuntimeError(code);
+    }
+  });
+}
+
+}  // namespace knowteam::cli
