@@ -3,6 +3,7 @@ add_executable(knowteam
   src/CnAspCommand.cpp
   src/CnCommands.cpp
   src/CnOutput.cpp
+  src/DialogueCommands.cpp
   src/KeysCommands.cpp
   src/NetCommands.cpp
   src/KbCommands.cpp
@@ -17,6 +18,7 @@ target_link_libraries(knowteam PRIVATE PkgConfig::libedit)
 target_link_libraries(knowteam PRIVATE knowteam::engine)
 target_link_libraries(knowteam PRIVATE knowteam::net)
 target_link_libraries(knowteam PRIVATE knowteam::commonsense)
+target_link_libraries(knowteam PRIVATE knowteam::dialogue)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
 knowteam_target_options(knowteam)
 
@@ -120,3 +122,9 @@ knowteam_add_cli_test(cli.cn_asp LABEL commonsense EXIT 0 MATCH "cs_AtLocation\\
   COMMAND cn asp "AtLocation(cup, _)" --db ${_cndb})
 set_tests_properties(cli.cn_stats cli.cn_query_relfrom cli.cn_query_bad cli.cn_asp
   PROPERTIES DEPENDS cli.cn_import)
+
+# knowteam agent and knowteam teach as two processes.
+if(KNOWTEAM_BUILD_TESTS)
+  add_test(NAME cli.teach COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/teach.sh $<TARGET_FILE:knowteam>)
+  set_tests_properties(cli.teach PROPERTIES LABELS dialogue TIMEOUT 180)
+endif()

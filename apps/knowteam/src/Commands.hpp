@@ -7,6 +7,7 @@
 namespace knowteam::cli {
 
 void addCnCommands(CLI::App& app);
+void addDialogueCommands(CLI::App& app);
 void addKbCommands(CLI::App& app);
 void addKeysCommands(CLI::App& app);
 void addNetCommands(CLI::App& app);

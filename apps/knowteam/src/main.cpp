@@ -41,9 +41,13 @@ int main(int argc, char** argv) {
   knowteam::cli::addKeysCommands(app);
   knowteam::cli::addNetCommands(app);
   knowteam::cli::addPlanCommands(app);
+  knowteam::cli::addDialogueCommands(app);
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // A command that ran and reports its outcome in the exit code (knowteam teach: 1 = refused).
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     // --help and --version end here with 0; every usage error exits with 2.
     return app.exit(e) == 0 ? 0 : 2;
