@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
   std::thread serving([&] { server.run(); });
   httplib::Client client("127.0.0.1", port);
   client.set_keep_alive(true);
+  client.set_tcp_nodelay(true);
   const std::size_t restN = std::min<std::size_t>(n, 500);
   const auto rest = percentiles(timeEach(restN, [&](std::size_t i) {
     const auto path = "/query?start=" + pairs[i].second + "&rel=" + pairs[i].first + "&limit=1000";

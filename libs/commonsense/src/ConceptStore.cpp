@@ -337,6 +337,9 @@ ConceptStore::ConceptStore(const std::filesystem::path& file, Mode mode) {
   impl_ = std::make_unique<Impl>(file, mode);
   // 512 MiB of page cache: an import of the English part of the full dump stays in memory.
   impl_->db.exec("PRAGMA cache_size = -524288; PRAGMA temp_store = MEMORY");
+  // Reads through a memory map instead of a read() per page: queries on a store that another
+  // process just wrote, or that this connection has not touched yet, stay in microseconds.
+  impl_->db.exec("PRAGMA mmap_size = 4294967296");
   if (mode == Mode::ReadWrite) {
     impl_->db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = NORMAL");
   }

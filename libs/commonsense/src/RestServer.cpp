@@ -55,6 +55,8 @@ RestServer::RestServer(std::filesystem::path storeFile, Logger log)
   // Fail now, not at the first request, when the file is not a store.
   impl_->store();
   Impl* impl = impl_.get();
+  // Without TCP_NODELAY a keep-alive client waits for the delayed ACK (40 ms) on every answer.
+  impl_->server.set_tcp_nodelay(true);
   impl_->server.Get("/query", [impl](const httplib::Request& req, httplib::Response& res) {
     impl->answer(res, [&] { return queryResponse(impl->store(), Impl::params(req)); });
   });

@@ -96,21 +96,34 @@ std::string PathExpander::origin(const std::string& uri) const {
   return reached(conceptUri(uri));
 }
 
+const std::vector<std::pair<Edge, std::string>>& PathExpander::step(const std::string& at,
+                                                                    const std::string& rel,
+                                                                    bool forward) {
+  const auto key = std::make_tuple(at, rel, forward);
+  if (auto it = steps_.find(key); it != steps_.end()) {
+    return it->second;
+  }
+  EdgeQuery q = forward ? EdgeQuery::relFrom(rel, at) : EdgeQuery::relTo(rel, at);
+  q.normalised = options_.normalised;
+  q.limit = options_.edgesPerQuery;
+  std::vector<std::pair<Edge, std::string>> out;
+  for (auto& e : store_.query(q)) {
+    auto next = reached(forward ? e.end : e.start);
+    out.emplace_back(std::move(e), std::move(next));
+  }
+  return steps_.emplace(key, std::move(out)).first->second;
+}
+
 std::vector<SearchPath> PathExpander::expand(const SearchPath& path, const std::string& rel,
                                              Direction direction) {
   std::vector<SearchPath> out;
   auto follow = [&](bool forward) {
-    EdgeQuery q =
-        forward ? EdgeQuery::relFrom(rel, path.last()) : EdgeQuery::relTo(rel, path.last());
-    q.normalised = options_.normalised;
-    q.limit = options_.edgesPerQuery;
-    for (const auto& e : store_.query(q)) {
-      auto next = reached(forward ? e.end : e.start);
+    for (const auto& [e, next] : step(path.last(), rel, forward)) {
       if (options_.sameLanguage && languageOf(next) != languageOf(path.concepts.front())) {
         continue;
       }
       if (!path.visits(next)) {
-        out.push_back(path.extended(e, std::move(next), forward));
+        out.push_back(path.extended(e, next, forward));
       }
     }
   };
@@ -133,8 +146,17 @@ std::vector<SearchPath> PathExpander::equivalents(const SearchPath& path) {
   return out;
 }
 
+void PathExpander::forget() {
+  steps_.clear();
+  isA_.clear();
+}
+
 bool PathExpander::isA(const std::string& uri, const std::string& type) {
-  return store_.contains("/r/IsA", uri, type, options_.normalised);
+  const auto key = std::make_pair(uri, type);
+  if (auto it = isA_.find(key); it != isA_.end()) {
+    return it->second;
+  }
+  return isA_[key] = store_.contains("/r/IsA", uri, type, options_.normalised);
 }
 
 }  // namespace knowteam::commonsense

@@ -8,6 +8,7 @@ TypicalLocationSearch::TypicalLocationSearch(ConceptStore& store, SearchOptions 
 std::vector<Finding> TypicalLocationSearch::run(const std::string& objectType,
                                                 const std::string& locationType,
                                                 std::size_t maxAtLocationEdges) {
+  expander_.forget();
   const std::string type = expander_.origin(locationType);
   std::vector<SearchPath> searchPaths;
   SearchPath first;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "knowteam/commonsense/ConceptStore.hpp"
@@ -48,7 +50,8 @@ struct SearchOptions {
   std::size_t edgesPerQuery = 1000;
 };
 
-// The steps both searches share, on one store.
+// The steps both searches share, on one store. Store answers are remembered for the expander's
+// lifetime (one search run): many paths meet at the same concepts.
 class PathExpander {
  public:
   PathExpander(ConceptStore& store, SearchOptions options);
@@ -64,12 +67,20 @@ class PathExpander {
   std::vector<SearchPath> equivalents(const SearchPath& path);
   bool isA(const std::string& uri, const std::string& type);
   const SearchOptions& options() const { return options_; }
+  // Forgets remembered answers: each search run starts from the store as it is.
+  void forget();
 
  private:
   std::string reached(const std::string& uri) const;
+  // Edges of rel at a concept, forward (starting there) or backward, with the concept reached.
+  const std::vector<std::pair<Edge, std::string>>& step(const std::string& at,
+                                                        const std::string& rel, bool forward);
 
   ConceptStore& store_;
   SearchOptions options_;
+  std::map<std::tuple<std::string, std::string, bool>, std::vector<std::pair<Edge, std::string>>>
+      steps_;
+  std::map<std::pair<std::string, std::string>, bool> isA_;
 };
 
 }  // namespace knowteam::commonsense
