@@ -14,6 +14,12 @@ knowteam_add_bench(bench_core bench_core.cpp)
 knowteam_add_bench(csp_suite csp_suite.cpp)
 target_link_libraries(csp_suite PRIVATE knowteam::solvers Ceres::ceres)
 
+# kb: externals scalability, wrapper overhead, filter latency, extension-query cycles (issue 3).
+foreach(_kb_bench kb_externals kb_wrapper kb_filter kb_extension)
+  knowteam_add_bench(${_kb_bench} ${_kb_bench}.cpp)
+  target_link_libraries(${_kb_bench} PRIVATE knowteam::kb)
+endforeach()
+
 # net: round-trip time against raw ZeroMQ, ROS 1 and Fast DDS (bench/net_rtt*, libs/net never links
 # the peers). The peers live in bin/bench-peers so that `make bench` runs only net_rtt itself.
 set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR})

@@ -44,6 +44,11 @@ void KnowledgeBase::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value
   worker_->run([&] { core_->assignExternal(atom, value); });
 }
 
+void KnowledgeBase::assignExternals(
+    const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values) {
+  worker_->run([&] { core_->assignExternals(values); });
+}
+
 void KnowledgeBase::releaseExternal(Clingo::Symbol atom) {
   worker_->run([&] { core_->releaseExternal(atom); });
 }

@@ -93,13 +93,23 @@ std::unique_ptr<Clingo::Control> KnowledgeBaseCore::makeControl() {
 
 void KnowledgeBaseCore::check(const std::function<void(Clingo::Control&)>& addTo,
                               const std::string& origin, const std::string& section) {
-  MessageLog log;
-  Clingo::Control scratch({}, log.logger(), 20);
+  // Making a Control costs about half a millisecond, so one scratch Control checks many
+  // programs; safety is checked statement by statement, so what it already holds does not matter.
+  // It is replaced after a refusal (clingo leaves it unusable) and every kScratchUses checks (it
+  // grows like any Control).
+  constexpr std::size_t kScratchUses = 256;
+  if (!scratch_ || scratchUses_ >= kScratchUses) {
+    scratch_ = std::make_unique<Clingo::Control>(Clingo::StringSpan{}, scratchLog_.logger(), 20);
+    scratchUses_ = 0;
+  }
+  ++scratchUses_;
+  scratchLog_.clear();
   try {
-    addTo(scratch);
-    scratch.ground({});
+    addTo(*scratch_);
+    scratch_->ground({});
   } catch (const std::exception& e) {
-    throw clingoInputError(renameOrigin(log.joined(e.what()), origin), origin, section);
+    scratch_.reset();
+    throw clingoInputError(renameOrigin(scratchLog_.joined(e.what()), origin), origin, section);
   }
 }
 
@@ -181,11 +191,12 @@ void KnowledgeBaseCore::failGround(const std::exception& e, const std::vector<Pr
   // defines it in the sections being grounded, newest text first.
   std::smatch match;
   if (std::regex_search(message, match, std::regex("redefinition of atom <'(.*)',[0-9]+>"))) {
+    const std::string atom = match[1].str();  // before `message`, which match points into, changes
     message = "error: " + message +
               " (it is defined in an earlier grounding step, and clingo's module property "
               "forbids defining it again)";
     try {
-      const auto wanted = Signature::of(Clingo::parse_term(match[1].str().c_str()));
+      const auto wanted = Signature::of(Clingo::parse_term(atom.c_str()));
       const auto grounded = [&](const std::string& section) {
         return std::any_of(parts.begin(), parts.end(),
                            [&](const ProgramPart& p) { return p.section == section; });
@@ -223,6 +234,7 @@ void KnowledgeBaseCore::ground(const std::vector<ProgramPart>& parts) {
     failGround(e, parts);
   }
   groundSeconds_ += secondsSince(start);
+  externalLiterals_.clear();
   ++groundCalls_;
   for (const auto& m : messages_.messages()) {
     log_.debug("{}", m);
@@ -243,31 +255,47 @@ bool KnowledgeBaseCore::isGuard(Clingo::Symbol atom) const {
   return false;
 }
 
-void KnowledgeBaseCore::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
+Clingo::literal_t KnowledgeBaseCore::externalLiteral(Clingo::Symbol atom, const char* use) {
+  if (const auto cached = externalLiterals_.find(atom); cached != externalLiterals_.end()) {
+    return cached->second;
+  }
   auto atoms = control_->symbolic_atoms();
   auto it = atoms.find(atom);
   if (it == atoms.end() || !it->is_external()) {
     throw StateError("'" + atom.to_string() + "' is not a grounded external");
   }
   if (isGuard(atom)) {
-    throw StateError("'" + atom.to_string() + "' guards an extension query; use setQueryActive");
+    throw StateError("'" + atom.to_string() + "' guards an extension query; use " + use);
   }
-  control_->assign_external(it->literal(), value);
+  externalLiterals_.emplace(atom, it->literal());
+  return it->literal();
+}
+
+void KnowledgeBaseCore::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
+  control_->assign_external(externalLiteral(atom, "setQueryActive"), value);
   externals_[atom] = value;
   record(Operation{.kind = Kind::Assign, .symbols = {atom}, .truth = value});
 }
 
+void KnowledgeBaseCore::assignExternals(
+    const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values) {
+  std::vector<Clingo::literal_t> literals;
+  literals.reserve(values.size());
+  for (const auto& [atom, value] : values) {
+    literals.push_back(externalLiteral(atom, "setQueryActive"));
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    control_->assign_external(literals[i], values[i].second);
+    externals_[values[i].first] = values[i].second;
+    record(
+        Operation{.kind = Kind::Assign, .symbols = {values[i].first}, .truth = values[i].second});
+  }
+}
+
 void KnowledgeBaseCore::releaseExternal(Clingo::Symbol atom) {
-  auto atoms = control_->symbolic_atoms();
-  auto it = atoms.find(atom);
-  if (it == atoms.end() || !it->is_external()) {
-    throw StateError("'" + atom.to_string() + "' is not a grounded external");
-  }
-  if (isGuard(atom)) {
-    throw StateError("'" + atom.to_string() + "' guards an extension query; use unregister");
-  }
-  control_->release_external(it->literal());
+  control_->release_external(externalLiteral(atom, "unregister"));
   externals_.erase(atom);
+  externalLiterals_.erase(atom);
   Operation op{.kind = Kind::Release, .symbols = {atom}};
   program_.push_back(op);
   record(op);
@@ -298,6 +326,7 @@ void KnowledgeBaseCore::configure(const std::string& key, const std::string& val
   } catch (const std::exception& e) {
     throw InputError("clingo refused " + key + "=" + value + ": " + e.what());
   }
+  solveMode_.clear();  // the user may have changed what solve() keeps in step
   Operation op{.kind = Kind::Configure, .key = key, .value = value};
   program_.push_back(op);
   record(op);
@@ -369,12 +398,17 @@ void KnowledgeBaseCore::rebuild() {
     throw StateError(std::string("rebuilding the knowledge base failed: ") + e.what());
   }
   control_ = std::move(fresh);
+  freeSlots_.insert(releasedSlots_.begin(), releasedSlots_.end());
+  releasedSlots_.clear();
+  solveMode_.clear();
+  externalLiterals_.clear();
 }
 
 void KnowledgeBaseCore::compact() {
   const auto released = releasedSections_;
   rebuild();
   releasedSections_ = 0;
+  releasedAtoms_ = 0;
   ++compactions_;
   if (journal_) {
     const auto path = journal_->path();

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "ClingoText.hpp"
 #include "Journal.hpp"
@@ -28,6 +29,7 @@ class KnowledgeBaseCore {
            const std::string& text, const std::string& origin);
   void ground(const std::vector<ProgramPart>& parts);
   void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
+  void assignExternals(const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values);
   void releaseExternal(Clingo::Symbol atom);
   SolveResult solve(const SolveOptions& options);
   QueryId extend(const std::string& rules, const FilterQuery& templates, Lifetime lifetime,
@@ -61,6 +63,8 @@ class KnowledgeBaseCore {
     std::optional<RewrittenQuery> rewritten;
     std::vector<QueryCallback> callbacks;
     std::vector<Clingo::Symbol> lastMatches;
+    std::uint64_t atoms = 0;  // atoms its section brought in
+    std::uint64_t slot = 0;   // N of its section query<N> and guard extQuery<N>
   };
 
   std::unique_ptr<Clingo::Control> makeControl();
@@ -83,6 +87,8 @@ class KnowledgeBaseCore {
   RegisteredQuery& query(QueryId id);
   const RegisteredQuery& query(QueryId id) const;
   bool isGuard(Clingo::Symbol atom) const;
+  // The solver literal of a grounded external that the user may set; StateError otherwise.
+  Clingo::literal_t externalLiteral(Clingo::Symbol atom, const char* use);
   void notify(const Snapshot& snapshot);
   std::vector<Clingo::Symbol> currentMatches(const RegisteredQuery& q, const Snapshot& s) const;
 
@@ -90,6 +96,9 @@ class KnowledgeBaseCore {
   Logger log_;
   MessageLog messages_;
   std::unique_ptr<Clingo::Control> control_;
+  MessageLog scratchLog_;
+  std::unique_ptr<Clingo::Control> scratch_;  // see check()
+  std::size_t scratchUses_ = 0;
 
   std::vector<Operation> program_;  // Configure, Add, Ground, Release, Extend: in order
   std::map<Clingo::Symbol, Clingo::TruthValue> externals_;
@@ -97,11 +106,23 @@ class KnowledgeBaseCore {
   std::set<std::pair<std::string, std::size_t>> sections_;  // name, number of parameters
   QueryId nextId_ = 1;
   std::uint64_t releasedSections_ = 0;
+  std::uint64_t releasedAtoms_ = 0;  // atoms that removed queries' sections brought in
+  // clingo interns every name and symbol for the life of the process, so the N of query<N> is
+  // reused: a removed query's N is free again once a rebuild has dropped its section.
+  std::set<std::uint64_t> freeSlots_;
+  std::vector<std::uint64_t> releasedSlots_;
+  std::uint64_t nextSlot_ = 1;
   std::uint64_t compactions_ = 0;
   std::uint64_t solveNumber_ = 0;
   double groundSeconds_ = 0;
   double solveSeconds_ = 0;
   std::uint64_t groundCalls_ = 0;
+
+  // What solve() last wrote to clingo's solve configuration; empty after a new Control.
+  std::string solveMode_;
+  // Solver literals of externals, looked up once: clingo's own lookup costs tens of µs. Cleared
+  // whenever grounding may have changed which atoms are externals.
+  std::unordered_map<Clingo::Symbol, Clingo::literal_t> externalLiterals_;
 
   std::unique_ptr<Journal> journal_;
   bool replaying_ = false;

@@ -25,10 +25,18 @@ std::vector<Clingo::Symbol> sortedDifference(const std::vector<Clingo::Symbol>& 
 
 SolveResult KnowledgeBaseCore::solve(const SolveOptions& options) {
   const auto start = Clock::now();
-  auto configuration = control_->configuration();
-  // clingo stops after one model by default; the limit is applied here instead.
-  configuration["solve"]["models"] = "0";
-  configuration["solve"]["opt_mode"] = options.optimalOnly ? "optN" : "opt";
+  // clingo stops after one model by default; the limit is applied here instead. Writing the
+  // configuration makes clasp reconfigure, so it is written only when it changes.
+  // Asking clingo for exactly the models wanted lets it stop at once (in optN mode it counts
+  // optimal models only).
+  const std::string mode =
+      std::string(options.optimalOnly ? "optN" : "opt") + "/" + std::to_string(options.models);
+  if (solveMode_ != mode) {
+    auto configuration = control_->configuration();
+    configuration["solve"]["models"] = std::to_string(options.models).c_str();
+    configuration["solve"]["opt_mode"] = options.optimalOnly ? "optN" : "opt";
+    solveMode_ = mode;
+  }
 
   // Atoms of live extension queries are taken out of the models and handed back unwrapped.
   std::unordered_map<char const*, QueryId> queryNames;
@@ -124,7 +132,9 @@ QueryId KnowledgeBaseCore::extend(const std::string& rules, const FilterQuery& t
 QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
                                     const FilterQuery& templates, Lifetime lifetime, bool active,
                                     QueryCallback callback, const std::string& origin) {
-  auto rewritten = rewriteExtensionQuery(rules, id, origin);
+  const bool reused = !freeSlots_.empty();
+  const std::uint64_t slot = reused ? *freeSlots_.begin() : nextSlot_;
+  auto rewritten = rewriteExtensionQuery(rules, slot, origin);
   check([&](Clingo::Control& scratch) { addRewritten(scratch, rewritten); }, origin,
         rewritten.section);
 
@@ -137,6 +147,7 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
   q.rules = rules;
   q.origin = origin;
   q.rewritten = std::move(rewritten);
+  q.slot = slot;
   if (callback) {
     q.callbacks.push_back(std::move(callback));
   }
@@ -150,6 +161,7 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
                .lifetime = lifetime.solves};
   program_.push_back(op);
   messages_.clear();
+  const auto atomsBefore = control_->symbolic_atoms().length();
   try {
     replay(*control_, op);
     control_->assign_external(added.rewritten->guard,
@@ -160,6 +172,12 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
     queries_.erase(id);
     rebuild();
     throw InputError("extension query refused: " + message, Location::ofElement(origin));
+  }
+  queries_.at(id).atoms = control_->symbolic_atoms().length() - atomsBefore;
+  if (reused) {
+    freeSlots_.erase(slot);
+  } else {
+    ++nextSlot_;
   }
   nextId_ = id + 1;
   record(op);
@@ -252,10 +270,17 @@ void KnowledgeBaseCore::removeQuery(QueryId id) {
                                   }),
                    program_.end());
     ++releasedSections_;
+    releasedAtoms_ += q.atoms;
+    releasedSlots_.push_back(q.slot);
   }
   queries_.erase(id);
   record(Operation{.kind = Kind::Unregister, .id = id});
-  if (options_.compactionThreshold != 0 && releasedSections_ >= options_.compactionThreshold) {
+  const auto atoms = control_->symbolic_atoms().length();
+  const bool garbageOutgrewLive =
+      releasedAtoms_ >= options_.compactionMinAtoms &&
+      releasedAtoms_ >= atoms - std::min<std::uint64_t>(atoms, releasedAtoms_);
+  if (options_.compactionThreshold != 0 &&
+      (releasedSections_ >= options_.compactionThreshold || garbageOutgrewLive)) {
     compact();
   }
 }

@@ -63,6 +63,29 @@ TEST(Compaction, ModelsQueriesAndExternalsAreTheSameAfterwards) {
   EXPECT_EQ(kb.extensionAnswer(off).inSome.size(), 0u);  // lit(1) holds, so no dark
 }
 
+TEST(Compaction, SectionNumbersAreReusedButQueryIdsAreNot) {
+  KnowledgeBaseOptions options;
+  options.compactionThreshold = 0;
+  KnowledgeBase kb(options);
+  kb.add("base", {}, "p.");
+  kb.ground("base");
+  const auto first = kb.extend("q :- p.");
+  const auto second = kb.extend("r :- p.");
+  EXPECT_NE(kb.extensionProgram(second).find("#program query2."), std::string::npos);
+  kb.unregister(first);
+  const auto third = kb.extend("s :- p.");
+  // query1's section still exists in clingo until a rebuild, so the third query takes query3.
+  EXPECT_NE(kb.extensionProgram(third).find("#program query3."), std::string::npos);
+  kb.compact();
+  const auto fourth = kb.extend("t :- p.");
+  EXPECT_EQ(fourth, 4u);
+  EXPECT_NE(kb.extensionProgram(fourth).find("#program query1."), std::string::npos);
+  kb.solve();
+  EXPECT_EQ(strings(kb.extensionAnswer(fourth).inAll), (std::vector<std::string>{"t"}));
+  EXPECT_EQ(strings(kb.extensionAnswer(second).inAll), (std::vector<std::string>{"r"}));
+  EXPECT_EQ(strings(kb.extensionAnswer(third).inAll), (std::vector<std::string>{"s"}));
+}
+
 TEST(Compaction, HappensAutomaticallyAtTheThreshold) {
   KnowledgeBaseOptions options;
   options.compactionThreshold = 10;

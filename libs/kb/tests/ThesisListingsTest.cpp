@@ -151,6 +151,12 @@ darkness(X,Z) :- #count{ Y : contains(X,Y), is(Y,dark) } = Z;
   }
   EXPECT_EQ(strings(kb.filter(FilterQuery::parse("apartment(wildcard)")).inSome),
             (std::vector<std::string>{"apartment(a1)", "apartment(a3)"}));
+  SolveOptions one;
+  one.models = 1;
+  const auto best = kb.solve(one);
+  ASSERT_EQ(best.models.size(), 1u);
+  EXPECT_TRUE(best.models[0].optimal);
+  EXPECT_EQ(best.models[0].costs, (std::vector<std::int64_t>{1}));
   SolveOptions all;
   all.optimalOnly = false;  // also the models clingo found on its way to the optimum
   EXPECT_GE(kb.solve(all).models.size(), 1u);

@@ -28,9 +28,12 @@ struct KnowledgeBaseOptions {
   // Append-only journal of every change; replayed when the knowledge base opens. Empty: none.
   std::filesystem::path journal;
   bool syncJournal = true;  // fdatasync after every record, so a power cut loses at most one
-  // Compact automatically once this many sections of removed queries are held by clingo; 0: only
-  // when compact() is called.
+  // Compact automatically once this many sections of removed queries are held by clingo, or
+  // earlier once their atoms outnumber the live ones (at least `compactionMinAtoms`): every solve
+  // step costs in proportion to all atoms, and a rebuild in proportion to the live ones, so this
+  // keeps both bounded. 0: only when compact() is called.
   std::size_t compactionThreshold = 256;
+  std::size_t compactionMinAtoms = 1000;
   Logger log;
 };
 
@@ -88,6 +91,8 @@ class KnowledgeBase {
   // Sets an external's truth value (True, False, or Free: left open to the solver). The atom
   // must be a grounded external; otherwise StateError and nothing changes.
   void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
+  // Several at once, in one call to the worker thread; all or none (every atom is checked first).
+  void assignExternals(const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values);
   // Makes the external permanently false and no longer an external.
   void releaseExternal(Clingo::Symbol atom);
 

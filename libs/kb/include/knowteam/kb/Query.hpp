@@ -9,8 +9,10 @@
 
 namespace knowteam::kb {
 
-// Identifies a registered filter or extension query; an extension query N lives in program
-// section `query<N>` guarded by the external `extQuery<N>`. Ids are never reused.
+// Identifies a registered filter or extension query; ids are never reused. An extension query
+// lives in a program section `query<N>` guarded by the external `extQuery<N>`; N is the smallest
+// number no live query uses (the first query gets query1), because clingo keeps every name it
+// ever saw for the life of the process (see KnowledgeBase::extensionProgram).
 using QueryId = std::uint64_t;
 
 // How long a registered query lives: a number of solves, or until it is unregistered.
