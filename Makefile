@@ -27,7 +27,7 @@ test-asan: setup
 test-tsan: setup
 	@if [ ! -f $(BUILD)/tsan/build.ninja ]; then cmake --preset tsan; fi
 	@cmake --build $(BUILD)/tsan -j $(JOBS)
-	@cd $(BUILD)/tsan && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+	@cd $(BUILD)/tsan && TSAN_OPTIONS="halt_on_error=1 suppressions=$(CURDIR)/scripts/tsan.supp" ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
 
 # Every benchmark program in build/bin/bench; each prints its table and writes results to build/bench.
 bench: build

@@ -38,9 +38,10 @@ std::string sectionOf(AgentId sender, std::uint64_t actId) {
 
 }  // namespace
 
-Clingo::Symbol informGuard(AgentId sender, std::uint64_t actId) {
+Clingo::Symbol informGuard(std::uint64_t sequence, AgentId sender, std::uint64_t actId) {
   const std::string key = sender.toString() + "-" + std::to_string(actId);
-  return Clingo::Function("informed", {Clingo::String(key.c_str())});
+  return Clingo::Function(
+      "informed", {Clingo::Number(static_cast<int>(sequence)), Clingo::String(key.c_str())});
 }
 
 DialogueManager::DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy,
@@ -56,8 +57,12 @@ DialogueManager::DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPoli
   // guards that are true tell which Informs are still in force.
   kb_.solve(kb::SolveOptions{1, false, {}});
   const auto inForce =
-      kb_.filter(kb::FilterQuery({Clingo::Function("informed", {kb::wildcard()})}));
-  taught_ = inForce.inAll;
+      kb_.filter(kb::FilterQuery({Clingo::Function("informed", {kb::wildcard(), kb::wildcard()})}));
+  taught_ = inForce.inAll;  // sorted: by sequence number, which is teaching order
+  for (auto guard : taught_) {
+    nextSequence_ = std::max<std::uint64_t>(
+        nextSequence_, static_cast<std::uint64_t>(guard.arguments()[0].number()) + 1);
+  }
 }
 
 std::vector<Clingo::Symbol> DialogueManager::taught() const {
@@ -114,10 +119,12 @@ bool DialogueManager::consistent() {
 }
 
 Status DialogueManager::inform(const Program& program, const SpeechAct& request, const Peer& from) {
-  const Clingo::Symbol guard = informGuard(from.id, request.id);
-  if (std::find(taught_.begin(), taught_.end(), guard) != taught_.end()) {
-    return Status{true, "already taught"};  // a resent Inform
+  const Clingo::Symbol key = informGuard(0, from.id, request.id).arguments()[1];
+  if (std::any_of(taught_.begin(), taught_.end(),
+                  [&](Clingo::Symbol g) { return g.arguments()[1] == key; })) {
+    return Status{true, "already taught"};  // resent after a restart
   }
+  const Clingo::Symbol guard = informGuard(nextSequence_++, from.id, request.id);
   const std::string origin = "inform " + std::to_string(request.id) + " from " + from.name;
   const GuardedProgram guarded = guardProgram(program.text, guard, origin);
   if (auto reason = policy_.checkInform(from, guarded.heads)) {

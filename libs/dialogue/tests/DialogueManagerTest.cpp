@@ -146,7 +146,7 @@ TEST_F(DialogueManagerTest, AnInconsistentRuleIsRefusedUnlessAnExceptionOverride
       status(m.handle(act(Performative::Inform, Program{":- clean(c1), cup(c1).", true}),
                       peerOf(human, PeerRole::Human)));
   EXPECT_TRUE(exception.accepted) << exception.reason;
-  EXPECT_NE(exception.reason.find("overriding informed("), std::string::npos) << exception.reason;
+  EXPECT_NE(exception.reason.find("overriding informed(1,"), std::string::npos) << exception.reason;
   EXPECT_FALSE(holds(kb, "clean(c1)"));
   EXPECT_EQ(m.taught().size(), 1u);
 

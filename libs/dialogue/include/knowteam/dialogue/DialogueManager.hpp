@@ -61,10 +61,12 @@ class DialogueManager {
   std::map<std::pair<AgentId, std::uint64_t>, SpeechAct> replies_;  // by (sender, request id)
   std::deque<std::pair<AgentId, std::uint64_t>> replyOrder_;        // oldest first
   std::uint64_t nextReplyId_ = 1;
+  std::uint64_t nextSequence_ = 1;  // of the next Inform's guard
 };
 
-// The guard external of an Inform: informed("<sender>-<act id>"), unique and stable across
-// restarts, so a replayed journal and the manager agree on it.
-Clingo::Symbol informGuard(AgentId sender, std::uint64_t actId);
+// The guard external of an Inform: informed(<sequence>, "<sender>-<act id>"). The sequence number
+// orders Informs by teaching time, also after a restart (the guards in force are read back from
+// the models); the key makes it unique and lets a resent Inform be recognised.
+Clingo::Symbol informGuard(std::uint64_t sequence, AgentId sender, std::uint64_t actId);
 
 }  // namespace knowteam::dialogue
