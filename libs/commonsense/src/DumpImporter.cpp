@@ -199,7 +199,10 @@ DumpFormat detect(std::string_view line) {
   for (const char c : line) {
     tabs += c == '\t' ? 1 : 0;
   }
-  return tabs >= 4 ? DumpFormat::Dump : DumpFormat::Triples;
+  if (tabs >= 4 || line.starts_with("/a/[")) {
+    return DumpFormat::Dump;
+  }
+  return tabs == 2 || tabs == 3 ? DumpFormat::Triples : DumpFormat::Auto;
 }
 
 }  // namespace
@@ -244,11 +247,15 @@ ImportReport importDump(ConceptStore& store, const std::filesystem::path& file,
     if (line.empty()) {
       continue;
     }
-    if (report.format == DumpFormat::Auto) {
-      report.format = detect(line);
-    }
+    DumpFormat format = report.format == DumpFormat::Auto ? detect(line) : report.format;
     try {
-      if (!importer.parse(line, report.format, edge)) {
+      if (format == DumpFormat::Auto) {
+        throw std::invalid_argument(
+            "neither a dump line (uri rel start end json) nor a triple (rel head tail); the "
+            "format is taken from the first line that is one of them");
+      }
+      report.format = format;
+      if (!importer.parse(line, format, edge)) {
         ++report.filtered;
         continue;
       }

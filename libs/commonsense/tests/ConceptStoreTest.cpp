@@ -160,6 +160,18 @@ TEST(DumpImport, MalformedLinesAreReportedWithTheirLineNumberAndSkipped) {
   EXPECT_EQ(store.query(EdgeQuery::relBetween("IsA", "mug", "cup")).at(0).weight, 2.0);
 }
 
+TEST(DumpImport, AGarbageFirstLineDoesNotDecideTheFormat) {
+  ScratchDir dir("first");
+  test::writeFile(dir / "dump.csv", "x\ty\n" + readAll(sharedData("household.csv")));
+  ConceptStore store(dir / "cn.db");
+  const auto report = importDump(store, dir / "dump.csv");
+  EXPECT_EQ(report.format, DumpFormat::Dump);
+  EXPECT_EQ(report.added, 2853u);
+  ASSERT_EQ(report.problems.size(), 1u);
+  EXPECT_EQ(report.problems[0].line, 1u);
+  EXPECT_NE(report.problems[0].message.find("neither a dump line"), std::string::npos);
+}
+
 TEST(DumpImport, CorruptGzipChangesNothing) {
   ScratchDir dir("corrupt");
   gzipTo(readAll(sharedData("household.csv")), dir / "ok.csv.gz");
