@@ -92,9 +92,19 @@ int main(int argc, char** argv) {
   }
   const std::size_t n = pairs.size();
 
-  const auto api = percentiles(timeEach(n, [&](std::size_t i) {
-    sink = sink + store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)).size();
-  }));
+  std::vector<std::size_t> sizes(n);
+  const auto apiTimes = timeEach(n, [&](std::size_t i) {
+    sizes[i] = store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)).size();
+  });
+  const auto api = percentiles(apiTimes);
+  // The same latencies for answers of at most 20 edges (what a search step usually gets).
+  std::vector<double> smallTimes;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (sizes[i] <= 20) {
+      smallTimes.push_back(apiTimes[i]);
+    }
+  }
+  const auto small = percentiles(smallTimes);
 
   // Peer 1: bare SQL on ids resolved beforehand.
   sqlite3* raw = nullptr;
@@ -168,6 +178,7 @@ int main(int argc, char** argv) {
                 p.mean / 1e3);
   };
   row("Rel(c,_) C++ API", n, api);
+  row("Rel(c,_) C++ API, answers of <= 20 edges", smallTimes.size(), small);
   row("Rel(c,_) bare SQL on resolved ids (peer)", n, sql);
   row("Rel(c,_) REST /query over loopback (peer)", restN, rest);
   row("Algorithm 2 (cup, room), normalised", 50, alg2);
@@ -179,6 +190,7 @@ int main(int argc, char** argv) {
   table.add({"Rel(c,_) C++ API p50", "bare SQL on resolved ids p50", api.p50, sql.p50});
   table.add({"Rel(c,_) C++ API p99", "bare SQL on resolved ids p99", api.p99, sql.p99});
   table.add({"Rel(c,_) C++ API p50", "REST /query loopback p50", api.p50, rest.p50});
+  table.add({"Rel(c,_) <= 20 edges p99", "", small.p99, 0});
   table.add({"Algorithm 2 (cup, room) p50", "Algorithm 2 exact p50", alg2.p50, alg2exact.p50});
   table.add({"Algorithm 2 (cup, room) p99", "", alg2.p99, 0});
   table.add({"Algorithm 3 (thirsty) p50", "", alg3.p50, 0});

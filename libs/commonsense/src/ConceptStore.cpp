@@ -54,11 +54,11 @@ CREATE TABLE IF NOT EXISTS imports (
   malformed INTEGER NOT NULL);
 )sql";
 
+// Relations and datasets are a few dozen rows: their URIs come from memory (names()), not joins.
 constexpr const char* kSelectEdges =
-    "SELECT e.uri, r.uri, s.uri, t.uri, e.weight, d.uri, e.license, e.sources, e.surface_text, "
-    "e.surface_start, e.surface_end FROM edges e JOIN relations r ON r.id = e.rel_id "
-    "JOIN concepts s ON s.id = e.start_id JOIN concepts t ON t.id = e.end_id "
-    "LEFT JOIN datasets d ON d.id = e.dataset_id WHERE ";
+    "SELECT e.uri, e.rel_id, s.uri, t.uri, e.weight, e.dataset_id, e.license, e.sources, "
+    "e.surface_text, e.surface_start, e.surface_end FROM edges e "
+    "JOIN concepts s ON s.id = e.start_id JOIN concepts t ON t.id = e.end_id WHERE ";
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
 constexpr const char* kInsertConcept =
@@ -106,6 +106,7 @@ struct ConceptStore::Impl {
   bool bulk = false;  // the open writer fills an empty store: secondary indexes come at commit
   // Ids of rows that are committed or belong to the open writer; cleared on rollback.
   std::unordered_map<std::string, std::int64_t> conceptIds, relationIds, datasetIds;
+  std::unordered_map<std::int64_t, std::string> relationNames, datasetNames;
   bool writerOpen = false;
 
   sqlite::Statement& statement(const std::string& sql) {
@@ -185,6 +186,27 @@ struct ConceptStore::Impl {
     return column + " IN (SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?))";
   }
 
+  // The URI of a relation or dataset id; the table is read again when an id is new.
+  const std::string& name(std::unordered_map<std::int64_t, std::string>& names, const char* table,
+                          std::int64_t id) {
+    auto it = names.find(id);
+    if (it == names.end()) {
+      names.clear();
+      auto& all = statement(std::string("SELECT id, uri FROM ") + table);
+      while (all.step()) {
+        names.emplace(all.integer(0), all.text(1));
+      }
+      all.reset();
+      it = names.find(id);
+      if (it == names.end()) {
+        throw InputError(
+            std::string("the store is damaged: no row ") + std::to_string(id) + " in " + table,
+            Location(file.string()));
+      }
+    }
+    return it->second;
+  }
+
   std::vector<Edge> run(const EdgeQuery& q) {
     std::vector<std::string> binds;
     std::vector<std::string> where;
@@ -237,11 +259,11 @@ struct ConceptStore::Impl {
     while (s.step()) {
       Edge e;
       e.uri = s.text(0);
-      e.rel = s.text(1);
+      e.rel = name(relationNames, "relations", s.integer(1));
       e.start = s.text(2);
       e.end = s.text(3);
       e.weight = s.real(4);
-      e.dataset = optionalText(s, 5);
+      e.dataset = s.isNull(5) ? std::string() : name(datasetNames, "datasets", s.integer(5));
       e.license = optionalText(s, 6);
       e.sources = optionalText(s, 7);
       e.surfaceText = optionalText(s, 8);
@@ -448,6 +470,8 @@ ConceptStore::Writer::~Writer() {
   state_->impl->conceptIds.clear();
   state_->impl->relationIds.clear();
   state_->impl->datasetIds.clear();
+  state_->impl->relationNames.clear();
+  state_->impl->datasetNames.clear();
   state_->impl->writerOpen = false;
   state_->impl->bulk = false;
   state_->impl->hotStatements.clear();

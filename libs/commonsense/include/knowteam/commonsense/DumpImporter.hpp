@@ -24,7 +24,8 @@ struct ImportProgress {
 };
 
 struct ImportOptions {
-  DumpFormat format = DumpFormat::Auto;  // Auto: from the first line that is a dump line or a triple
+  DumpFormat format =
+      DumpFormat::Auto;  // Auto: from the first line that is a dump line or a triple
   // Keep an edge only when both of its concepts are in one of these languages (empty: all).
   std::set<std::string> languages;
   // Keep only these relations ("AtLocation" or "/r/AtLocation"; empty: all).
