@@ -231,6 +231,8 @@ TEST_F(EngineFixture, PlanTreeInfoGoesOutWhenTheTreeChanges) {
   EXPECT_EQ(infos[1].succeededEntryPoints, std::vector<model::ElementId>{3000});
   channel.receiver(PlanTreeInfo{AgentId(2), {}, {}});
   EXPECT_EQ(engine->receivedMessages(), 1u);
+  engine.reset();  // the seams must outlive the engine
+  EXPECT_FALSE(channel.receiver);
 }
 
 TEST_F(EngineFixture, RunsAtAFrequencyOnSimulatedTime) {

@@ -318,6 +318,7 @@ TEST_F(EngineFixture, RoleAllocWhenTheTeamChanges) {
   steps(1);
   EXPECT_EQ(count(Rule::RoleAlloc), 2u) << log();
   EXPECT_EQ(engine->snapshot().role, "R");
+  engine.reset();  // before `roles`, which it uses
 }
 
 TEST_F(EngineFixture, AMasterPlanThatContainsAPlanTwiceRunsTwoInstances) {

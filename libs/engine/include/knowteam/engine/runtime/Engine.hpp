@@ -23,7 +23,8 @@ namespace knowteam::engine {
 
 class RuleBook;
 
-// The seams an engine is built with; null members get the single-agent defaults.
+// The seams an engine is built with; null members get the single-agent defaults. They are not
+// owned and must outlive the engine.
 struct EngineSeams {
   TaskAllocator* taskAllocator = nullptr;
   RoleAllocator* roleAllocator = nullptr;
