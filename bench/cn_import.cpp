@@ -68,7 +68,7 @@ std::size_t writeDump(const std::filesystem::path& gzPath, const std::filesystem
 
 int main(int argc, char** argv) {
   const auto out = bench::outputDir(argc, argv);
-  const std::size_t edges = argc > 2 ? std::stoul(argv[2]) : 1000000;
+  const std::size_t edges = argc > 2 ? std::stoul(argv[2]) : 500000;
   std::filesystem::create_directories(out);
   const auto gz = out / "cn_import_dump.csv.gz";
   const auto plain = out / "cn_import_dump.csv";

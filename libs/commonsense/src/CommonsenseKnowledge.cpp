@@ -64,6 +64,11 @@ void CommonsenseKnowledge::observe(const std::string& object, const std::string&
       kb_.add("sensorKnowledge", {"o", "t"}, "#external is(o,t).", "<sensor>");
     }
     kb_.ground("sensorKnowledge", {o, t});
+    // clingo instantiates a rule with the atoms known when it is grounded, so the lessons are
+    // grounded again (each in a section of its own) to cover the new object too.
+    for (const auto& [rules, origin] : lessons_) {
+      groundLesson(rules, origin);
+    }
   }
   kb_.assignExternal(atom, holds ? Clingo::TruthValue::True : Clingo::TruthValue::False);
 }
@@ -104,12 +109,17 @@ void CommonsenseKnowledge::exception(const std::string& rel, const std::string& 
   kb_.assignExternal(atom, holds ? Clingo::TruthValue::True : Clingo::TruthValue::False);
 }
 
-void CommonsenseKnowledge::teachException(const std::string& rules, const std::string& origin) {
-  // Each lesson gets its own section, so grounding it never grounds an earlier lesson again.
+void CommonsenseKnowledge::groundLesson(const std::string& rules, const std::string& origin) {
+  // Each grounding gets its own section, so grounding it never grounds another lesson again.
   const auto section = "humanKnowledge" + std::to_string(humanSections_);
   kb_.add(section, {}, rules, origin);
   kb_.ground(section);
   ++humanSections_;
+}
+
+void CommonsenseKnowledge::teachException(const std::string& rules, const std::string& origin) {
+  groundLesson(rules, origin);
+  lessons_.emplace_back(rules, origin);
 }
 
 }  // namespace knowteam::commonsense

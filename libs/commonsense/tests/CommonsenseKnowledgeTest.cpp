@@ -135,6 +135,8 @@ TEST_F(HouseholdKnowledge, ExceptionsTaughtByHumans) {
   // it knows now.
   ck.teachException("-atLocation(X,kitchenTable) :- is(X,cup).");
   ck.relate("yellowCup", "kitchenTable");  // related after the lesson
+  ck.observe("greenCup", "cup");           // seen after the lesson
+  ck.relate("greenCup", "kitchenTable");
   ck.relate("redCup", "kitchenShelf");
   ck.relate("yellowCup", "kitchenShelf");
   kb_.solve();
@@ -142,6 +144,7 @@ TEST_F(HouseholdKnowledge, ExceptionsTaughtByHumans) {
             (std::vector<std::string>{"atLocation(redCup,kitchenShelf,3)",
                                       "atLocation(yellowCup,kitchenShelf,3)"}));
   EXPECT_TRUE(holds("-atLocation(redCup,kitchenTable)"));
+  EXPECT_TRUE(holds("-atLocation(greenCup,kitchenTable)"));
   // The commonsense itself is untouched: nothing was retracted.
   EXPECT_TRUE(holds("cs_AtLocation(cup,table,4)"));
   // A lesson clingo cannot parse is refused and changes nothing.

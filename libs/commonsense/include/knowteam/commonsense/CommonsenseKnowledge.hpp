@@ -24,9 +24,9 @@ namespace knowteam::commonsense {
 // grounded once per observation; the second and later batches of commonsense facts go to
 // commonsenseKnowledge_<n>.
 //
-// Order matters because clingo instantiates rules with the atoms known when they are grounded:
-// a lesson covers the objects observed before it is taught (the pairs may be related before or
-// after), and commonsense facts must be added before the pairs that use them are related.
+// clingo instantiates rules with the atoms known when they are grounded: lessons are grounded
+// again whenever a new object is observed, so a lesson also covers objects seen after it; the
+// commonsense facts must be added before the pairs that use them are related.
 class CommonsenseKnowledge {
  public:
   CommonsenseKnowledge(kb::KnowledgeBase& kb, ConceptStore& store, TranslationOptions options = {},
@@ -46,8 +46,8 @@ class CommonsenseKnowledge {
   // says. The pair must have been related.
   void exception(const std::string& rel, const std::string& n, const std::string& m,
                  bool holds = true);
-  // Rules a person teaches (section humanKnowledge), e.g. "-atLocation(X,kitchenTable) :-
-  // is(X,cup)." Refused with clingo's message when they do not parse.
+  // Rules a person teaches (sections humanKnowledge<N>), e.g. "-atLocation(X,kitchenTable) :-
+  // is(X,cup)." Refused with clingo's message when they do not parse; they then change nothing.
   void teachException(const std::string& rules, const std::string& origin = "<human>");
 
   // The situational program (one rule and external per relation), as added to the KB.
@@ -56,6 +56,7 @@ class CommonsenseKnowledge {
 
  private:
   Clingo::Symbol term(const std::string& text) const;
+  void groundLesson(const std::string& rules, const std::string& origin);
 
   kb::KnowledgeBase& kb_;
   ConceptStore& store_;
@@ -64,6 +65,7 @@ class CommonsenseKnowledge {
   std::set<std::string> factsAdded_;
   std::set<std::string> observed_;
   std::set<std::pair<std::string, std::string>> related_;
+  std::vector<std::pair<std::string, std::string>> lessons_;  // rules, origin
   std::size_t humanSections_ = 0;
   std::size_t commonsenseBatches_ = 0;
   bool situationalAdded_ = false;
