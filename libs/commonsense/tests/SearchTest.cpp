@@ -155,3 +155,32 @@ TEST_F(SearchOnRealData, Algorithm3ReproducesPartsOfTable123) {
 
 }  // namespace
 }  // namespace knowteam::commonsense
+
+namespace knowteam::commonsense {
+namespace {
+
+using WordNetInStore = test::CommonsenseStore;
+
+TEST_F(WordNetInStore, EdgesHaveConceptNetShapes) {
+  const auto kitchen = store_.query(EdgeQuery::relBetween("IsA", "kitchen", "room"));
+  ASSERT_FALSE(kitchen.empty());
+  const auto wn = std::find_if(kitchen.begin(), kitchen.end(), [](const Edge& e) {
+    return e.dataset == "/d/knowteam/wordnet/3.0";
+  });
+  ASSERT_NE(wn, kitchen.end());
+  EXPECT_EQ(wn->uri, "/a/[/r/IsA/,/c/en/kitchen/n/wn/artifact/,/c/en/room/n/wn/artifact/]");
+  EXPECT_EQ(wn->weight, 2.0);
+  EXPECT_EQ(wn->license, "wordnet");
+  EXPECT_FALSE(store_.query(EdgeQuery::relBetween("Antonym", "clean", "dirty")).empty());
+  EXPECT_FALSE(store_.query(EdgeQuery::relBetween("PartOf", "kitchen", "dwelling")).empty());
+  EXPECT_FALSE(store_.query(EdgeQuery::wildcard("cup", "/c/en/loving_cup")).empty());
+  std::uint64_t wordnet = 0;
+  for (const auto& [name, count] : store_.stats().datasets) {
+    wordnet += name == "/d/knowteam/wordnet/3.0" ? count : 0;
+  }
+  // Debian's WordNet 3.0: 615,069 distinct edges (Synonym, IsA, PartOf, Antonym).
+  EXPECT_EQ(wordnet, 615069u);
+}
+
+}  // namespace
+}  // namespace knowteam::commonsense
