@@ -267,3 +267,102 @@ TEST(CanonicalFormat, RejectsAnotherFormat) {
 
 }  // namespace
 }  // namespace knowteam::engine
+
+namespace knowteam::engine {
+namespace {
+
+json runtimeCondition() {
+  json quantifier = {{"id", 1006}, {"quantifierType", "all"}, {"scope", 1002}};
+  quantifier["sorts"] = json::array({"x"});
+  json c = {{"id", 1005}, {"name", "1005"}};
+  c["variables"] = json::array({1100});
+  c["quantifiers"] = json::array({quantifier});
+  return c;
+}
+
+// A small 2020 program: Master's state runs Move, configured by a .cfg file.
+std::vector<io::PlanText> configured(const json& cfg) {
+  const json plan = {
+      {"id", 1000},
+      {"name", "Master"},
+      {"masterPlan", true},
+      {"variables", {{{"id", 1100}, {"name", "X"}, {"variableType", "double"}}}},
+      {"entryPoints", {{{"id", 1001}, {"task", "t.tsk#2"}, {"state", 1002}, {"plan", 1000}}}},
+      {"states",
+       {{{"type", "State"},
+         {"id", 1002},
+         {"name", "S"},
+         {"entryPoint", 1001},
+         {"parentPlan", 1000},
+         {"confAbstractPlanWrappers",
+          {{{"id", 1003}, {"abstractPlan", "Move.beh#1004"}, {"configuration", "Fast.cfg#77"}}}},
+         {"inTransitions", json::array()},
+         {"outTransitions", json::array()}}}},
+      {"runtimeCondition", runtimeCondition()},
+      {"transitions", json::array()},
+      {"synchronisations", json::array()}};
+  return {{"plans/Master.pml", plan.dump()},
+          {"plans/Move.beh", json{{"id", 1004},
+                                  {"name", "Move"},
+                                  {"frequency", 30},
+                                  {"variables", {{{"id", 1200}, {"name", "Y"}}}}}
+                                 .dump()},
+          {"tasks/t.tsk",
+           json{{"id", 1}, {"name", "t"}, {"tasks", {{{"id", 2}, {"name", "T"}}}}}.dump()},
+          {"plans/Fast.cfg", cfg.dump()}};
+}
+
+TEST(Configurations2020, ACfgFileGivesParametersToItsOccurrences) {
+  const auto result = io::PlanLoader().loadTexts(
+      configured({{"id", 77}, {"name", "Fast"}, {"parameters", {{"speed", 3}}}}));
+  for (const auto& d : result.diagnostics) {
+    ADD_FAILURE() << d.toString();
+  }
+  ASSERT_TRUE(result.ok());
+  const auto& use = result.model->planByName("Master")->states[0].uses[0];
+  EXPECT_EQ(use.configurationName, "Fast");
+  EXPECT_EQ(use.parameters.at("speed"), 3);
+}
+
+TEST(Configurations2020, ABrokenCfgFileIsReported) {
+  const auto result = io::PlanLoader().loadTexts(
+      configured({{"id", 77}, {"name", "Fast"}, {"parameters", json::array()}}));
+  ASSERT_FALSE(result.ok());
+  bool found = false;
+  for (const auto& d : result.diagnostics) {
+    found = found || (d.file == "plans/Fast.cfg" && d.element == 77 &&
+                      d.reason.find("expected an object") != std::string::npos);
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(ConditionScope, VariablesAndQuantifiersStayInTheirPlan) {
+  auto texts = configured({{"id", 77}, {"name", "Fast"}, {"parameters", json::object()}});
+  json plan = json::parse(texts[0].text);
+  plan["runtimeCondition"]["variables"] = {1200};              // the behaviour's variable
+  plan["runtimeCondition"]["quantifiers"][0]["scope"] = 2002;  // a state of Other
+  texts[0].text = plan.dump();
+  texts.push_back(
+      {"plans/Other.pml",
+       json{{"id", 2000},
+            {"name", "Other"},
+            {"entryPoints", {{{"id", 2001}, {"task", "t.tsk#2"}, {"state", 2002}, {"plan", 2000}}}},
+            {"states", {{{"type", "State"}, {"id", 2002}, {"name", "O"}, {"entryPoint", 2001}}}}}
+           .dump()});
+  const auto result = io::PlanLoader().loadTexts(texts);
+  ASSERT_FALSE(result.ok());
+  std::string all;
+  for (const auto& d : result.diagnostics) {
+    all += d.toString() + "\n";
+  }
+  EXPECT_NE(all.find("uses variable 'Y', which is not a variable of 'Master'"), std::string::npos)
+      << all;
+  EXPECT_NE(
+      all.find(
+          "[element 1006] quantifier of '1005' ranges over element 2002, which is not 'Master'"),
+      std::string::npos)
+      << all;
+}
+
+}  // namespace
+}  // namespace knowteam::engine

@@ -22,6 +22,11 @@ class Validator {
     for (const auto& type : model_.planTypes()) {
       checkPlanType(*type);
     }
+    for (const auto& b : model_.behaviours()) {
+      for (const auto* c : {b->preCondition, b->runtimeCondition, b->postCondition}) {
+        checkConditionScope(c, *b, nullptr);
+      }
+    }
     checkRoleSets();
     checkHierarchy();
   }
@@ -87,6 +92,36 @@ class Validator {
       }
     }
     checkReachability(plan);
+    checkConditionScope(plan.preCondition, plan, &plan);
+    checkConditionScope(plan.runtimeCondition, plan, &plan);
+    for (const auto& t : plan.transitions) {
+      checkConditionScope(t.preCondition, plan, &plan);
+    }
+  }
+
+  // A condition's variables belong to the plan or behaviour it guards, and its quantifiers range
+  // over that plan, one of its entry points or one of its states (the locality principle).
+  void checkConditionScope(const model::Condition* c, const model::AbstractPlan& owner,
+                           const model::Plan* plan) {
+    if (c == nullptr) {
+      return;
+    }
+    for (const auto* v : c->variables) {
+      if (v != nullptr && owner.findVariable(v->id) == nullptr) {
+        error(*c, std::string(model::toString(c->role)) + " " + quoted(*c) + " uses variable " +
+                      quoted(*v) + ", which is not a variable of " + quoted(owner));
+      }
+    }
+    for (const auto& q : c->quantifiers) {
+      const bool inScope =
+          plan != nullptr && (q.scopeId == plan->id || plan->findEntryPoint(q.scopeId) != nullptr ||
+                              plan->findState(q.scopeId) != nullptr);
+      if (q.scopeId != 0 && !inScope) {
+        error(q, "quantifier of " + quoted(*c) + " ranges over element " +
+                     std::to_string(q.scopeId) + ", which is not " + quoted(owner) +
+                     " or one of its entry points or states");
+      }
+    }
   }
 
   void checkState(const model::Plan& plan, const model::State& state) {
