@@ -1,6 +1,7 @@
 // Benchmark 4 of issue 3: 100,000 extension-query register/unregister cycles, time per cycle
-// and resident memory, with compaction (every 256 released sections) and without. Each variant
-// runs in its own child process so that one's memory does not count for the other. Without
+// and resident memory, with compaction (the default policy: after 256 removed queries, or once
+// their atoms outnumber the live ones) and without. Each variant runs in its own child process
+// so that one's memory does not count for the other. Without
 // compaction every cycle gets slower (clingo keeps every released section and each step costs in
 // proportion to all of them), so that variant runs fewer cycles (default 2,000).
 //   build/bin/bench/kb_extension [OUTDIR] [CYCLES] [CYCLES_WITHOUT_COMPACTION]
@@ -96,7 +97,7 @@ Run inChild(std::size_t cycles, std::size_t threshold) {
 int main(int argc, char** argv) {
   const std::size_t cycles = argc > 2 ? std::stoul(argv[2]) : 100000;
   const std::size_t cyclesWithout = argc > 3 ? std::stoul(argv[3]) : 2000;
-  const Run with = inChild(cycles, 256);
+  const Run with = inChild(cycles, kb::KnowledgeBaseOptions{}.compactionThreshold);
   const Run without = inChild(cyclesWithout, 0);
   std::printf("%-20s %8s %10s %14s %14s %14s %12s\n", "variant", "cycles", "us/cycle",
               "us/cycle last", "RSS@1000 MiB", "RSS@end MiB", "compactions");
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
   std::printf("with compaction: memory after the run / after 1000 cycles = %.2f (goal <= 2)\n",
               with.rssAfterRun / with.rssAfter1000);
   bench::Table table("kb_extension");
-  table.add({"extend+unregister, compaction every 256", "same without compaction", with.nsPerCycle,
+  table.add({"extend+unregister, with compaction", "same without compaction", with.nsPerCycle,
              without.nsPerCycle});
   table.add({"  the same, last 10 % of the cycles", "same without compaction",
              with.nsPerCycleLastTenth, without.nsPerCycleLastTenth});

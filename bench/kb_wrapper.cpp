@@ -34,7 +34,7 @@ std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>> changes(bench::EdgeWo
   return out;
 }
 
-// One cycle of each, alternately, so that a busy machine slows both alike; medians of the cycles.
+// The median cycle of each.
 std::pair<double, double> measurePair(int n, std::size_t cycles) {
   bench::EdgeWorld wrappedWorld(n);
   bench::EdgeWorld rawWorld(n);
@@ -50,30 +50,38 @@ std::pair<double, double> measurePair(int n, std::size_t cycles) {
     kb.assignExternal(bench::onAtom(e), Clingo::TruthValue::True);
     control.assign_external(bench::onAtom(e), Clingo::TruthValue::True);
   }
+  // Blocks of cycles, alternately, so that load on the machine hits both alike; the first cycle of
+  // each block warms the caches up for that variant and is not counted.
+  constexpr std::size_t kBlock = 6;
   std::vector<double> wrapped;
   std::vector<double> raw;
-  for (std::size_t c = 0; c < cycles + 2; ++c) {
-    const auto t0 = Clock::now();
-    kb.assignExternals(changes(wrappedWorld));
-    const auto result = kb.solve(1);
-    sink = sink + result.models.at(0).symbols.size();
-    const auto t1 = Clock::now();
-    for (const auto& [atom, value] : changes(rawWorld)) {
-      control.assign_external(atom, value);
+  for (std::size_t done = 0; done < cycles; done += kBlock - 1) {
+    for (std::size_t c = 0; c < kBlock; ++c) {
+      const auto t0 = Clock::now();
+      kb.assignExternals(changes(wrappedWorld));
+      const auto result = kb.solve(1);
+      sink = sink + result.models.at(0).symbols.size();
+      if (c > 0) {
+        wrapped.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+      }
     }
-    auto handle = control.solve();
-    std::vector<Clingo::Symbol> symbols;
-    for (const auto& m : handle) {
-      const auto shown = m.symbols(Clingo::ShowType::Shown);
-      symbols.assign(shown.begin(), shown.end());
-      break;
-    }
-    handle.get();
-    sink = sink + symbols.size();
-    const auto t2 = Clock::now();
-    if (c >= 2) {  // the first cycles warm caches up
-      wrapped.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-      raw.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count());
+    for (std::size_t c = 0; c < kBlock; ++c) {
+      const auto t0 = Clock::now();
+      for (const auto& [atom, value] : changes(rawWorld)) {
+        control.assign_external(atom, value);
+      }
+      auto handle = control.solve();
+      std::vector<Clingo::Symbol> symbols;
+      for (const auto& m : handle) {
+        const auto shown = m.symbols(Clingo::ShowType::Shown);
+        symbols.assign(shown.begin(), shown.end());
+        break;
+      }
+      handle.get();
+      sink = sink + symbols.size();
+      if (c > 0) {
+        raw.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+      }
     }
   }
   return {median(wrapped), median(raw)};

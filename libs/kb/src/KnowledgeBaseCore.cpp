@@ -445,7 +445,10 @@ std::vector<Operation> KnowledgeBaseCore::liveRecords() const {
     }
     out.push_back(std::move(op));
   }
-  for (const auto& [atom, value] : externals_) {
+  std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>> externals(externals_.begin(),
+                                                                       externals_.end());
+  std::sort(externals.begin(), externals.end());  // a journal that does not depend on hashing
+  for (const auto& [atom, value] : externals) {
     out.push_back(Operation{.kind = Kind::Assign, .symbols = {atom}, .truth = value});
   }
   for (const auto& [id, q] : queries_) {

@@ -101,7 +101,8 @@ class KnowledgeBaseCore {
   std::size_t scratchUses_ = 0;
 
   std::vector<Operation> program_;  // Configure, Add, Ground, Release, Extend: in order
-  std::map<Clingo::Symbol, Clingo::TruthValue> externals_;
+  // Hashed: ordering clingo symbols costs a call into clingo per comparison.
+  std::unordered_map<Clingo::Symbol, Clingo::TruthValue> externals_;
   std::map<QueryId, RegisteredQuery> queries_;
   std::set<std::pair<std::string, std::size_t>> sections_;  // name, number of parameters
   QueryId nextId_ = 1;
