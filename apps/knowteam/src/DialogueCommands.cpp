@@ -201,6 +201,7 @@ void runAgent(const std::string& configFile) {
 struct TeachOptions {
   std::string identity;
   std::string to;
+  std::string agentId, agentKey;
   std::string inbox, outbox;
   std::string team;
   double timeoutSeconds = 10;
@@ -284,7 +285,17 @@ bool printReply(const SpeechAct& reply) {
 
 int runTeach(const TeachOptions& o) {
   const Identity self = loadIdentity(o.identity);
-  const Peer agentPeer = loadPeer(o.to, PeerRole::Teammate);
+  Peer agentPeer;
+  if (!o.to.empty()) {
+    agentPeer = loadPeer(o.to, PeerRole::Teammate);
+  } else {
+    const auto id = AgentId::parse(o.agentId);
+    if (!id || !id->valid()) {
+      throw InputError("--agent-id '" + o.agentId + "' is no agent id");
+    }
+    net::checkZ85Key(o.agentKey, "--agent-key");
+    agentPeer = Peer{*id, "agent " + o.agentId, o.agentKey, PeerRole::Teammate};
+  }
   Directory peers;
   peers.add(agentPeer);
   SystemClock clock;
@@ -363,7 +374,13 @@ void addDialogueCommands(CLI::App& app) {
       "Send Inform, Query or Command to an agent and print the replies (exit 1 if any "
       "was refused or unanswered)");
   t->add_option("--identity", teach->identity, "Your identity file (NAME.id)")->required();
-  t->add_option("--to", teach->to, "The agent's public identity file (NAME.pub)")->required();
+  auto* to = t->add_option("--to", teach->to, "The agent's public identity file (NAME.pub)");
+  auto* agentId = t->add_option("--agent-id", teach->agentId, "The agent's id (instead of --to)");
+  auto* agentKey = t->add_option("--agent-key", teach->agentKey,
+                                 "The agent's public key, Z85 (with --agent-id)");
+  agentId->needs(agentKey);
+  agentKey->needs(agentId);
+  to->excludes(agentId);
   t->add_option("--inbox", teach->inbox, "The agent's inbox address")->required();
   t->add_option("--outbox", teach->outbox, "The agent's outbox address")->required();
   t->add_option("--team", teach->team, "Team key to encrypt the transport with");
@@ -373,6 +390,9 @@ void addDialogueCommands(CLI::App& app) {
                 "inform TEXT | exception TEXT | query TEMPLATES | extend RULES [| TEMPLATES] | "
                 "command NAME [key=value...]; none: one action a line from standard input");
   t->callback([teach] {
+    if (teach->to.empty() && teach->agentId.empty()) {
+      throw InputError("say which agent: --to NAME.pub, or --agent-id ID --agent-key KEY");
+    }
     const int code = runTeach(*teach);
     if (code != 0) {
       throw CLI::RuntimeError(code);

@@ -54,6 +54,13 @@ start_agent
 expect 0 '^accepted: taught' teach alice inform 'graspable(X) :- cup(X).'
 expect 0 'in all models: graspable\(c1\) graspable\(c2\)' teach alice query 'graspable(wildcard)'
 expect 1 'refused: .*syntax error' teach alice inform 'broken(X :- cup(X).'
+# The agent by id and key instead of its .pub file.
+shown=$("$knowteam" identity show "$work/leonardo.pub")
+id=$(awk '/^id /{print $2}' <<<"$shown"); key=$(awk '/^public key /{print $3}' <<<"$shown")
+expect 0 'in all models: cup\(c1\)' "$knowteam" teach --identity "$work/alice.id" --agent-id "$id" \
+  --agent-key "$key" --inbox "ipc://$work/inbox" --outbox "ipc://$work/outbox" query 'cup(c1)'
+expect 2 'agent-key' "$knowteam" teach --identity "$work/alice.id" --agent-id "$id" \
+  --inbox "ipc://$work/inbox" --outbox "ipc://$work/outbox" query 'cup(c1)'
 expect 0 'in all models: graspable\(c1\) graspable\(c2\)' teach alice query 'graspable(wildcard)'
 
 kill -TERM "$agent_pid"; wait "$agent_pid" || true; agent_pid=
