@@ -1,6 +1,7 @@
 #include "ClingoText.hpp"
 
-#include <regex>
+#include <cctype>
+#include <optional>
 
 namespace knowteam::kb {
 
@@ -84,28 +85,73 @@ std::string renameOrigin(std::string message, std::string_view origin) {
   return message;
 }
 
+namespace {
+
+struct Position {
+  std::size_t line = 0;
+  std::size_t column = 0;
+  std::size_t end = 0;  // just after "line:column[-range]: "
+};
+
+std::size_t digits(const std::string& text, std::size_t at) {
+  std::size_t n = 0;
+  while (at + n < text.size() && std::isdigit(static_cast<unsigned char>(text[at + n]))) {
+    ++n;
+  }
+  return n;
+}
+
+// "12:5-9: " or "12:5-13:2: " or "12:5" at `at`; nullopt if the text there is none of them.
+std::optional<Position> parsePosition(const std::string& text, std::size_t at) {
+  Position p;
+  const auto lineDigits = digits(text, at);
+  if (lineDigits == 0 || at + lineDigits >= text.size() || text[at + lineDigits] != ':') {
+    return std::nullopt;
+  }
+  const auto columnAt = at + lineDigits + 1;
+  const auto columnDigits = digits(text, columnAt);
+  if (columnDigits == 0) {
+    return std::nullopt;
+  }
+  p.line = std::stoul(text.substr(at, lineDigits));
+  p.column = std::stoul(text.substr(columnAt, columnDigits));
+  auto end = columnAt + columnDigits;
+  if (end < text.size() && text[end] == '-') {
+    ++end;
+    while (end < text.size() &&
+           (std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == ':')) {
+      ++end;
+    }
+    if (end > 0 && text[end - 1] == ':') {
+      --end;  // the colon before the message
+    }
+  }
+  if (text.compare(end, 2, ": ") == 0) {
+    end += 2;
+  }
+  p.end = end;
+  return p;
+}
+
+}  // namespace
+
 InputError clingoInputError(std::string message, std::string_view origin,
                             std::string_view section) {
   Location where;
   where.file = std::string(origin);
   where.element = "section " + std::string(section);
   // clingo's positions read "origin:line:column[-column]" or "origin:line:column-line:column".
-  std::string pattern;
-  for (char c : origin) {
-    if (std::string_view("\\^$.|?*+()[]{}").find(c) != std::string_view::npos) {
-      pattern += '\\';
+  const std::string prefix = std::string(origin) + ":";
+  for (auto at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at + 1)) {
+    if (const auto position = parsePosition(message, at + prefix.size())) {
+      where.line = position->line;
+      where.column = position->column;
+      // The location leads the error's text already; drop clingo's copy at the very start.
+      if (at == 0) {
+        message.erase(0, position->end);
+      }
+      break;
     }
-    pattern += c;
-  }
-  std::smatch match;
-  if (std::regex_search(message, match, std::regex(pattern + ":([0-9]+):([0-9]+)"))) {
-    where.line = std::stoul(match[1].str());
-    where.column = std::stoul(match[2].str());
-  }
-  // The location leads the error's text already; drop clingo's copy of it at the very start.
-  if (std::regex_search(message, match,
-                        std::regex("^" + pattern + ":[0-9]+:[0-9]+(-[0-9:]+)?: "))) {
-    message = message.substr(static_cast<std::size_t>(match.length(0)));
   }
   return InputError(std::move(message), where);
 }

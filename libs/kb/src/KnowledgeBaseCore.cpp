@@ -1,8 +1,8 @@
 #include "KnowledgeBaseCore.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
-#include <regex>
 
 namespace knowteam::kb {
 
@@ -25,8 +25,17 @@ std::vector<char const*> cStrings(const std::vector<std::string>& strings) {
 }
 
 bool isIdentifier(const std::string& name) {
-  static const std::regex identifier("_*[a-z][A-Za-z0-9_']*");
-  return std::regex_match(name, identifier);
+  // clingo's identifiers: _*[a-z][A-Za-z0-9_']*
+  std::size_t i = 0;
+  while (i < name.size() && name[i] == '_') {
+    ++i;
+  }
+  if (i == name.size() || !std::islower(static_cast<unsigned char>(name[i]))) {
+    return false;
+  }
+  return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(i), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '\'';
+  });
 }
 
 // Where in `text` a rule defines an atom of signature `wanted`, to say where a redefinition is.
@@ -50,10 +59,26 @@ std::optional<Clingo::Location> definitionOf(const std::string& text, const Sign
   return found;
 }
 
+// Clingo::Control's constructor leaks its implementation when clingo refuses the options
+// (clingo.hh 5.4.1 allocates it before calling clingo_control_new), so bad options are caught
+// here with the C API first.
+void checkClingoArgs(const std::vector<std::string>& clingoArgs) {
+  auto args = cStrings(clingoArgs);
+  clingo_control_t* control = nullptr;
+  if (!clingo_control_new(args.data(), args.size(), nullptr, nullptr, 20, &control)) {
+    const char* message = clingo_error_message();
+    throw InputError(std::string("clingo refused its options: ") +
+                     (message ? message : "unknown error"));
+  }
+  clingo_control_free(control);
+}
+
 }  // namespace
 
 KnowledgeBaseCore::KnowledgeBaseCore(KnowledgeBaseOptions options)
-    : options_(std::move(options)), log_(options_.log), control_(makeControl()) {
+    : options_(std::move(options)), log_(options_.log) {
+  checkClingoArgs(options_.clingoArgs);
+  control_ = makeControl();
   if (options_.journal.empty()) {
     return;
   }
@@ -189,9 +214,13 @@ void KnowledgeBaseCore::failGround(const std::exception& e, const std::vector<Pr
   Location where{{}, 0, 0, "ground " + partsText(parts)};
   // clingo says "redefinition of atom <'a(1)',7>" without a position: find the rule that
   // defines it in the sections being grounded, newest text first.
-  std::smatch match;
-  if (std::regex_search(message, match, std::regex("redefinition of atom <'(.*)',[0-9]+>"))) {
-    const std::string atom = match[1].str();  // before `message`, which match points into, changes
+  constexpr std::string_view kRedefinition = "redefinition of atom <'";
+  const auto found = message.find(kRedefinition);
+  const auto close =
+      found == std::string::npos ? found : message.rfind("',", message.find('>', found));
+  if (found != std::string::npos && close != std::string::npos && close > found) {
+    const auto begin = found + kRedefinition.size();
+    const std::string atom = message.substr(begin, close - begin);
     message = "error: " + message +
               " (it is defined in an earlier grounding step, and clingo's module property "
               "forbids defining it again)";
