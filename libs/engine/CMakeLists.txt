@@ -12,6 +12,7 @@ knowteam_add_library(engine
     src/io/PlanLoader.cpp
     src/allocation/LocalTaskAllocator.cpp
     src/allocation/StaticRoleAllocator.cpp
+    src/runtime/BehaviourPool.cpp
     src/runtime/BehaviourRun.cpp
     src/runtime/Blackboard.cpp
     src/runtime/Engine.cpp

@@ -1,4 +1,5 @@
 // Plan success semantics (thesis Figure 3.5), binding at start, threads, snapshots, rule log.
+#include <atomic>
 #include <future>
 
 #include "EngineFixture.hpp"
@@ -147,6 +148,50 @@ TEST_F(EngineFixture, BehavioursRunOnTheirOwnThreads) {
   EXPECT_NE(future.get(), std::this_thread::get_id());
   engine->step();
   EXPECT_TRUE(applied(Rule::BSuccess)) << log();
+}
+
+TEST_F(EngineFixture, BehavioursShareAPoolOfThreads) {
+  plans.plan(1000, "Master", true);
+  plans.ep(1000, 3000, 2000);
+  plans.state(1000, 2000, "S", "State", {5000, 5000, 5000});
+  plans.behaviour(5000, "Signal", 30);
+  std::vector<std::promise<std::thread::id>> ran(3);
+  std::atomic<std::size_t> next{0};
+  registry.addBehaviour("Signal", [&] { return std::make_unique<Signal>(&ran[next++]); });
+  EngineOptions options;
+  options.threading = BehaviourThreading::Pool;
+  options.poolThreads = 2;
+  start(options);
+  engine->step();
+  for (auto& p : ran) {
+    auto future = p.get_future();
+    ASSERT_EQ(future.wait_for(std::chrono::seconds(10)), std::future_status::ready);
+    EXPECT_NE(future.get(), std::this_thread::get_id());
+  }
+  engine->step();
+  EXPECT_EQ(count(Rule::BSuccess), 3u) << log();
+}
+
+TEST_F(EngineFixture, PoolRunsBehavioursAtTheirFrequencyOnSimulatedTime) {
+  plans.plan(1000, "Master", true);
+  plans.ep(1000, 3000, 2000);
+  plans.state(1000, 2000, "S", "State", {5000});
+  plans.behaviour(5000, "RunFor", 10);
+  EngineOptions options;
+  options.threading = BehaviourThreading::Pool;
+  options.poolThreads = 1;
+  start(options);
+  const TimePoint started = clock.now();
+  engine->step();  // starts RunFor (1 s by default); its first run is due now
+  // Moves time on until the pool has run the behaviour past its second (bounded).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!applied(Rule::BSuccess) && std::chrono::steady_clock::now() < deadline) {
+    clock.advance(100ms);
+    engine->step();
+    std::this_thread::yield();
+  }
+  EXPECT_TRUE(applied(Rule::BSuccess)) << log();
+  EXPECT_GE(clock.now() - started, std::chrono::seconds(1));
 }
 
 TEST_F(EngineFixture, PlaceholdersAreBoundByConfiguration) {

@@ -3,8 +3,12 @@
 namespace knowteam::engine {
 
 BehaviourRun::BehaviourRun(std::unique_ptr<Behaviour> behaviour,
-                           std::unique_ptr<BehaviourContext> context, BehaviourThreading threading)
-    : behaviour_(std::move(behaviour)), context_(std::move(context)), threading_(threading) {
+                           std::unique_ptr<BehaviourContext> context, BehaviourThreading threading,
+                           BehaviourPool* pool)
+    : behaviour_(std::move(behaviour)),
+      context_(std::move(context)),
+      threading_(threading),
+      pool_(pool) {
   const int frequency = context_->behaviour().frequency;
   if (frequency > 0) {
     period_ = std::chrono::duration_cast<Duration>(std::chrono::duration<double>(1.0 / frequency));
@@ -21,7 +25,26 @@ void BehaviourRun::start() {
   nextDue_ = context_->startTime() + std::chrono::milliseconds(context_->behaviour().deferringMs);
   if (threading_ == BehaviourThreading::Threads) {
     thread_ = std::jthread([this](std::stop_token stop) { loop(stop); });
+  } else if (threading_ == BehaviourThreading::Pool && pool_ != nullptr) {
+    poolJob_ = pool_->add(nextDue_, [this] { return poolStep(); });
   }
+}
+
+// One call on a pool thread; the next due time, or nothing when done.
+std::optional<TimePoint> BehaviourRun::poolStep() {
+  if (outcome() != 0) {
+    return std::nullopt;
+  }
+  runOnce();
+  if (period_ == Duration::zero() || outcome() != 0) {
+    return std::nullopt;
+  }
+  nextDue_ += period_;
+  const TimePoint now = context_->clock().now();
+  if (nextDue_ <= now) {
+    nextDue_ = now + period_;
+  }
+  return nextDue_;
 }
 
 void BehaviourRun::runOnce() {
@@ -70,6 +93,10 @@ void BehaviourRun::stop() {
   if (thread_.joinable()) {
     thread_.request_stop();
     thread_.join();
+  }
+  if (poolJob_ != 0) {
+    pool_->remove(poolJob_);
+    poolJob_ = 0;
   }
   behaviour_->terminate(*context_);
 }

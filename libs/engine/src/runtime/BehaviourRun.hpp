@@ -3,6 +3,7 @@
 #include <memory>
 #include <thread>
 
+#include "BehaviourPool.hpp"
 #include "knowteam/engine/runtime/Behaviour.hpp"
 #include "knowteam/engine/runtime/EngineOptions.hpp"
 
@@ -13,8 +14,9 @@ namespace knowteam::engine {
 // calls it once. Deferring delays the first call.
 class BehaviourRun {
  public:
+  // `pool` is used (and must outlive the run) in BehaviourThreading::Pool.
   BehaviourRun(std::unique_ptr<Behaviour> behaviour, std::unique_ptr<BehaviourContext> context,
-               BehaviourThreading threading);
+               BehaviourThreading threading, BehaviourPool* pool = nullptr);
   ~BehaviourRun();
   BehaviourRun(const BehaviourRun&) = delete;
   BehaviourRun& operator=(const BehaviourRun&) = delete;
@@ -31,6 +33,7 @@ class BehaviourRun {
  private:
   void runOnce();
   void loop(std::stop_token stop);
+  std::optional<TimePoint> poolStep();
 
   std::unique_ptr<Behaviour> behaviour_;
   std::unique_ptr<BehaviourContext> context_;
@@ -41,6 +44,8 @@ class BehaviourRun {
   bool stopped_ = false;
   bool done_ = false;  // inline: run once and finished
   std::jthread thread_;
+  BehaviourPool* pool_ = nullptr;
+  std::uint64_t poolJob_ = 0;
 };
 
 }  // namespace knowteam::engine

@@ -50,6 +50,9 @@ RuleBook::RuleBook(Engine& engine) : engine_(engine) {
     }
   }
   bind();
+  if (engine_.options_.threading == BehaviourThreading::Pool) {
+    pool_ = std::make_unique<BehaviourPool>(engine_.clock_, engine_.options_.poolThreads);
+  }
 }
 
 RuleBook::~RuleBook() {
@@ -604,8 +607,8 @@ void RuleBook::startBehaviour(RunningPlan& b) {
   const auto& factory = behaviours_.at(b.behaviour_);
   auto context = std::make_unique<BehaviourContext>(*b.behaviour_, b.parameters_, b.blackboard_,
                                                     engine_.world_, engine_.clock_);
-  b.run_ =
-      std::make_unique<BehaviourRun>(factory(), std::move(context), engine_.options_.threading);
+  b.run_ = std::make_unique<BehaviourRun>(factory(), std::move(context), engine_.options_.threading,
+                                          pool_.get());
   b.run_->start();
   b.status_ = PlanStatus::Running;
   b.run_->poll(now_);  // inline mode: the first run happens in the iteration that starts it

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "BehaviourPool.hpp"
 #include "knowteam/engine/runtime/Engine.hpp"
 
 namespace knowteam::engine {
@@ -77,6 +78,7 @@ class RuleBook {
   void publishTree();
 
   Engine& engine_;
+  std::unique_ptr<BehaviourPool> pool_;  // BehaviourThreading::Pool; outlives every run
   const model::Plan* master_ = nullptr;
   std::unique_ptr<RunningPlan> root_;
   const model::Role* role_ = nullptr;

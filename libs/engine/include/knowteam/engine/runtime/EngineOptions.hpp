@@ -11,6 +11,7 @@ namespace knowteam::engine {
 enum class BehaviourThreading {
   Inline,   // behaviours run on the engine thread, inside step(): deterministic (tests, simulation)
   Threads,  // each running behaviour on a thread of its own, at its frequency
+  Pool,     // behaviours share EngineOptions::poolThreads worker threads, at their frequencies
 };
 
 struct EngineOptions {
@@ -18,6 +19,7 @@ struct EngineOptions {
   std::string masterPlan;  // name of the top-level plan
   std::string role;        // role name; empty: the first role of the default role set
   BehaviourThreading threading = BehaviourThreading::Inline;
+  std::size_t poolThreads = 4;  // BehaviourThreading::Pool
   // Rule applications per running plan and iteration (ALICA's MaxRuleApplications).
   int maxRuleApplications = 20;
   // Retry counts of the repair rules: BRedo restarts a failed behaviour this many times before
