@@ -33,10 +33,10 @@ test-tsan: setup
 bench: build
 	@for b in $(BUILD)/bin/bench/*; do echo "== $$b"; "$$b" $(BUILD)/bench || exit 1; done
 
-# The longest real end-to-end path the project has so far: an ASP program through the knowledge
-# base library, printing its answer sets.
+# The longest real end-to-end paths the project has so far (scripts/demo.sh): the knowledge base,
+# the ALICA engine, and a robot taught over the middleware.
 demo: build
-	@$(BUILD)/bin/knowteam kb solve examples/asp/colouring.lp --models 0
+	@bash scripts/demo.sh $(BUILD)/bin/knowteam
 
 clean:
 	rm -rf $(BUILD)
