@@ -38,7 +38,7 @@ TEST(SpeechAct, RoundTripsThroughCapnProto) {
   SpeechAct answer;
   answer.performative = Performative::Inform;
   answer.content = Answer{{"a(1)"}, {"a(1)", "b"}, 2};
-  const auto& a = std::get<Answer>(decode(encode(answer)).content);
+  const Answer a = std::get<Answer>(decode(encode(answer)).content);
   EXPECT_EQ(a.inSome, (std::vector<std::string>{"a(1)", "b"}));
   EXPECT_EQ(a.models, 2u);
 }
