@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "Commands.hpp"
+#include "TextFile.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/core/SystemClock.hpp"
 #include "knowteam/dialogue/DialogueAgent.hpp"
@@ -129,16 +130,6 @@ AgentConfig loadAgentConfig(const fs::path& file) {
   return c;
 }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError("cannot open the file", Location(path.string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void runAgent(const std::string& configFile) {
   // Block the stop signals before any thread starts, so that only sigtimedwait below sees them.
   sigset_t stopSignals;
@@ -158,7 +149,7 @@ void runAgent(const std::string& configFile) {
   kb::KnowledgeBase kb(kbOptions);
   if (firstStart) {
     for (const auto& program : config.programs) {
-      kb.add("base", {}, readFile(program), program.string());
+      kb.add("base", {}, readTextFile(program.string()), program.string());
     }
     kb.ground("base");
   }

@@ -7,22 +7,13 @@
 #include "Commands.hpp"
 #include "KbSession.hpp"
 #include "KbShell.hpp"
+#include "TextFile.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/kb/KnowledgeBase.hpp"
 
 namespace knowteam::cli {
 
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError("cannot open the file", Location{path});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 struct KbOptions {
   std::vector<std::string> files;
@@ -45,7 +36,7 @@ kb::KnowledgeBaseOptions knowledgeBaseOptions(const KbOptions& options) {
 void runSolve(const KbOptions& options) {
   kb::KnowledgeBase kb(knowledgeBaseOptions(options));
   for (const auto& file : options.files) {
-    kb.add("base", {}, readFile(file), file);
+    kb.add("base", {}, readTextFile(file), file);
   }
   kb.ground("base");
   kb::SolveOptions solve;

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "TextFile.hpp"
 #include "knowteam/core/Error.hpp"
 
 namespace knowteam::cli {
@@ -85,16 +86,6 @@ std::string joinSymbols(const std::vector<Clingo::Symbol>& symbols) {
     line += (line.empty() ? "" : " ") + a;
   }
   return line;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError("cannot open the file", Location{path});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 void needWords(const std::vector<std::string>& w, std::size_t n, const char* usage) {
@@ -208,7 +199,7 @@ void KbSession::execute(const std::string& command, const std::string& text) {
       const auto path = std::filesystem::path(w[2]).is_relative() && !directory_.empty()
                             ? directory_ / w[2]
                             : std::filesystem::path(w[2]);
-      kb_.add(section, names, readFile(path.string()), w[2]);
+      kb_.add(section, names, readTextFile(path.string()), w[2]);
     } else {
       kb_.add(section, names, text.empty() ? rest(2) : text, "<" + section + ">");
     }

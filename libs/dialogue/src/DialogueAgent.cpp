@@ -13,12 +13,6 @@ std::string topicOf(AgentId id) {
   return "act/" + id.toString();
 }
 
-std::int64_t wallNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 net::PublisherOptions publisherOptions(const Identity& self, const DialogueAgentOptions& o) {
   net::PublisherOptions p;
   p.name = self.name + "/dialogue";
@@ -116,7 +110,7 @@ SpeechAct DialogueAgent::makeAct(AgentId to, Performative performative, Content 
   act.sender = self_.id;
   act.receivers = {to};
   act.performative = performative;
-  act.timeNs = wallNowNs();
+  act.timeNs = wallClockNs();
   act.content = std::move(content);
   checkShape(act);
   return act;
@@ -205,7 +199,7 @@ std::size_t DialogueAgent::askTeam(const std::string& templates, BeliefStore& be
       }
       ++answered;
       // The teammate's clock says when it knew it; translate to our clock by the age of the act.
-      const auto age = std::chrono::nanoseconds(wallNowNs() - reply.timeNs);
+      const auto age = std::chrono::nanoseconds(wallClockNs() - reply.timeNs);
       const TimePoint knownAt = clock_.now() - std::max(age, std::chrono::nanoseconds(0));
       for (const auto& text : answer->inAll) {
         beliefs.told(Clingo::parse_term(text.c_str()), peer->id, knownAt);

@@ -12,12 +12,6 @@ namespace knowteam::dialogue {
 
 namespace {
 
-std::int64_t wallNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 std::vector<std::string> texts(const std::vector<Clingo::Symbol>& symbols) {
   std::vector<std::string> out;
   out.reserve(symbols.size());
@@ -82,7 +76,7 @@ SpeechAct DialogueManager::handle(const SpeechAct& request, const Peer& from) {
   reply.sender = self_;
   reply.receivers = {from.id};
   reply.performative = Performative::Inform;
-  reply.timeNs = wallNowNs();
+  reply.timeNs = wallClockNs();
   try {
     checkShape(request);
     if (request.answers != 0) {
@@ -154,14 +148,13 @@ Status DialogueManager::overrideConflicts(Clingo::Symbol guard,
   // Switch earlier Informs off, newest first, until the knowledge base is consistent; then switch
   // back on every one that is not needed off.
   std::vector<Clingo::Symbol> off;
-  for (auto it = earlier.rbegin(); it != earlier.rend(); ++it) {
+  bool restored = false;
+  for (auto it = earlier.rbegin(); it != earlier.rend() && !restored; ++it) {
     kb_.assignExternal(*it, Clingo::TruthValue::False);
     off.push_back(*it);
-    if (consistent()) {
-      break;
-    }
+    restored = consistent();
   }
-  if (!consistent()) {
+  if (!restored) {
     for (auto g : off) {
       kb_.assignExternal(g, Clingo::TruthValue::True);
     }

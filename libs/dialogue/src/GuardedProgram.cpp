@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "knowteam/core/Error.hpp"
+#include "knowteam/kb/ClingoText.hpp"
 #include "knowteam/kb/ExtensionRewriter.hpp"
 
 namespace knowteam::dialogue {
@@ -10,14 +11,6 @@ namespace knowteam::dialogue {
 namespace {
 
 namespace ast = Clingo::AST;
-
-std::string withOrigin(std::string message, std::string_view origin) {
-  for (auto pos = message.find("<string>"); pos != std::string::npos;
-       pos = message.find("<string>", pos + origin.size())) {
-    message.replace(pos, 8, origin);
-  }
-  return message;
-}
 
 ast::BodyLiteral guardLiteral(const Clingo::Location& at, Clingo::Symbol guard) {
   return ast::BodyLiteral{at, ast::Sign::None,
@@ -51,19 +44,14 @@ const char* refusedKind(const ast::Statement& s) {
 }  // namespace
 
 GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin) {
-  std::vector<std::string> messages;
+  kb::MessageLog messages;
   std::vector<ast::Statement> statements;
   const std::string text(rules);
   try {
     Clingo::parse_program(
-        text.c_str(), [&](const ast::Statement& s) { statements.push_back(s); },
-        [&](Clingo::WarningCode, char const* m) { messages.emplace_back(m); });
+        text.c_str(), [&](const ast::Statement& s) { statements.push_back(s); }, messages.logger());
   } catch (const std::exception& e) {
-    std::string message;
-    for (const auto& m : messages) {
-      message += (message.empty() ? "" : "\n") + m;
-    }
-    throw InputError(withOrigin(message.empty() ? e.what() : message, origin));
+    throw InputError(kb::renameOrigin(messages.joined(e.what()), origin));
   }
 
   GuardedProgram out;

@@ -3,6 +3,7 @@
 #include <capnp/message.h>
 #include <capnp/serialize.h>
 
+#include <chrono>
 #include <cstring>
 
 #include "knowteam/core/Error.hpp"
@@ -22,6 +23,12 @@ const char* toString(Performative p) {
       return "Inform";
   }
   return "?";
+}
+
+std::int64_t wallClockNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
 void checkShape(const SpeechAct& act) {

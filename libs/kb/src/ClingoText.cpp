@@ -1,4 +1,4 @@
-#include "ClingoText.hpp"
+#include "knowteam/kb/ClingoText.hpp"
 
 #include <cctype>
 #include <optional>

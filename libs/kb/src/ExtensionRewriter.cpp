@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "ClingoText.hpp"
+#include "knowteam/kb/ClingoText.hpp"
 
 namespace knowteam::kb {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <set>
 
-#include "ClingoText.hpp"
 #include "knowteam/core/Error.hpp"
+#include "knowteam/kb/ClingoText.hpp"
 
 namespace knowteam::kb {
 

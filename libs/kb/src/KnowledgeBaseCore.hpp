@@ -9,9 +9,9 @@
 #include <set>
 #include <unordered_map>
 
-#include "ClingoText.hpp"
 #include "Journal.hpp"
 #include "Operation.hpp"
+#include "knowteam/kb/ClingoText.hpp"
 #include "knowteam/kb/ExtensionRewriter.hpp"
 #include "knowteam/kb/KnowledgeBase.hpp"
 

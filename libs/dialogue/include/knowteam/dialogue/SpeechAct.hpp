@@ -54,6 +54,9 @@ struct SpeechAct {
   Content content;
 };
 
+// Now on the wall clock, ns since the Unix epoch: what SpeechAct::timeNs holds.
+std::int64_t wallClockNs();
+
 // Cap'n Proto bytes of a speech act, and back. decode() throws InputError for bytes that are no
 // speech act, or whose performative does not fit its content.
 std::vector<std::byte> encode(const SpeechAct& act);
