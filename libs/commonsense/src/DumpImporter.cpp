@@ -110,7 +110,7 @@ class LineImporter {
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(f[4]);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument(std::string("the json column is not JSON: ") + e.what());
     }
     if (!j.is_object()) {
