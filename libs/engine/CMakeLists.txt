@@ -10,7 +10,8 @@ knowteam_add_library(engine
     src/io/ModelValidator.cpp
     src/io/PlanFileParser.cpp
     src/io/PlanLoader.cpp
-    src/allocation/LocalTaskAllocator.cpp
+    src/allocation/BestFirstTaskAllocator.cpp
+    src/allocation/CapabilityRoleAllocator.cpp
     src/allocation/StaticRoleAllocator.cpp
     src/runtime/BehaviourPool.cpp
     src/runtime/BehaviourRun.cpp
@@ -19,9 +20,15 @@ knowteam_add_library(engine
     src/runtime/ImplementationRegistry.cpp
     src/runtime/Rule.cpp
     src/runtime/RuleBook.cpp
+    src/runtime/RuleBookTeam.cpp
     src/runtime/RunningPlan.cpp
     src/runtime/Snapshot.cpp
     src/runtime/StandardLibrary.cpp
+    src/sync/TeamSyncModule.cpp
+    src/team/InProcessTeamNetwork.cpp
+    src/team/PlanHash.cpp
+    src/team/TeamHarness.cpp
+    src/team/TeamObserver.cpp
   DEPS knowteam::core nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
 knowteam_add_test(engine_tests LABEL engine

@@ -225,6 +225,18 @@ TEST(BrokenFiles, EveryErrorIsCollected) {
   EXPECT_GE(result.errors(), 3u);
 }
 
+// Found by fuzz_plan_loader: a number beyond every JSON number type is an out_of_range
+// exception of the JSON parser, not a parse_error; it must still be a diagnostic.
+TEST(BrokenFiles, NumberTooLargeIsAnErrorNotACrash) {
+  const auto result = io::PlanLoader().loadTexts(
+      {{"Huge.pty", R"({"id": 1402e89580756, "name": "Huge", "plans": []})"}});
+  EXPECT_FALSE(result.ok());
+  ASSERT_EQ(result.diagnostics.size(), 1u);
+  EXPECT_EQ(result.diagnostics[0].file, "Huge.pty");
+  EXPECT_NE(result.diagnostics[0].reason.find("invalid JSON"), std::string::npos)
+      << result.diagnostics[0].toString();
+}
+
 TEST(BrokenFiles, UnknownFieldIsAWarningNotAnError) {
   auto texts = readAll(k2020);
   for (auto& t : texts) {

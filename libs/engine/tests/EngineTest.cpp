@@ -260,7 +260,9 @@ TEST_F(EngineFixture, PlanTreeInfoGoesOutWhenTheTreeChanges) {
   RecordingChannel channel;
   EngineSeams seams;
   seams.teamChannel = &channel;
-  start({}, seams);
+  EngineOptions options;
+  options.planTreeMaxInterval = std::chrono::seconds(10);  // only changes, no heartbeats
+  start(options, seams);
   steps(3);
   engine->world().set("go", true);
   steps(2);
@@ -274,7 +276,7 @@ TEST_F(EngineFixture, PlanTreeInfoGoesOutWhenTheTreeChanges) {
   EXPECT_EQ(infos[0].stateIds, std::vector<model::ElementId>{2000});
   EXPECT_EQ(infos[1].stateIds, std::vector<model::ElementId>{2001});
   EXPECT_EQ(infos[1].succeededEntryPoints, std::vector<model::ElementId>{3000});
-  channel.receiver(PlanTreeInfo{AgentId(2), {}, {}});
+  channel.receiver(PlanTreeInfo{AgentId(2), {}, {}, {}});
   EXPECT_EQ(engine->receivedMessages(), 1u);
   engine.reset();  // the seams must outlive the engine
   EXPECT_FALSE(channel.receiver);

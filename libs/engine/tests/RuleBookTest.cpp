@@ -154,14 +154,25 @@ TEST_F(FailingSubPlan, RepairEscalatesBRedoBPropPRedoPReplacePPropPTopFail) {
   EXPECT_TRUE(find(Rule::PProp, "its fail count 1")) << log();
 }
 
-TEST_F(FailingSubPlan, PAbortOnAFailureStateThenPRedo) {
+// Thesis §3.4.2: PRedo comes before PAbort. The first time the agent reaches a failure state it
+// restarts its task without aborting the plan; the next time PAbort aborts and PReplace follows.
+TEST_F(FailingSubPlan, PRedoOnAFailureStateBeforePAbort) {
   plans.state(1001, 2011, "F", "Failure");
   plans.transition(1001, 4010, 2010, 2011, kAnyChildFailure);
-  start();
-  steps(3);
+  EngineOptions options;
+  options.behaviourRetries = 0;
+  start(options);
+  steps(12);
   ASSERT_TRUE(find(Rule::Trans, "A -> F")) << log();
-  ASSERT_TRUE(find(Rule::PAbort, "reached failure state F")) << log();
-  ASSERT_TRUE(find(Rule::PRedo, "restart task T in A")) << log();
+  const auto redo = find(Rule::PRedo, "reached failure state F: restart task T in A (fail count 1)");
+  ASSERT_TRUE(redo) << log();
+  const auto abort = find(Rule::PAbort, "reached failure state F");
+  ASSERT_TRUE(abort) << log();
+  EXPECT_GT(abort->iteration, redo->iteration) << log();
+  EXPECT_TRUE(find(Rule::PAbort, "fail count 2")) << log();
+  const auto replace = find(Rule::PReplace, "fail count 2");
+  ASSERT_TRUE(replace) << log();
+  EXPECT_GE(replace->iteration, abort->iteration);
 }
 
 TEST_F(FailingSubPlan, RetryCountsAreConfigurable) {
@@ -205,7 +216,9 @@ TEST_F(EngineFixture, NExpandWhenNoTaskIsAllowed) {
   plans.state(1001, 2010, "A");
   start();
   steps(2);
-  ASSERT_TRUE(find(Rule::Alloc, "no valid allocation for plan Forbidden")) << log();
+  // Alloc looks down the branch: the master plan's task is no valid choice, because its state's
+  // plan has none for this agent.
+  ASSERT_TRUE(find(Rule::Alloc, "no task of Master is valid")) << log();
   ASSERT_TRUE(applied(Rule::NExpand)) << log();
   EXPECT_TRUE(applied(Rule::PTopFail));
 }
@@ -294,10 +307,17 @@ TEST_F(EngineFixture, STransPassesASynchronisedTransition) {
 
 class SwitchingRoles final : public RoleAllocator {
  public:
-  const model::Role* allocate(const model::Model& m, AgentId) override {
+  std::map<AgentId, const model::Role*> allocate(const model::Model& m,
+                                                 const std::vector<AgentProfile>& team) override {
     const auto& roles = m.roleSets().front()->roles;
-    return &roles[calls_++ % roles.size()];
+    std::map<AgentId, const model::Role*> out;
+    for (const auto& a : team) {
+      out[a.id] = &roles[calls_ % roles.size()];
+    }
+    ++calls_;
+    return out;
   }
+  bool decidesForTeam() const override { return true; }
 
  private:
   std::size_t calls_ = 0;

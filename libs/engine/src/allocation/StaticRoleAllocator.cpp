@@ -3,7 +3,7 @@
 
 namespace knowteam::engine {
 
-const model::Role* StaticRoleAllocator::allocate(const model::Model& model, AgentId) {
+const model::Role* StaticRoleAllocator::role(const model::Model& model) const {
   if (!roleName_.empty()) {
     std::string known;
     for (const auto& set : model.roleSets()) {
@@ -20,6 +20,16 @@ const model::Role* StaticRoleAllocator::allocate(const model::Model& model, Agen
   }
   const auto* set = model.defaultRoleSet();
   return (set == nullptr || set->roles.empty()) ? nullptr : &set->roles.front();
+}
+
+std::map<AgentId, const model::Role*> StaticRoleAllocator::allocate(
+    const model::Model& model, const std::vector<AgentProfile>& team) {
+  const auto* r = role(model);
+  std::map<AgentId, const model::Role*> out;
+  for (const auto& a : team) {
+    out[a.id] = r;
+  }
+  return out;
 }
 
 }  // namespace knowteam::engine

@@ -57,6 +57,12 @@ const model::AbstractPlan* asAbstractPlan(const model::Element* e, ElementKind k
   }
 }
 
+// nlohmann's messages start with "[json.exception.parse_error.101] parse error at line ...: ".
+std::string withoutExceptionPrefix(const std::string& what) {
+  const auto pos = what.find(": ");
+  return pos == std::string::npos ? what : what.substr(pos + 2);
+}
+
 const std::vector<ElementKind> kAbstractPlanKinds = {
     ElementKind::Plan, ElementKind::Behaviour, ElementKind::PlanType, ElementKind::Placeholder};
 
@@ -70,13 +76,13 @@ void PlanFileParser::parseFile(const std::string& file, const std::string& text)
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     const auto [line, column] = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string reason = e.what();
-    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line ..."
-    if (const auto pos = reason.find(": "); pos != std::string::npos) {
-      reason = "invalid JSON: " + reason.substr(pos + 2);
-    }
-    diagnostics_.push_back(
-        {Diagnostic::Severity::Error, file, std::nullopt, {}, reason, line, column});
+    diagnostics_.push_back({Diagnostic::Severity::Error, file, std::nullopt, {},
+                            "invalid JSON: " + withoutExceptionPrefix(e.what()), line, column});
+    return;
+  } catch (const json::exception& e) {
+    // e.g. out_of_range for a number too large for any JSON number type ("1402e89580756")
+    diagnostics_.push_back({Diagnostic::Severity::Error, file, std::nullopt, {},
+                            "invalid JSON: " + withoutExceptionPrefix(e.what()), 0, 0});
     return;
   }
   parseDocument(doc, extensionOf(file));

@@ -13,23 +13,34 @@ Engine::Engine(const model::Model& model, const ImplementationRegistry& registry
       logger_(std::move(logger)),
       seams_(seams) {
   if (seams_.taskAllocator == nullptr) {
-    ownTaskAllocator_ = std::make_unique<LocalTaskAllocator>();
+    ownTaskAllocator_ = std::make_unique<BestFirstTaskAllocator>();
     seams_.taskAllocator = ownTaskAllocator_.get();
   }
   if (seams_.roleAllocator == nullptr) {
-    ownRoleAllocator_ = std::make_unique<StaticRoleAllocator>(options_.role);
+    if (options_.role.empty()) {
+      ownRoleAllocator_ = std::make_unique<CapabilityRoleAllocator>();
+    } else {
+      auto fixed = std::make_unique<StaticRoleAllocator>(options_.role);
+      // Fail at construction, not in the first iteration, for an unknown role name.
+      fixed->role(model_);
+      ownRoleAllocator_ = std::move(fixed);
+    }
     seams_.roleAllocator = ownRoleAllocator_.get();
-    // Fail at construction, not in the first iteration, for an unknown role name.
-    ownRoleAllocator_->allocate(model_, options_.agent);
   }
   if (seams_.syncModule == nullptr) {
-    ownSyncModule_ = std::make_unique<LocalSyncModule>();
+    if (seams_.teamChannel != nullptr) {
+      ownSyncModule_ =
+          std::make_unique<TeamSyncModule>(*seams_.teamChannel, options_.agent, options_.sync);
+    } else {
+      ownSyncModule_ = std::make_unique<LocalSyncModule>();
+    }
     seams_.syncModule = ownSyncModule_.get();
   }
   rules_ = std::make_unique<RuleBook>(*this);
   if (seams_.teamChannel != nullptr) {
-    seams_.teamChannel->setReceiver([this](const TeamMessage&) {
-      std::lock_guard lock(mutex_);
+    seams_.teamChannel->setReceiver([this](const TeamMessage& message) {
+      std::lock_guard lock(inboxMutex_);
+      inbox_.push_back(message);
       ++received_;
     });
   }
@@ -94,8 +105,24 @@ const model::Role* Engine::role() const {
 }
 
 std::size_t Engine::receivedMessages() const {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(inboxMutex_);
   return received_;
+}
+
+void Engine::setCapabilities(std::map<std::string, std::string> capabilities) {
+  std::lock_guard lock(mutex_);
+  options_.capabilities = std::move(capabilities);
+  rules_->capabilitiesChanged();
+}
+
+std::vector<AgentId> Engine::team() const {
+  std::lock_guard lock(mutex_);
+  return rules_->teamAgents();
+}
+
+const model::Role* Engine::roleOf(AgentId agent) const {
+  std::lock_guard lock(mutex_);
+  return rules_->roleOf(agent);
 }
 
 }  // namespace knowteam::engine

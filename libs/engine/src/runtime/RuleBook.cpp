@@ -4,6 +4,7 @@
 #include <set>
 
 #include "BehaviourRun.hpp"
+#include "knowteam/engine/team/PlanHash.hpp"
 
 namespace knowteam::engine {
 
@@ -50,6 +51,11 @@ RuleBook::RuleBook(Engine& engine) : engine_(engine) {
     }
   }
   bind();
+  if (engine_.seams_.teamChannel != nullptr) {
+    planHash_ = planHash(model);
+    observer_ = std::make_unique<TeamObserver>(engine_.options_.agent, planHash_,
+                                               engine_.options_.agentTimeout, engine_.logger_);
+  }
   if (engine_.options_.threading == BehaviourThreading::Pool) {
     pool_ = std::make_unique<BehaviourPool>(engine_.clock_, engine_.options_.poolThreads);
   }
@@ -181,6 +187,7 @@ void RuleBook::bind() {
 void RuleBook::iterate() {
   ++iteration_;
   now_ = engine_.clock_.now();
+  handleMessages();
   if (root_) {
     collectOutcomes(*root_);
   }
@@ -197,7 +204,9 @@ void RuleBook::iterate() {
     root_.reset();
     init();
   }
+  engine_.seams_.syncModule->tick(now_);
   publishTree();
+  announce();
 }
 
 void RuleBook::init() {
@@ -212,9 +221,25 @@ void RuleBook::init() {
 
 void RuleBook::roleAlloc() {
   teamChanged_ = false;
-  role_ = engine_.seams_.roleAllocator->allocate(engine_.model_, engine_.options_.agent);
-  log(Rule::RoleAlloc, *root_, "role " + (role_ ? role_->name : std::string("(none)")));
-  if (engine_.seams_.teamChannel != nullptr) {
+  ++teamEpoch_;
+  std::vector<AgentProfile> team{{engine_.options_.agent, engine_.options_.capabilities}};
+  if (observer_) {
+    for (const auto& [id, t] : observer_->teammates()) {
+      team.push_back({id, t.capabilities});
+    }
+  }
+  std::sort(team.begin(), team.end(),
+            [](const AgentProfile& a, const AgentProfile& b) { return a.id < b.id; });
+  auto& allocator = *engine_.seams_.roleAllocator;
+  roles_ = allocator.allocate(engine_.model_, team);
+  const auto* previous = role_;
+  role_ = roles_[engine_.options_.agent];
+  std::string detail = "role " + (role_ ? role_->name : std::string("(none)"));
+  if (team.size() > 1) {
+    detail += " in a team of " + std::to_string(team.size());
+  }
+  log(Rule::RoleAlloc, *root_, detail);
+  if (engine_.seams_.teamChannel != nullptr && (previous != role_ || iteration_ <= 1)) {
     engine_.seams_.teamChannel->send(RoleSwitch{engine_.options_.agent, role_ ? role_->id : 0});
   }
 }
@@ -259,6 +284,9 @@ bool RuleBook::applyPlanRule(RunningPlan& p) {
     return false;
   }
   updatePlanStatus(p);
+  if (p.idle_) {
+    return false;  // its parent's Adapt gives it a task when one has room
+  }
   return tSuccess(p) || transitions(p, true) || transitions(p, false) || alloc(p) || adapt(p) ||
          pTopFail(p) || pRedo(p) || pAbort(p) || pReplace(p) || pProp(p) || nExpand(p);
 }
@@ -298,15 +326,35 @@ bool RuleBook::transitions(RunningPlan& p, bool synchronised) {
     const bool conditionHolds = holds(t->condition, p, &t->keyMapping);
     if (synchronised) {
       auto& sync = *engine_.seams_.syncModule;
-      if (!sync.ready(*t->synchronisation, *t, conditionHolds, now_)) {
+      const auto decision = sync.ready(*t->synchronisation, *t, conditionHolds,
+                                       syncInvolved(*t->synchronisation), now_);
+      if (decision == SyncDecision::TimedOut) {
+        fail(p);
+        log(Rule::STrans, p,
+            "synchronisation " + nameOf(t->synchronisation) + " timed out; the plan fails (fail count " +
+                std::to_string(p.failCount_) + ")");
+        return true;
+      }
+      if (decision != SyncDecision::Pass) {
         continue;
       }
-      sync.passed(*t->synchronisation);
+      sync.passed(*t->synchronisation, now_);
     } else if (!conditionHolds) {
       continue;
     }
     const auto* from = p.state_;
+    // The optimistic assumption: teammates in this state take the transition too.
+    std::set<AgentId> followers;
+    if (observer_) {
+      for (const auto a : observer_->inState(from->id)) {
+        followers.insert(a);
+      }
+      for (const auto a : p.expected_) {
+        followers.insert(a);
+      }
+    }
     enterState(p, t->to);
+    p.expected_ = std::move(followers);
     log(synchronised ? Rule::STrans : Rule::Trans, p,
         nameOf(from) + " -> " + nameOf(t->to) + " (transition " + nameOf(t) + ")");
     return true;
@@ -321,12 +369,20 @@ bool RuleBook::alloc(RunningPlan& p) {
   if (p.entryPoint_ == nullptr) {
     // The root: which task of the master plan does the agent take?
     p.allocationNeeded_ = false;
-    const auto allocation = allocate(p, {master_}, nullptr);
+    const auto allocation = allocate(nullptr, {master_}, nullptr);
     if (!allocation) {
       p.expansionFailed_ = true;
       log(Rule::Alloc, p, "no task of " + nameOf(master_) + " is valid for this agent");
       return true;
     }
+    p.teamEpoch_ = teamEpoch_;
+    if (allocation->entryPoint == nullptr) {
+      p.idle_ = true;
+      p.utility_ = allocation->utility;
+      log(Rule::Alloc, p, "idle: every task of " + nameOf(master_) + " is full");
+      return true;
+    }
+    p.idle_ = false;
     p.entryPoint_ = allocation->entryPoint;
     p.utility_ = allocation->utility;
     enterState(p, allocation->entryPoint->state);
@@ -353,41 +409,37 @@ bool RuleBook::alloc(RunningPlan& p) {
   return true;
 }
 
+// Adapt (thesis §3.4.2): re-evaluates the allocation of the plan's own task (for the master
+// plan) and of its sub-plans: every adaptPeriod, when the team changed, when an authority
+// decided, and at once when the observed allocation has become invalid (a teammate left, two
+// took the same task). The agent switches when the allocation it holds is invalid or another is
+// better by more than the plan's utility threshold.
 bool RuleBook::adapt(RunningPlan& p) {
-  const auto period = engine_.options_.adaptPeriod;
-  if (period <= Duration::zero() || p.failHandlingNeeded_ || p.state_ == nullptr ||
-      now_ - p.lastAdapt_ < period) {
+  if (p.failHandlingNeeded_ || (p.state_ == nullptr && !p.idle_)) {
     return false;
   }
-  p.lastAdapt_ = now_;
+  const auto period = engine_.options_.adaptPeriod;
+  const bool periodic = period > Duration::zero() && now_ - p.lastAdapt_ >= period;
+  if (periodic) {
+    p.lastAdapt_ = now_;
+  }
+  const bool team = observer_ != nullptr;
+  if (p.parent_ == nullptr && p.entryPoint_ != nullptr && team &&
+      reconsider(p, nullptr, periodic || p.teamEpoch_ != teamEpoch_)) {
+    return true;
+  }
+  if (!periodic && !team) {
+    return false;
+  }
   for (auto& slot : p.children_) {
     RunningPlan& c = *slot;
     if (c.isBehaviour() || c.use_ == nullptr || c.status_ == PlanStatus::Failed ||
         c.failHandlingNeeded_ || c.retired_) {
       continue;
     }
-    const auto candidates = candidatesFor(p, resolve(c.use_->abstractPlan));
-    const auto best = allocate(p, candidates, &c);
-    if (!best || (best->plan == c.plan_ && best->entryPoint == c.entryPoint_)) {
-      continue;
+    if (reconsider(c, &p, periodic || c.teamEpoch_ != teamEpoch_)) {
+      return true;
     }
-    const double current = utilityOf(*c.plan_, *c.entryPoint_) + engine_.options_.similarityWeight;
-    if (best->utility <= current + c.plan_->utilityThreshold) {
-      continue;
-    }
-    const std::string from = c.plan_->name + "[" + nameOf(c.entryPoint_->task) + "]";
-    std::string problem;
-    auto replacement = makeChild(p, *c.use_, problem);
-    if (!replacement) {
-      continue;
-    }
-    deactivateChildren(c);
-    stopBehaviour(c);
-    slot = std::move(replacement);
-    log(Rule::Adapt, p,
-        from + " -> " + slot->plan_->name + "[" + nameOf(slot->entryPoint_->task) + "] (utility " +
-            std::to_string(slot->utility_) + ")");
-    return true;
   }
   return false;
 }
@@ -405,18 +457,39 @@ bool RuleBook::pTopFail(RunningPlan& p) {
   return true;
 }
 
+// PRedo (thesis §3.4.2) restarts the agent's task of a plan whose failure it can repair in place:
+// either the agent reached a failure state of the plan while everything else still holds (the
+// thesis's case: it comes before PAbort, so the plan is not aborted at all), or a failure came up
+// from a child (BProp, PProp, NExpand: PAbort does not apply to those, as in the ALICA engine).
+// Both only while the fail count is within EngineOptions::planRedoRetries.
 bool RuleBook::pRedo(RunningPlan& p) {
-  if (p.parent_ == nullptr || !p.failHandlingNeeded_ || p.entryPoint_ == nullptr ||
-      p.failCount_ > engine_.options_.planRedoRetries || !holds(p.plan_->runtimeCondition, p)) {
+  if (p.entryPoint_ == nullptr || p.state_ == nullptr || p.retired_) {
     return false;
+  }
+  const int retries = engine_.options_.planRedoRetries;
+  const bool reachedFailureState =
+      !p.failHandlingNeeded_ && p.state_->kind == model::StateKind::Failure;
+  std::string cause;
+  if (reachedFailureState && p.failCount_ < retries) {
+    cause = "reached failure state " + nameOf(p.state_);
+  } else if (p.failHandlingNeeded_ && p.parent_ != nullptr && p.failCount_ <= retries) {
+    cause = "failure from below";
+  } else {
+    return false;
+  }
+  if (!holds(p.plan_->runtimeCondition, p)) {
+    return false;  // PAbort's case
+  }
+  if (reachedFailureState) {
+    ++p.failCount_;
   }
   p.failHandlingNeeded_ = false;
   p.status_ = PlanStatus::Running;
   p.succeeded_.erase(p.entryPoint_);
   enterState(p, p.entryPoint_->state);
   log(Rule::PRedo, p,
-      "restart task " + nameOf(p.entryPoint_->task) + " in " + nameOf(p.state_) + " (fail count " +
-          std::to_string(p.failCount_) + ")");
+      cause + ": restart task " + nameOf(p.entryPoint_->task) + " in " + nameOf(p.state_) +
+          " (fail count " + std::to_string(p.failCount_) + ")");
   return true;
 }
 
@@ -588,7 +661,7 @@ void RuleBook::updatePlanStatus(RunningPlan& p) {
   bool success = true;
   for (const auto& ep : p.plan_->entryPoints) {
     if (ep.successRequired) {
-      const int successes = p.succeeded_.count(&ep) > 0 ? 1 : 0;
+      const int successes = (p.succeeded_.count(&ep) > 0 ? 1 : 0) + teamSuccesses(*p.plan_, ep);
       success = success && successes >= std::max(1, ep.minCardinality);
     }
   }
@@ -658,7 +731,7 @@ std::vector<const model::Plan*> RuleBook::candidatesFor(const RunningPlan& paren
 
 std::unique_ptr<RunningPlan> RuleBook::makeChild(RunningPlan& parent,
                                                  const model::AbstractPlanUse& use,
-                                                 std::string& problem) {
+                                                 std::string& problem, const Allocation* forced) {
   const auto* target = resolve(use.abstractPlan);
   if (target == nullptr) {
     problem = "placeholder " + nameOf(use.abstractPlan) + " is not bound";
@@ -689,7 +762,8 @@ std::unique_ptr<RunningPlan> RuleBook::makeChild(RunningPlan& parent,
     return child;
   }
   const auto candidates = candidatesFor(parent, target);
-  const auto allocation = allocate(parent, candidates, nullptr);
+  const auto allocation = forced != nullptr ? std::optional<Allocation>(*forced)
+                                            : allocate(&parent, candidates, nullptr);
   if (!allocation) {
     problem = "no valid allocation for " + std::string(model::toString(target->kind)) + " " +
               nameOf(target) + " (" + std::to_string(candidates.size()) + " candidate(s))";
@@ -701,48 +775,33 @@ std::unique_ptr<RunningPlan> RuleBook::makeChild(RunningPlan& parent,
   }
   child->entryPoint_ = allocation->entryPoint;
   child->utility_ = allocation->utility;
+  child->teamEpoch_ = teamEpoch_;
   const auto failed = parent.failedChildren_.find(allocation->plan->id);
   child->failCount_ = failed == parent.failedChildren_.end() ? 0 : failed->second;
+  child->status_ = PlanStatus::Running;
+  if (allocation->entryPoint == nullptr) {
+    child->idle_ = true;  // every task it may take is full
+    return child;
+  }
   child->state_ = allocation->entryPoint->state;
   child->allocationNeeded_ = true;
-  child->status_ = PlanStatus::Running;
+  // Teammates the allocation put on the same task are expected there from now on.
+  for (const auto a : allocation->agentsOn(allocation->entryPoint)) {
+    if (a != engine_.options_.agent) {
+      child->expected_.insert(a);
+    }
+  }
   return child;
 }
 
-std::optional<Allocation> RuleBook::allocate(const RunningPlan& parent,
+std::optional<Allocation> RuleBook::allocate(const RunningPlan* parent,
                                              const std::vector<const model::Plan*>& candidates,
                                              const RunningPlan* current) {
-  AllocationRequest request;
-  request.candidates = candidates;
-  request.role = role_;
-  request.failures = parent.failedChildren_;
-  if (current != nullptr && current->plan_ != nullptr) {
-    request.succeeded[current->plan_] = {current->succeeded_.begin(), current->succeeded_.end()};
-  }
-  request.conditionsHold = [this, &parent](const model::Plan& plan) {
-    return planConditionsHold(plan, parent);
-  };
-  request.utility = [this, current](const model::Plan& plan, const model::EntryPoint& ep) {
-    double u = utilityOf(plan, ep);
-    if (current != nullptr && current->plan_ == &plan && current->entryPoint_ == &ep) {
-      u += engine_.options_.similarityWeight;
-    }
-    return u;
-  };
-  return engine_.seams_.taskAllocator->allocate(request);
+  return engine_.seams_.taskAllocator->allocate(makeRequest(parent, candidates, current));
 }
 
 bool RuleBook::planConditionsHold(const model::Plan& plan, const RunningPlan& context) {
   return holds(plan.preCondition, context) && holds(plan.runtimeCondition, context);
-}
-
-double RuleBook::utilityOf(const model::Plan& plan, const model::EntryPoint& ep) {
-  const auto& o = engine_.options_;
-  double u = o.priorityWeight * (role_ != nullptr ? role_->priority(ep.task) : 0.5);
-  if (const auto it = utilities_.find(&plan); it != utilities_.end()) {
-    u += it->second->evaluate(UtilityContext{plan, ep, role_, engine_.world_});
-  }
-  return u;
 }
 
 bool RuleBook::holds(const model::Condition* c, const RunningPlan& node,
@@ -795,6 +854,8 @@ void RuleBook::snapshotNode(const RunningPlan& node, NodeSnapshot& out) const {
   if (node.entryPoint_ != nullptr) {
     out.entryPointId = node.entryPoint_->id;
     out.task = nameOf(node.entryPoint_->task);
+  } else if (node.idle_) {
+    out.task = "(idle)";
   }
   if (node.state_ != nullptr) {
     out.stateId = node.state_->id;
@@ -824,29 +885,41 @@ Snapshot RuleBook::snapshot() const {
   return s;
 }
 
+// PlanTreeInfo: when the tree changed, at most once per planTreeMinInterval; and at least once
+// per planTreeMaxInterval, so teammates know the agent is alive and where.
 void RuleBook::publishTree() {
   auto* channel = engine_.seams_.teamChannel;
-  if (channel == nullptr) {
+  if (channel == nullptr || !root_) {
     return;
   }
-  const auto states = snapshot().stateIds();
-  if (states == lastStates_) {
-    return;
-  }
-  lastStates_ = states;
-  PlanTreeInfo info{engine_.options_.agent, states, {}};
+  PlanTreeInfo info{engine_.options_.agent, {}, {}, {}};
   std::vector<const RunningPlan*> todo{root_.get()};
   while (!todo.empty()) {
     const auto* n = todo.back();
     todo.pop_back();
+    if (!n->isBehaviour() && n->state_ != nullptr && n->entryPoint_ != nullptr && !n->retired_) {
+      info.stateIds.push_back(n->state_->id);
+      info.entryPointIds.push_back(n->entryPoint_->id);
+    }
     for (const auto* ep : n->succeeded_) {
       info.succeededEntryPoints.push_back(ep->id);
     }
-    for (const auto& c : n->children_) {
-      todo.push_back(c.get());
+    for (auto it = n->children_.rbegin(); it != n->children_.rend(); ++it) {
+      todo.push_back(it->get());
     }
   }
-  channel->send(info);
+  const bool changed = !treeSent_ || info.stateIds != lastTree_.stateIds ||
+                       info.entryPointIds != lastTree_.entryPointIds ||
+                       info.succeededEntryPoints != lastTree_.succeededEntryPoints;
+  const auto since = now_ - lastTreeSent_;
+  const auto& o = engine_.options_;
+  if ((changed && (!treeSent_ || since >= o.planTreeMinInterval)) ||
+      since >= o.planTreeMaxInterval) {
+    channel->send(info);
+    lastTree_ = std::move(info);
+    lastTreeSent_ = now_;
+    treeSent_ = true;
+  }
 }
 
 }  // namespace knowteam::engine

@@ -7,6 +7,7 @@
 
 #include "BehaviourPool.hpp"
 #include "knowteam/engine/runtime/Engine.hpp"
+#include "knowteam/engine/team/TeamObserver.hpp"
 
 namespace knowteam::engine {
 
@@ -25,6 +26,9 @@ class RuleBook {
   std::uint64_t iteration() const { return iteration_; }
   const model::Role* role() const { return role_; }
   void teamChanged() { teamChanged_ = true; }
+  void capabilitiesChanged();
+  std::vector<AgentId> teamAgents() const;
+  const model::Role* roleOf(AgentId agent) const;
 
  private:
   // Binding of implementations at start.
@@ -56,10 +60,30 @@ class RuleBook {
   void init();
   void roleAlloc();
   std::unique_ptr<RunningPlan> makeChild(RunningPlan& parent, const model::AbstractPlanUse& use,
-                                         std::string& problem);
-  std::optional<Allocation> allocate(const RunningPlan& parent,
+                                         std::string& problem, const Allocation* forced = nullptr);
+  // parent null: the master plan (the whole team); current: the node being re-evaluated.
+  AllocationRequest makeRequest(const RunningPlan* parent,
+                                const std::vector<const model::Plan*>& candidates,
+                                const RunningPlan* current, int depth = 0);
+  AllocationRequest makeRequestFor(const std::vector<AgentId>& agents, const RunningPlan* parent,
+                                   const std::vector<const model::Plan*>& candidates,
+                                   const RunningPlan* current, int depth);
+  std::optional<Allocation> allocate(const RunningPlan* parent,
                                      const std::vector<const model::Plan*>& candidates,
                                      const RunningPlan* current);
+  bool canExpand(const model::Plan& plan, const model::EntryPoint& ep,
+                 const std::vector<AgentId>& agents, const RunningPlan* context, int depth);
+  std::vector<AgentId> contextAgents(const RunningPlan* parent) const;
+  std::vector<AgentInContext> describeAgents(const std::vector<AgentId>& ids,
+                                             const std::vector<const model::Plan*>& candidates,
+                                             const RunningPlan* current) const;
+  bool reconsider(RunningPlan& node, RunningPlan* parent, bool forced);
+  void switchTo(RunningPlan& node, RunningPlan* parent, const model::Plan& plan,
+                const model::EntryPoint* ep, const std::string& why);
+  void detectConflict(RunningPlan& node, const RunningPlan* parent,
+                      const AllocationRequest& request, const Allocation& mine,
+                      const std::vector<const model::EntryPoint*>& observed);
+  int teamSuccesses(const model::Plan& plan, const model::EntryPoint& ep) const;
   std::vector<const model::Plan*> candidatesFor(const RunningPlan& parent,
                                                 const model::AbstractPlan* target) const;
   void enterState(RunningPlan& p, const model::State* state);
@@ -71,11 +95,16 @@ class RuleBook {
   bool holds(const model::Condition* c, const RunningPlan& node,
              const model::KeyMapping* mapping = nullptr);
   bool planConditionsHold(const model::Plan& plan, const RunningPlan& context);
-  double utilityOf(const model::Plan& plan, const model::EntryPoint& ep);
   void collectOutcomes(RunningPlan& node);
   void log(Rule rule, const RunningPlan& node, std::string detail);
   void snapshotNode(const RunningPlan& node, NodeSnapshot& out) const;
   void publishTree();
+
+  // The team (RuleBookTeam.cpp).
+  void handleMessages();
+  void announce();
+  void storeDecision(const AllocationAuthorityInfo& info);
+  std::vector<AgentId> syncInvolved(const model::Synchronisation& sync) const;
 
   Engine& engine_;
   std::unique_ptr<BehaviourPool> pool_;  // BehaviourThreading::Pool; outlives every run
@@ -90,7 +119,24 @@ class RuleBook {
   std::map<const model::Behaviour*, ImplementationRegistry::BehaviourFactory> behaviours_;
   std::map<const model::Plan*, std::unique_ptr<UtilityFunction>> utilities_;
   std::map<const model::Placeholder*, const model::AbstractPlan*> placeholders_;
-  std::vector<model::ElementId> lastStates_;
+  // The team; observer_ is null without a team channel.
+  std::unique_ptr<TeamObserver> observer_;
+  std::uint64_t planHash_ = 0;
+  std::map<AgentId, const model::Role*> roles_;
+  std::uint64_t teamEpoch_ = 1;
+  bool announced_ = false;
+  bool announceNow_ = false;
+  TimePoint lastAnnounce_{};
+  TimePoint lastTreeSent_{};
+  bool treeSent_ = false;
+  PlanTreeInfo lastTree_;
+  std::map<AgentId, TimePoint> queried_;
+  struct Decision {
+    AllocationAuthorityInfo info;
+    TimePoint heard;
+  };
+  // Authority decisions by (parent state, plan or plantype).
+  std::map<std::pair<model::ElementId, model::ElementId>, Decision> decisions_;
 };
 
 }  // namespace knowteam::engine

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
+#include <vector>
 #include <mutex>
 #include <stop_token>
 #include <thread>
@@ -60,6 +63,9 @@ class Engine {
 
   // The team changed (agents joined or left, capabilities changed): RoleAlloc applies next.
   void notifyTeamChanged();
+  // The local agent's capabilities changed (e.g. a broken arm): announced, and RoleAlloc
+  // applies next in the whole team.
+  void setCapabilities(std::map<std::string, std::string> capabilities);
 
   Snapshot snapshot() const;
   RuleLog& ruleLog() { return log_; }
@@ -67,8 +73,12 @@ class Engine {
   std::uint64_t iteration() const;
   const model::Role* role() const;
   const EngineOptions& options() const { return options_; }
-  // Received team messages, counted until the team issue handles them.
+  // Team messages received so far.
   std::size_t receivedMessages() const;
+  // The live agents this engine knows, itself included, in id order.
+  std::vector<AgentId> team() const;
+  // The role of a teammate as this engine sees it (null: unknown or none).
+  const model::Role* roleOf(AgentId agent) const;
 
  private:
   friend class RuleBook;
@@ -80,14 +90,18 @@ class Engine {
   Logger logger_;
   Blackboard world_;
   RuleLog log_;
-  std::unique_ptr<LocalTaskAllocator> ownTaskAllocator_;
-  std::unique_ptr<StaticRoleAllocator> ownRoleAllocator_;
-  std::unique_ptr<LocalSyncModule> ownSyncModule_;
+  std::unique_ptr<TaskAllocator> ownTaskAllocator_;
+  std::unique_ptr<RoleAllocator> ownRoleAllocator_;
+  std::unique_ptr<SyncModule> ownSyncModule_;
   EngineSeams seams_;
   std::unique_ptr<RuleBook> rules_;
 
   mutable std::mutex mutex_;
   std::jthread runner_;
+
+  // Team messages wait here, from whatever thread the channel calls on, for the next iteration.
+  mutable std::mutex inboxMutex_;
+  std::vector<TeamMessage> inbox_;
   std::size_t received_ = 0;
 };
 

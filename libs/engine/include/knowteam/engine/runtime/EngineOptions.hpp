@@ -5,6 +5,7 @@
 
 #include "knowteam/core/AgentId.hpp"
 #include "knowteam/core/Time.hpp"
+#include "knowteam/engine/sync/SyncModule.hpp"
 
 namespace knowteam::engine {
 
@@ -17,7 +18,9 @@ enum class BehaviourThreading {
 struct EngineOptions {
   AgentId agent{1};
   std::string masterPlan;  // name of the top-level plan
-  std::string role;        // role name; empty: the first role of the default role set
+  // Role name (a fixed role, Alica.yaml's DefaultRole); empty: roles from capabilities
+  // (CapabilityRoleAllocator), which for an agent alone is the first role of the default set.
+  std::string role;
   BehaviourThreading threading = BehaviourThreading::Inline;
   std::size_t poolThreads = 4;  // BehaviourThreading::Pool
   // Rule applications per running plan and iteration (ALICA's MaxRuleApplications).
@@ -41,6 +44,22 @@ struct EngineOptions {
   std::string defaultCondition;
   // When true, a plan without a registered utility function is reported at start.
   bool requireUtilityFunctions = false;
+
+  // The team (used when EngineSeams::teamChannel is set; thesis §3.4.1).
+  std::string agentName;                               // for logs and monitors
+  std::map<std::string, std::string> capabilities;     // what role allocation matches roles with
+  Duration agentTimeout = std::chrono::seconds(1);     // a teammate silent this long is dropped
+  Duration announcePeriod = std::chrono::milliseconds(250);  // AgentAnnouncement heartbeat
+  // Plan-tree broadcasts: when the tree changes, but at most once per minimum interval and at
+  // least once per maximum interval.
+  Duration planTreeMinInterval = std::chrono::milliseconds(30);
+  Duration planTreeMaxInterval = std::chrono::milliseconds(250);
+  // How long the observed allocation of a plan may disagree with the local agent's before the
+  // authority (the agent with the lowest id in the plan's context) decides, and how long an
+  // authority's decision then overrides the agent's own allocation.
+  Duration conflictTimeout = std::chrono::milliseconds(300);
+  Duration authorityHold = std::chrono::seconds(2);
+  SyncOptions sync;  // synchronised transitions (TeamSyncModule)
 };
 
 }  // namespace knowteam::engine

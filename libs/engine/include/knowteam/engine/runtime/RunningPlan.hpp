@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "knowteam/core/AgentId.hpp"
 #include "knowteam/core/Time.hpp"
 #include "knowteam/engine/model/Model.hpp"
 #include "knowteam/engine/runtime/Blackboard.hpp"
@@ -49,6 +50,9 @@ class RunningPlan {
   // Entry points of this plan whose success state the local agent reached (TSuccess).
   const std::set<const model::EntryPoint*>& succeededEntryPoints() const { return succeeded_; }
   double utility() const { return utility_; }
+  // The agent holds no task of this plan: every entry point it may take is full (it waits, and
+  // Adapt gives it one when room frees up).
+  bool idle() const { return idle_; }
   // "ServeMaster/Operate/Serve"
   std::string path() const;
 
@@ -83,6 +87,17 @@ class RunningPlan {
   // the count of the one it replaces, so that repairs escalate (PRedo -> PReplace -> PProp).
   std::map<model::ElementId, int> failedChildren_;
   std::unique_ptr<BehaviourRun> run_;
+
+  // The team.
+  bool idle_ = false;
+  std::uint64_t teamEpoch_ = 0;  // the team composition this node's allocation was made for
+  // Teammates assumed to have followed the agent into its current state (the optimistic Trans
+  // assumption), until their own plan trees say otherwise.
+  std::set<AgentId> expected_;
+  // Disagreement of the observed allocation with the agent's own (conflict handling).
+  bool disagreeing_ = false;
+  TimePoint disagreeSince_{};
+  TimePoint authoritySent_{};
 };
 
 }  // namespace knowteam::engine
