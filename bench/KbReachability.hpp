@@ -5,8 +5,11 @@
 // external. The edges form chains of 10, so the closure has 5.5 N atoms when every edge is on.
 #include <clingo.hh>
 
+#include <algorithm>
+#include <chrono>
 #include <random>
 #include <string>
+#include <time.h>
 #include <vector>
 
 namespace knowteam::bench {
@@ -82,5 +85,96 @@ class EdgeWorld {
   std::vector<bool> on_;
   std::mt19937 rng_;
 };
+
+using Changes = std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>;
+
+// The externals to assign for the edges flipped this cycle.
+inline Changes flipChanges(EdgeWorld& world) {
+  Changes out;
+  for (auto i : world.flip()) {
+    out.emplace_back(onAtom(world.edges()[i]),
+                     world.on(i) ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+  }
+  return out;
+}
+
+// The same cycle with raw clingo calls, as a user who knows clingo's API would write it: the
+// externals' solver literals looked up once (clingo's look-up by symbol costs far more than the
+// assignment), assign_external, solve, copy the model's shown symbols.
+class RawCycle {
+ public:
+  explicit RawCycle(int n) : world_(n) {
+    const auto program = edgeFacts(world_.edges()) + kReachability;
+    control_.add("base", {}, program.c_str());
+    control_.ground({{"base", {}}});
+    auto atoms = control_.symbolic_atoms();
+    for (const auto& e : world_.edges()) {
+      literals_.push_back(atoms.find(onAtom(e))->literal());
+      control_.assign_external(literals_.back(), Clingo::TruthValue::True);
+    }
+  }
+
+  // One cycle; returns the model's size.
+  std::size_t cycle() {
+    for (auto i : world_.flip()) {
+      control_.assign_external(literals_[i],
+                               world_.on(i) ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+    }
+    auto handle = control_.solve();
+    for (const auto& m : handle) {
+      symbols_ = m.symbols(Clingo::ShowType::Shown);
+      break;
+    }
+    handle.get();
+    return symbols_.size();
+  }
+
+ private:
+  EdgeWorld world_;
+  Clingo::Control control_;
+  std::vector<Clingo::literal_t> literals_;
+  std::vector<Clingo::Symbol> symbols_;
+};
+
+// Wall-clock and process CPU time of one cycle. On a shared machine the wall clock includes
+// time the scheduler gave to other processes (whole 4 ms time slices); the CPU time of the
+// process (all its threads, so a worker thread's hand-offs and spins count) does not.
+struct Sample {
+  double wallNs = 0;
+  double cpuNs = 0;
+};
+
+inline double processCpuNs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+}
+
+template <typename Body>
+Sample timed(Body&& body) {
+  const double cpu0 = processCpuNs();
+  const auto wall0 = std::chrono::steady_clock::now();
+  body();
+  const auto wall1 = std::chrono::steady_clock::now();
+  const double cpu1 = processCpuNs();
+  return {std::chrono::duration<double, std::nano>(wall1 - wall0).count(), cpu1 - cpu0};
+}
+
+struct Medians {
+  double wallNs = 0;
+  double cpuNs = 0;
+};
+
+inline Medians medians(const std::vector<Sample>& samples) {
+  std::vector<double> wall;
+  std::vector<double> cpu;
+  for (const auto& s : samples) {
+    wall.push_back(s.wallNs);
+    cpu.push_back(s.cpuNs);
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+}
 
 }  // namespace knowteam::bench

@@ -1,12 +1,10 @@
 // Benchmark 1 of issue 3: externals scalability. A reachable/2 closure over N guarded edges;
-// one update cycle flips 1 % of the externals, solves and reads the model. Peer: the naive way,
-// a new clingo Control that adds, grounds and solves the current world from scratch.
+// one update cycle flips 1 % of the externals, solves and reads the model. Peers in the same run:
+// the naive way, a new clingo Control that adds, grounds and solves the current world from
+// scratch; and the same cycle with raw clingo calls (clingo's own floor for it).
 //   build/bin/bench/kb_externals [OUTDIR]
 // Goal: at N = 5000 a cycle takes at most 5 ms and at least 20 times less than the naive way.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <tuple>
 
 #include "BenchTable.hpp"
 #include "KbReachability.hpp"
@@ -18,71 +16,93 @@ namespace {
 
 volatile std::size_t sink = 0;
 
-using Clock = std::chrono::steady_clock;
+struct Result {
+  bench::Medians kb;
+  bench::Medians raw;
+  bench::Medians naive;
+};
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-// One incremental cycle and one naive cycle alternately, so that a busy machine slows both alike;
+// The three cycles in turn (rotating which goes first), so that a busy machine slows all alike;
 // medians of the cycles.
-std::pair<double, double> measurePair(int n, std::size_t cycles) {
+Result measure(int n, std::size_t cycles) {
   bench::EdgeWorld world(n);
   bench::EdgeWorld naiveWorld(n);
   const auto edges = bench::edgeFacts(world.edges());
   kb::KnowledgeBase kb;
   kb.add("base", {}, edges + bench::kReachability);
   kb.ground("base");
-  std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>> all;
+  bench::Changes all;
   for (const auto& e : world.edges()) {
     all.emplace_back(bench::onAtom(e), Clingo::TruthValue::True);
   }
   kb.assignExternals(all);
-  std::vector<double> incremental;
-  std::vector<double> naive;
-  for (std::size_t c = 0; c < cycles + 1; ++c) {
-    const auto t0 = Clock::now();
-    std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>> changes;
-    for (auto i : world.flip()) {
-      changes.emplace_back(bench::onAtom(world.edges()[i]),
-                           world.on(i) ? Clingo::TruthValue::True : Clingo::TruthValue::False);
-    }
-    kb.assignExternals(changes);
-    const auto result = kb.solve(1);
+  bench::RawCycle raw(n);
+
+  const auto kbCycle = [&] {
+    const auto result = kb.assignAndSolve(bench::flipChanges(world), 1);
     sink = sink + result.models.at(0).symbols.size();
-    const auto t1 = Clock::now();
+  };
+  const auto rawCycle = [&] { sink = sink + raw.cycle(); };
+  const auto naiveCycle = [&] {
     naiveWorld.flip();
     Clingo::Control control;
     control.add("base", {}, (edges + naiveWorld.onFacts() + bench::kReachabilityFacts).c_str());
     control.ground({{"base", {}}});
     auto handle = control.solve();
     for (const auto& m : handle) {
-      sink = sink + m.symbols(Clingo::ShowType::Shown).size();
+      const auto symbols = m.symbols(Clingo::ShowType::Shown);
+      sink = sink + symbols.size();
       break;
     }
     handle.get();
-    const auto t2 = Clock::now();
-    if (c >= 1) {
-      incremental.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-      naive.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count());
+  };
+  std::vector<bench::Sample> kbSamples;
+  std::vector<bench::Sample> rawSamples;
+  std::vector<bench::Sample> naiveSamples;
+  for (std::size_t c = 0; c < cycles + 1; ++c) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      switch ((c + k) % 3) {
+        case 0:
+          kbSamples.push_back(bench::timed(kbCycle));
+          break;
+        case 1:
+          rawSamples.push_back(bench::timed(rawCycle));
+          break;
+        default:
+          naiveSamples.push_back(bench::timed(naiveCycle));
+          break;
+      }
     }
   }
-  return {median(incremental), median(naive)};
+  // The first cycle of each warms up.
+  for (auto* samples : {&kbSamples, &rawSamples, &naiveSamples}) {
+    samples->erase(samples->begin());
+  }
+  return {bench::medians(kbSamples), bench::medians(rawSamples), bench::medians(naiveSamples)};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bench::Table table("kb_externals");
+  std::printf("%6s | %28s | %28s | %18s\n", "", "wall clock (median)", "process CPU (median)",
+              "naive / KB");
+  std::printf("%6s | %8s %8s %10s | %8s %8s %10s | %8s %9s\n", "N", "KB", "raw", "naive", "KB",
+              "raw", "naive", "wall", "CPU");
   for (int n : {100, 500, 1000, 1800, 5000, 10000}) {
-    const std::size_t cycles = n <= 1000 ? 50 : 20;
-    bench::Case c{"update cycle N=" + std::to_string(n) + " (KnowledgeBase, externals)",
-                  "naive: new Control from scratch", 0, 0};
-    std::tie(c.nsPerOp, c.peerNsPerOp) = measurePair(n, cycles);
-    std::printf("N=%5d  cycle %8.3f ms  naive %8.3f ms  naive/cycle %6.1fx\n", n, c.nsPerOp / 1e6,
-                c.peerNsPerOp / 1e6, c.peerNsPerOp / c.nsPerOp);
-    table.add(c);
+    const std::size_t cycles = n <= 1000 ? 60 : n == 5000 ? 40 : 20;
+    const auto r = measure(n, cycles);
+    std::printf("%6d | %8.3f %8.3f %10.3f | %8.3f %8.3f %10.3f | %7.1fx %8.1fx   (ms)\n", n,
+                r.kb.wallNs / 1e6, r.raw.wallNs / 1e6, r.naive.wallNs / 1e6, r.kb.cpuNs / 1e6,
+                r.raw.cpuNs / 1e6, r.naive.cpuNs / 1e6, r.naive.wallNs / r.kb.wallNs,
+                r.naive.cpuNs / r.kb.cpuNs);
+    const auto name = [n](const char* what) {
+      return "cycle N=" + std::to_string(n) + " KnowledgeBase, " + what;
+    };
+    table.add({name("wall"), "naive: new Control from scratch", r.kb.wallNs, r.naive.wallNs});
+    table.add({name("wall"), "raw clingo calls", r.kb.wallNs, r.raw.wallNs});
+    table.add({name("CPU"), "naive: new Control from scratch", r.kb.cpuNs, r.naive.cpuNs});
+    table.add({name("CPU"), "raw clingo calls", r.kb.cpuNs, r.raw.cpuNs});
   }
   table.report(bench::outputDir(argc, argv));
   return 0;

@@ -1,12 +1,11 @@
 // Benchmark 2 of issue 3: the cost of the KnowledgeBase wrapper (worker thread, bookkeeping,
 // snapshot) over raw clingo calls, on the update cycle of kb_externals (flip 1 % of the
-// externals, solve, read the model).
+// externals, solve, read the model). The raw peer looks the externals' literals up once, as a
+// user who knows clingo would (bench::RawCycle). The knowledge base runs the cycle two ways:
+// assignExternals + solve (two calls to its worker thread) and assignAndSolve (one).
 //   build/bin/bench/kb_wrapper [OUTDIR]
 // Goal: the wrapper costs at most 10 % more.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <tuple>
 
 #include "BenchTable.hpp"
 #include "KbReachability.hpp"
@@ -18,87 +17,86 @@ namespace {
 
 volatile std::size_t sink = 0;
 
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>> changes(bench::EdgeWorld& world) {
-  std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>> out;
-  for (auto i : world.flip()) {
-    out.emplace_back(bench::onAtom(world.edges()[i]),
-                     world.on(i) ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+struct Wrapped {
+  explicit Wrapped(int n) : world(n) {
+    kb.add("base", {}, bench::edgeFacts(world.edges()) + bench::kReachability);
+    kb.ground("base");
+    bench::Changes all;
+    for (const auto& e : world.edges()) {
+      all.emplace_back(bench::onAtom(e), Clingo::TruthValue::True);
+    }
+    kb.assignExternals(all);
   }
-  return out;
-}
-
-// The median cycle of each.
-std::pair<double, double> measurePair(int n, std::size_t cycles) {
-  bench::EdgeWorld wrappedWorld(n);
-  bench::EdgeWorld rawWorld(n);
-  const auto program = bench::edgeFacts(wrappedWorld.edges()) + bench::kReachability;
-
+  bench::EdgeWorld world;
   kb::KnowledgeBase kb;
-  kb.add("base", {}, program);
-  kb.ground("base");
-  Clingo::Control control;
-  control.add("base", {}, program.c_str());
-  control.ground({{"base", {}}});
-  for (const auto& e : wrappedWorld.edges()) {
-    kb.assignExternal(bench::onAtom(e), Clingo::TruthValue::True);
-    control.assign_external(bench::onAtom(e), Clingo::TruthValue::True);
-  }
-  // Blocks of cycles, alternately, so that load on the machine hits both alike; the first cycle of
-  // each block warms the caches up for that variant and is not counted.
+};
+
+struct Result {
+  bench::Medians twoCalls;
+  bench::Medians oneCall;
+  bench::Medians raw;
+};
+
+Result measure(int n, std::size_t cycles) {
+  Wrapped two(n);
+  Wrapped one(n);
+  bench::RawCycle raw(n);
+  const std::vector<std::function<void()>> variants = {
+      [&] {
+        two.kb.assignExternals(bench::flipChanges(two.world));
+        sink = sink + two.kb.solve(1).models.at(0).symbols.size();
+      },
+      [&] {
+        sink = sink +
+               one.kb.assignAndSolve(bench::flipChanges(one.world), 1).models.at(0).symbols.size();
+      },
+      [&] { sink = sink + raw.cycle(); },
+  };
+  // Blocks of cycles of each variant in turn, so that load on the machine hits all alike; the
+  // first cycle of each block warms the caches up for that variant and is not counted.
   constexpr std::size_t kBlock = 6;
-  std::vector<double> wrapped;
-  std::vector<double> raw;
+  std::vector<std::vector<bench::Sample>> samples(variants.size());
   for (std::size_t done = 0; done < cycles; done += kBlock - 1) {
-    for (std::size_t c = 0; c < kBlock; ++c) {
-      const auto t0 = Clock::now();
-      kb.assignExternals(changes(wrappedWorld));
-      const auto result = kb.solve(1);
-      sink = sink + result.models.at(0).symbols.size();
-      if (c > 0) {
-        wrapped.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
-      }
-    }
-    for (std::size_t c = 0; c < kBlock; ++c) {
-      const auto t0 = Clock::now();
-      for (const auto& [atom, value] : changes(rawWorld)) {
-        control.assign_external(atom, value);
-      }
-      auto handle = control.solve();
-      std::vector<Clingo::Symbol> symbols;
-      for (const auto& m : handle) {
-        const auto shown = m.symbols(Clingo::ShowType::Shown);
-        symbols.assign(shown.begin(), shown.end());
-        break;
-      }
-      handle.get();
-      sink = sink + symbols.size();
-      if (c > 0) {
-        raw.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      for (std::size_t c = 0; c < kBlock; ++c) {
+        const auto sample = bench::timed(variants[v]);
+        if (c > 0) {
+          samples[v].push_back(sample);
+        }
       }
     }
   }
-  return {median(wrapped), median(raw)};
+  return {bench::medians(samples[0]), bench::medians(samples[1]), bench::medians(samples[2])};
+}
+
+double overhead(double ours, double raw) {
+  return (ours / raw - 1) * 100;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bench::Table table("kb_wrapper");
+  std::printf("%6s | %-39s | %-39s\n", "", "wall clock (median), overhead vs raw",
+              "process CPU (median), overhead vs raw");
+  std::printf("%6s | %8s %8s %8s %6s %6s | %8s %8s %8s %6s %6s\n", "N", "raw", "2 calls", "1 call",
+              "2 c.", "1 c.", "raw", "2 calls", "1 call", "2 c.", "1 c.");
   for (int n : {100, 1000, 5000}) {
-    const std::size_t cycles = n <= 1000 ? 200 : 50;
-    bench::Case c{"update cycle N=" + std::to_string(n) + " through KnowledgeBase",
-                  "raw clingo Control calls", 0, 0};
-    std::tie(c.nsPerOp, c.peerNsPerOp) = measurePair(n, cycles);
-    std::printf("N=%5d  wrapper %8.3f ms  raw %8.3f ms  overhead %+5.1f %%\n", n, c.nsPerOp / 1e6,
-                c.peerNsPerOp / 1e6, (c.nsPerOp / c.peerNsPerOp - 1) * 100);
-    table.add(c);
+    const std::size_t cycles = n <= 1000 ? 300 : 60;
+    const auto r = measure(n, cycles);
+    std::printf(
+        "%6d | %8.4f %8.4f %8.4f %+5.1f%% %+5.1f%% | %8.4f %8.4f %8.4f %+5.1f%% %+5.1f%%  (ms)\n",
+        n, r.raw.wallNs / 1e6, r.twoCalls.wallNs / 1e6, r.oneCall.wallNs / 1e6,
+        overhead(r.twoCalls.wallNs, r.raw.wallNs), overhead(r.oneCall.wallNs, r.raw.wallNs),
+        r.raw.cpuNs / 1e6, r.twoCalls.cpuNs / 1e6, r.oneCall.cpuNs / 1e6,
+        overhead(r.twoCalls.cpuNs, r.raw.cpuNs), overhead(r.oneCall.cpuNs, r.raw.cpuNs));
+    const auto name = [n](const char* what) { return "cycle N=" + std::to_string(n) + " " + what; };
+    table.add(
+        {name("assignExternals+solve, wall"), "raw clingo calls", r.twoCalls.wallNs, r.raw.wallNs});
+    table.add({name("assignAndSolve, wall"), "raw clingo calls", r.oneCall.wallNs, r.raw.wallNs});
+    table.add(
+        {name("assignExternals+solve, CPU"), "raw clingo calls", r.twoCalls.cpuNs, r.raw.cpuNs});
+    table.add({name("assignAndSolve, CPU"), "raw clingo calls", r.oneCall.cpuNs, r.raw.cpuNs});
   }
   table.report(bench::outputDir(argc, argv));
   return 0;

@@ -30,6 +30,8 @@ knowteam_add_test(kb_tests LABEL kb
     tests/KnowledgeBaseTest.cpp
     tests/QueryRegistryTest.cpp
     tests/ThesisListingsTest.cpp
+    tests/UpdateCycleTest.cpp
+    tests/WorkerTest.cpp
   DEPS knowteam::kb nlohmann_json::nlohmann_json)
 # The journal's record format is tested directly.
 if(TARGET kb_tests)

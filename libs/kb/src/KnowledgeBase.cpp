@@ -14,7 +14,8 @@ KnowledgeBaseOptions withArgs(std::vector<std::string> clingoArgs, Logger log) {
 }
 }  // namespace
 
-KnowledgeBase::KnowledgeBase(KnowledgeBaseOptions options) : worker_(std::make_unique<Worker>()) {
+KnowledgeBase::KnowledgeBase(KnowledgeBaseOptions options)
+    : worker_(std::make_unique<Worker>(options.handOffSpin)) {
   // The Control is created on the worker thread that will own it.
   core_ = worker_->run([&] { return std::make_unique<KnowledgeBaseCore>(std::move(options)); });
 }
@@ -61,6 +62,23 @@ SolveResult KnowledgeBase::solve(std::size_t maxModels) {
   SolveOptions options;
   options.models = maxModels;
   return solve(options);
+}
+
+SolveResult KnowledgeBase::assignAndSolve(
+    const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& externals,
+    const SolveOptions& options) {
+  return worker_->run([&] {
+    core_->assignExternals(externals);
+    return core_->solve(options);
+  });
+}
+
+SolveResult KnowledgeBase::assignAndSolve(
+    const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& externals,
+    std::size_t maxModels) {
+  SolveOptions options;
+  options.models = maxModels;
+  return assignAndSolve(externals, options);
 }
 
 std::shared_ptr<const Snapshot> KnowledgeBase::snapshot() const {

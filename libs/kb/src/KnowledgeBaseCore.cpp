@@ -316,8 +316,10 @@ void KnowledgeBaseCore::assignExternals(
   for (std::size_t i = 0; i < values.size(); ++i) {
     control_->assign_external(literals[i], values[i].second);
     externals_[values[i].first] = values[i].second;
-    record(
-        Operation{.kind = Kind::Assign, .symbols = {values[i].first}, .truth = values[i].second});
+    if (journal_ && !replaying_) {  // an Operation costs allocations; the cycle is hot
+      record(
+          Operation{.kind = Kind::Assign, .symbols = {values[i].first}, .truth = values[i].second});
+    }
   }
 }
 

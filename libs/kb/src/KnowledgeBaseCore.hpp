@@ -124,6 +124,8 @@ class KnowledgeBaseCore {
   // Solver literals of externals, looked up once: clingo's own lookup costs tens of µs. Cleared
   // whenever grounding may have changed which atoms are externals.
   std::unordered_map<Clingo::Symbol, Clingo::literal_t> externalLiterals_;
+  // How many symbols a model is read into at once (grows with the models; see solve()).
+  std::size_t modelCapacity_ = 1024;
 
   std::unique_ptr<Journal> journal_;
   bool replaying_ = false;

@@ -19,6 +19,30 @@ std::vector<Clingo::Symbol> sortedDifference(const std::vector<Clingo::Symbol>& 
   return out;
 }
 
+// The model's shown symbols. clingo.hh's Model::symbols asks clingo twice, for the number and
+// then for the symbols, and clingo computes the shown atoms anew each time (half a millisecond
+// for 37,000 atoms): one call into a buffer of ample size halves the cost of reading a model.
+// clingo writes the symbols from the start and leaves the rest of the buffer alone, so the
+// buffer is filled with a sentinel that no program can show (a name clingo's parser refuses)
+// and the symbols end where the sentinels begin. `capacity` learns the models' size; a model
+// that does not fit is read the two-call way.
+std::vector<Clingo::Symbol> shownSymbols(const Clingo::Model& model, std::size_t& capacity) {
+  static const Clingo::Symbol kUnused = Clingo::Function("<knowteam: not written>", {});
+  std::vector<Clingo::Symbol> out(capacity, kUnused);
+  if (clingo_model_symbols(model.to_c(), clingo_show_type_shown,
+                           reinterpret_cast<clingo_symbol_t*>(out.data()), out.size())) {
+    auto end = out.size();
+    while (end > 0 && out[end - 1] == kUnused) {
+      --end;
+    }
+    out.resize(end);
+  } else {
+    out = model.symbols(Clingo::ShowType::Shown);
+  }
+  capacity = std::max(capacity, out.size() + out.size() / 8 + 256);
+  return out;
+}
+
 }  // namespace
 
 // ---- solving ---------------------------------------------------------------------------------
@@ -75,9 +99,9 @@ SolveResult KnowledgeBaseCore::solve(const SolveOptions& options) {
       model.costs.assign(costs.begin(), costs.end());
       model.optimal = costs.empty() || m.optimality_proven();
       model.number = m.number();
-      const auto shown = m.symbols(Clingo::ShowType::Shown);
+      auto shown = shownSymbols(m, modelCapacity_);
       if (queryNames.empty()) {
-        model.symbols.assign(shown.begin(), shown.end());
+        model.symbols = std::move(shown);
       } else {
         for (auto s : shown) {
           if (!internal(s)) {

@@ -1,8 +1,47 @@
 #include "Worker.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace knowteam::kb {
 
-Worker::Worker() : thread_([this] { loop(); }) {}
+namespace {
+
+void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// Spins until `ready()` or `spin` has passed: a few rounds of pause, then yielding the core.
+template <typename Ready>
+bool spinUntil(std::chrono::nanoseconds spin, Ready ready) {
+  if (spin.count() <= 0) {
+    return ready();
+  }
+  constexpr unsigned kPauseRounds = 64;
+  const auto deadline = std::chrono::steady_clock::now() + spin;
+  for (unsigned round = 0;; ++round) {
+    if (ready()) {
+      return true;
+    }
+    if (round < kPauseRounds) {
+      relax();
+      continue;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      return false;
+    }
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace
+
+Worker::Worker(std::chrono::nanoseconds spin) : spin_(spin), thread_([this] { loop(); }) {}
 
 Worker::~Worker() {
   {
@@ -13,27 +52,65 @@ Worker::~Worker() {
   thread_.join();
 }
 
-void Worker::post(std::function<void()> task) {
+void Worker::handOver(CallBase& call) {
   {
     std::lock_guard lock(mutex_);
-    tasks_.push_back(std::move(task));
+    calls_.push_back(&call);
+    queued_.store(calls_.size(), std::memory_order_release);
   }
-  wake_.notify_one();
+  wake_.notify_one();  // no system call when the worker is spinning rather than waiting
+  if (!spinUntil(spin_, [&] { return call.state.load(std::memory_order_acquire) == 1; })) {
+    std::unique_lock lock(call.mutex);
+    int expected = 0;
+    if (call.state.compare_exchange_strong(expected, 2, std::memory_order_acq_rel)) {
+      call.wake.wait(lock, [&] { return call.state.load(std::memory_order_acquire) == 1; });
+    }
+  }
+  if (call.error) {
+    std::rethrow_exception(call.error);
+  }
+}
+
+void Worker::finish(CallBase& call) {
+  int expected = 0;
+  if (call.state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+    return;  // the caller is still spinning; it may destroy the call from now on
+  }
+  // The caller blocks on `wake` holding nothing but waiting for the mutex: it cannot return
+  // before this lock is released, and nothing of the call is touched after that.
+  std::lock_guard lock(call.mutex);
+  call.state.store(1, std::memory_order_release);
+  call.wake.notify_one();
+}
+
+bool Worker::waitForWork(std::unique_lock<std::mutex>& lock) {
+  if (calls_.empty() && !stopping_) {
+    lock.unlock();
+    spinUntil(spin_, [this] { return queued_.load(std::memory_order_acquire) != 0 || stopping_; });
+    lock.lock();
+  }
+  wake_.wait(lock, [this] { return stopping_ || !calls_.empty(); });
+  return !calls_.empty();  // when stopping, every call handed in still runs
 }
 
 void Worker::loop() {
   for (;;) {
-    std::function<void()> task;
+    CallBase* call = nullptr;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [this] { return stopping_ || !tasks_.empty(); });
-      if (tasks_.empty()) {
-        return;  // stopping, and every task handed in has run
+      if (!waitForWork(lock)) {
+        return;
       }
-      task = std::move(tasks_.front());
-      tasks_.pop_front();
+      call = calls_.front();
+      calls_.pop_front();
+      queued_.store(calls_.size(), std::memory_order_release);
     }
-    task();
+    try {
+      call->invoke();
+    } catch (...) {
+      call->error = std::current_exception();
+    }
+    finish(*call);
   }
 }
 

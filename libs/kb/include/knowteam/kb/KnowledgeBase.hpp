@@ -2,6 +2,7 @@
 
 #include <clingo.hh>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -34,6 +35,10 @@ struct KnowledgeBaseOptions {
   // keeps both bounded. 0: only when compact() is called.
   std::size_t compactionThreshold = 256;
   std::size_t compactionMinAtoms = 1000;
+  // How long a caller spins for its result, and the worker for the next call, before blocking:
+  // a hand-off then costs no thread wake-up. 0: always block (e.g. more knowledge bases than
+  // cores, all busy).
+  std::chrono::microseconds handOffSpin{50};
   Logger log;
 };
 
@@ -99,6 +104,15 @@ class KnowledgeBase {
   // --- solving ------------------------------------------------------------------------------
   SolveResult solve(const SolveOptions& options);
   SolveResult solve(std::size_t maxModels = 0);
+  // An update cycle in one call to the worker thread: assigns the externals as assignExternals()
+  // does (all or none: on a bad atom StateError, nothing assigned and nothing solved), then
+  // solves. Same result as the two calls, one thread hand-off instead of two.
+  SolveResult assignAndSolve(
+      const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& externals,
+      const SolveOptions& options);
+  SolveResult assignAndSolve(
+      const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& externals,
+      std::size_t maxModels = 0);
   // The latest solve (empty before the first).
   std::shared_ptr<const Snapshot> snapshot() const;
 
