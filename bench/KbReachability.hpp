@@ -114,15 +114,18 @@ class RawCycle {
     }
   }
 
-  // One cycle; returns the model's size.
-  std::size_t cycle() {
+  // One cycle; returns the model's size. Without `readModel` the model is found but not read:
+  // the cost of clingo's solving step alone, a floor for any cycle through clingo.
+  std::size_t cycle(bool readModel = true) {
     for (auto i : world_.flip()) {
       control_.assign_external(literals_[i],
                                world_.on(i) ? Clingo::TruthValue::True : Clingo::TruthValue::False);
     }
     auto handle = control_.solve();
     for (const auto& m : handle) {
-      symbols_ = m.symbols(Clingo::ShowType::Shown);
+      if (readModel) {
+        symbols_ = m.symbols(Clingo::ShowType::Shown);
+      }
       break;
     }
     handle.get();

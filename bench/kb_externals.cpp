@@ -20,6 +20,7 @@ struct Result {
   bench::Medians kb;
   bench::Medians raw;
   bench::Medians naive;
+  bench::Medians solveOnly;  // raw clingo: assign and solve, the model not read
 };
 
 // The three cycles in turn (rotating which goes first), so that a busy machine slows all alike;
@@ -37,12 +38,14 @@ Result measure(int n, std::size_t cycles) {
   }
   kb.assignExternals(all);
   bench::RawCycle raw(n);
+  bench::RawCycle solveOnly(n);
 
   const auto kbCycle = [&] {
     const auto result = kb.assignAndSolve(bench::flipChanges(world), 1);
     sink = sink + result.models.at(0).symbols.size();
   };
   const auto rawCycle = [&] { sink = sink + raw.cycle(); };
+  const auto solveOnlyCycle = [&] { sink = sink + solveOnly.cycle(false); };
   const auto naiveCycle = [&] {
     naiveWorld.flip();
     Clingo::Control control;
@@ -59,14 +62,18 @@ Result measure(int n, std::size_t cycles) {
   std::vector<bench::Sample> kbSamples;
   std::vector<bench::Sample> rawSamples;
   std::vector<bench::Sample> naiveSamples;
+  std::vector<bench::Sample> solveOnlySamples;
   for (std::size_t c = 0; c < cycles + 1; ++c) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      switch ((c + k) % 3) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      switch ((c + k) % 4) {
         case 0:
           kbSamples.push_back(bench::timed(kbCycle));
           break;
         case 1:
           rawSamples.push_back(bench::timed(rawCycle));
+          break;
+        case 2:
+          solveOnlySamples.push_back(bench::timed(solveOnlyCycle));
           break;
         default:
           naiveSamples.push_back(bench::timed(naiveCycle));
@@ -75,27 +82,30 @@ Result measure(int n, std::size_t cycles) {
     }
   }
   // The first cycle of each warms up.
-  for (auto* samples : {&kbSamples, &rawSamples, &naiveSamples}) {
+  for (auto* samples : {&kbSamples, &rawSamples, &naiveSamples, &solveOnlySamples}) {
     samples->erase(samples->begin());
   }
-  return {bench::medians(kbSamples), bench::medians(rawSamples), bench::medians(naiveSamples)};
+  return {bench::medians(kbSamples), bench::medians(rawSamples), bench::medians(naiveSamples),
+          bench::medians(solveOnlySamples)};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bench::Table table("kb_externals");
-  std::printf("%6s | %28s | %28s | %18s\n", "", "wall clock (median)", "process CPU (median)",
+  // raw: the same cycle with raw clingo calls; solve: raw clingo without reading the model.
+  std::printf("%6s | %37s | %37s | %18s\n", "", "wall clock (median)", "process CPU (median)",
               "naive / KB");
-  std::printf("%6s | %8s %8s %10s | %8s %8s %10s | %8s %9s\n", "N", "KB", "raw", "naive", "KB",
-              "raw", "naive", "wall", "CPU");
+  std::printf("%6s | %8s %8s %8s %10s | %8s %8s %8s %10s | %8s %9s\n", "N", "KB", "raw", "solve",
+              "naive", "KB", "raw", "solve", "naive", "wall", "CPU");
   for (int n : {100, 500, 1000, 1800, 5000, 10000}) {
     const std::size_t cycles = n <= 1000 ? 60 : n == 5000 ? 40 : 20;
     const auto r = measure(n, cycles);
-    std::printf("%6d | %8.3f %8.3f %10.3f | %8.3f %8.3f %10.3f | %7.1fx %8.1fx   (ms)\n", n,
-                r.kb.wallNs / 1e6, r.raw.wallNs / 1e6, r.naive.wallNs / 1e6, r.kb.cpuNs / 1e6,
-                r.raw.cpuNs / 1e6, r.naive.cpuNs / 1e6, r.naive.wallNs / r.kb.wallNs,
-                r.naive.cpuNs / r.kb.cpuNs);
+    std::printf(
+        "%6d | %8.3f %8.3f %8.3f %10.3f | %8.3f %8.3f %8.3f %10.3f | %7.1fx %8.1fx   (ms)\n", n,
+        r.kb.wallNs / 1e6, r.raw.wallNs / 1e6, r.solveOnly.wallNs / 1e6, r.naive.wallNs / 1e6,
+        r.kb.cpuNs / 1e6, r.raw.cpuNs / 1e6, r.solveOnly.cpuNs / 1e6, r.naive.cpuNs / 1e6,
+        r.naive.wallNs / r.kb.wallNs, r.naive.cpuNs / r.kb.cpuNs);
     const auto name = [n](const char* what) {
       return "cycle N=" + std::to_string(n) + " KnowledgeBase, " + what;
     };
@@ -103,6 +113,8 @@ int main(int argc, char** argv) {
     table.add({name("wall"), "raw clingo calls", r.kb.wallNs, r.raw.wallNs});
     table.add({name("CPU"), "naive: new Control from scratch", r.kb.cpuNs, r.naive.cpuNs});
     table.add({name("CPU"), "raw clingo calls", r.kb.cpuNs, r.raw.cpuNs});
+    table.add({"cycle N=" + std::to_string(n) + " raw clingo, model not read, CPU",
+               "naive: new Control from scratch", r.solveOnly.cpuNs, r.naive.cpuNs});
   }
   table.report(bench::outputDir(argc, argv));
   return 0;
