@@ -33,10 +33,12 @@ knowteam_add_library(engine
 
 knowteam_add_test(engine_tests LABEL engine
   SOURCES
+    tests/AllocationTest.cpp
     tests/BrokenFilesTest.cpp
     tests/EngineTest.cpp
     tests/PlanLoaderTest.cpp
     tests/RuleBookTest.cpp
+    tests/TeamTest.cpp
   DEPS knowteam::engine)
 
 # The loader against arbitrary bytes: a bounded libFuzzer run is the CTest test fuzz.fuzz_plan_loader.

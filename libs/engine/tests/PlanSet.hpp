@@ -124,14 +124,32 @@ class PlanSet {
               {"roles", {{{"id", 91}, {"name", "R"}, {"taskPriorities", prios}}}}};
   }
 
+  // One more task (besides T and U).
+  void task(long id, const std::string& name) { tasks_.push_back({{"id", id}, {"name", name}}); }
+  // Roles of the default role set: each {"id", "name", "taskPriorities" {task id: p},
+  // "characteristics" [..]}.
+  void roles(json roles) {
+    for (auto& r : roles) {
+      json prios = json::object();
+      for (auto& [task, p] : r["taskPriorities"].items()) {
+        prios[task] = p;
+      }
+      r["taskPriorities"] = prios;
+    }
+    roles_ = {{"id", 90},
+              {"name", "roles"},
+              {"defaultRoleSet", true},
+              {"defaultPriority", 0.5},
+              {"roles", roles}};
+  }
+
   std::vector<io::PlanText> texts() {
     std::vector<io::PlanText> out;
-    out.push_back(
-        {"tasks.tsk",
-         json{{"id", 1},
-              {"name", "tasks"},
-              {"tasks", {{{"id", kTaskT}, {"name", "T"}}, {{"id", kTaskU}, {"name", "U"}}}}}
-             .dump()});
+    json tasks = {{{"id", kTaskT}, {"name", "T"}}, {{"id", kTaskU}, {"name", "U"}}};
+    for (const auto& t : tasks_) {
+      tasks.push_back(t);
+    }
+    out.push_back({"tasks.tsk", json{{"id", 1}, {"name", "tasks"}, {"tasks", tasks}}.dump()});
     json conds = json::array();
     for (auto [id, name] :
          std::vector<std::pair<long, const char*>>{{kAnyChildSuccess, "AnyChildSuccess"},
@@ -191,6 +209,7 @@ class PlanSet {
   std::map<long, json> planTypes_;
   std::map<long, long> entryOf_;
   json roles_;
+  std::vector<json> tasks_;
   long nextId_ = 100000;
 };
 

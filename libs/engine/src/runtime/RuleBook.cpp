@@ -384,6 +384,11 @@ bool RuleBook::alloc(RunningPlan& p) {
     }
     p.idle_ = false;
     p.entryPoint_ = allocation->entryPoint;
+    for (const auto a : allocation->agentsOn(allocation->entryPoint)) {
+      if (a != engine_.options_.agent) {
+        p.expected_.insert(a);  // the optimistic assumption: they start here too
+      }
+    }
     p.utility_ = allocation->utility;
     enterState(p, allocation->entryPoint->state);
     log(Rule::Alloc, p, "task " + nameOf(p.entryPoint_->task) + ", state " + nameOf(p.state_));

@@ -24,15 +24,19 @@ SyncDecision TeamSyncModule::ready(const model::Synchronisation& sync,
                                    const model::Transition& transition, bool conditionHolds,
                                    const std::vector<AgentId>& involved, TimePoint now) {
   Handshake& h = handshakes_[sync.id];
-  if (!h.active) {
-    h.active = true;
-    h.started = now;
-    h.sentReady = false;
-    h.readies.erase(self_);
-  }
   forgetStale(h, now);
   h.rows[self_] = {transition.id, conditionHolds, now};
   if (!conditionHolds) {
+    // Not (or no longer) ready: say so; the handshake and its timeout start when it holds.
+    h.active = false;
+    h.sentReady = false;
+    h.readies.erase(self_);
+    channel_.send(SyncTalk{self_, sync.id, {{self_, transition.id, false, false}}});
+    return SyncDecision::Wait;
+  }
+  if (!h.active) {
+    h.active = true;
+    h.started = now;
     h.sentReady = false;
     h.readies.erase(self_);
   }
@@ -58,7 +62,7 @@ SyncDecision TeamSyncModule::ready(const model::Synchronisation& sync,
              return b == a || it->second.count(b) > 0;
            });
   });
-  if (allHold && allKnow) {
+  if (allHold && allKnow && !h.sentReady) {
     h.sentReady = true;
     h.readies[self_] = now;
   }
@@ -67,7 +71,9 @@ SyncDecision TeamSyncModule::ready(const model::Synchronisation& sync,
   }
   const bool everyoneReady = std::all_of(involved.begin(), involved.end(),
                                          [&](AgentId a) { return h.readies.count(a) > 0; });
-  if (h.sentReady && everyoneReady) {
+  // Pass only after the own SyncReady has been out for an iteration: an agent that becomes ready
+  // one iteration after a teammate then still passes in the same iteration as that teammate.
+  if (h.sentReady && everyoneReady && h.readies[self_] < now) {
     return SyncDecision::Pass;
   }
   if (now - h.started > options_.syncTimeout) {

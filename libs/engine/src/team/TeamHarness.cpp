@@ -39,7 +39,7 @@ Engine& TeamHarness::add(AgentId agent, EngineOptions options, const model::Mode
   m.channel = network_.join(agent);
   EngineSeams seams;
   seams.teamChannel = m.channel.get();
-  Logger logger;
+  Logger logger = sink_ ? Logger("agent-" + agent.toString(), sink_) : Logger{};
   m.engine = std::make_unique<Engine>(model, registry_, clock_, std::move(options), logger, seams);
   auto& engine = *m.engine;
   members_.emplace(agent, std::move(m));

@@ -28,6 +28,8 @@ class TeamHarness {
   Engine& add(AgentId agent, EngineOptions options);
   // The same, on another model (an agent with another plan set).
   Engine& add(AgentId agent, EngineOptions options, const model::Model& model);
+  // Where engines added from now on log (each as "agent-<id>"); none by default.
+  void setLogSink(std::shared_ptr<LogSink> sink) { sink_ = std::move(sink); }
   // The agent goes silent and leaves (switched off, crashed): no goodbye.
   void remove(AgentId agent);
 
@@ -70,6 +72,7 @@ class TeamHarness {
   std::vector<Action> actions_;
   std::uint64_t actionOrder_ = 0;
   std::uint64_t steps_ = 0;
+  std::shared_ptr<LogSink> sink_;
 };
 
 }  // namespace knowteam::engine
