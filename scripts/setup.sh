@@ -31,6 +31,8 @@ packages=(
   libsodium-dev
   # network tests: namespaces, veth, netem
   iproute2
+  # studio: browser tests in Debian's chromium, driven by npm playwright-core
+  chromium
   # commonsense: WordNet 3.0 database for `knowteam cn import-wordnet`
   wordnet-base
   # bench/net_rtt peers only (libs/net never links them): ROS 1 and Fast DDS
@@ -56,6 +58,9 @@ has_deb_src() {
 headers_ok() { [[ -f "$clingo_inc/clingo.hh" && -f "$clingo_inc/clingo.h" ]]; }
 
 mapfile -t missing < <(missing_packages)
+# studio: Node.js and npm build the web app; Debian's packages only where no node is installed
+# (a nodesource nodejs already brings npm and conflicts with Debian's npm package).
+if ! command -v npm >/dev/null 2>&1; then missing+=(nodejs npm); fi
 
 if (( check_only )); then
   status=0
@@ -99,6 +104,23 @@ if ! headers_ok; then
   [[ -n "$src" && -f "$src/libclingo/clingo.hh" ]] || { say "ERROR: apt-get source gringo gave no libclingo/clingo.hh"; exit 1; }
   mkdir -p "$clingo_inc"
   cp "$src/libclingo/clingo.h" "$src/libclingo/clingo.hh" "$clingo_inc/"
+fi
+
+# The Studio's web app (apps/studio/web): `npm ci` when the lockfile changed, then a vite build
+# when a source is newer than the build. Quick when nothing changed.
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/apps/studio/web"
+if [[ -f "$web/package-lock.json" ]]; then
+  stamp="$web/node_modules/.knowteam-package-lock.json"
+  if [[ ! -f "$stamp" ]] || ! cmp -s "$web/package-lock.json" "$stamp"; then
+    say "npm ci in apps/studio/web"
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+    cp "$web/package-lock.json" "$stamp"
+  fi
+  if [[ ! -f "$web/dist/index.html" ]] ||
+     [[ -n "$(find "$web/src" "$web/index.html" "$web/package-lock.json" "$web/vite.config.ts" -newer "$web/dist/index.html" -print -quit)" ]]; then
+    say "building the Studio web app"
+    (cd "$web" && npm run build --silent)
+  fi
 fi
 
 # Versions: say clearly what does not match.

@@ -10,7 +10,8 @@ add_executable(knowteam
   src/KbSession.cpp
   src/KbShell.cpp
   src/PlanCommands.cpp
-  src/PlanRun.cpp)
+  src/PlanRun.cpp
+  src/StudioCommands.cpp)
 target_link_libraries(knowteam PRIVATE knowteam::core knowteam::kb CLI11::CLI11)
 # The kb shell's line editing and history.
 pkg_check_modules(libedit REQUIRED IMPORTED_TARGET libedit)
@@ -19,6 +20,7 @@ target_link_libraries(knowteam PRIVATE knowteam::engine)
 target_link_libraries(knowteam PRIVATE knowteam::net)
 target_link_libraries(knowteam PRIVATE knowteam::commonsense)
 target_link_libraries(knowteam PRIVATE knowteam::dialogue)
+target_link_libraries(knowteam PRIVATE knowteam::studio)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
 knowteam_target_options(knowteam)
 

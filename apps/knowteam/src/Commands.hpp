@@ -12,5 +12,6 @@ void addKbCommands(CLI::App& app);
 void addKeysCommands(CLI::App& app);
 void addNetCommands(CLI::App& app);
 void addPlanCommands(CLI::App& app);
+void addStudioCommands(CLI::App& app);
 
 }  // namespace knowteam::cli

@@ -1,0 +1,132 @@
+// knowteam studio / knowteam codegen: the web Studio (apps/studio) and C++ code generation.
+#include <pthread.h>
+
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "Commands.hpp"
+#include "KbSession.hpp"
+#include "knowteam/core/Error.hpp"
+#include "knowteam/engine/io/PlanLoader.hpp"
+#include "knowteam/kb/KnowledgeBase.hpp"
+#include "knowteam/studio/CodeGenerator.hpp"
+#include "knowteam/studio/StudioServer.hpp"
+
+namespace knowteam::cli {
+
+namespace {
+
+// The console's knowledge base, driven by the same command language as `knowteam kb`.
+class SessionBackend final : public studio::KbBackend {
+ public:
+  SessionBackend() : session_(std::make_unique<KbSession>(kb_, out_)) {}
+
+  std::string execute(const std::string& command) override {
+    out_.str("");
+    out_.clear();
+    std::istringstream lines(command);
+    std::string line;
+    auto status = KbSession::Status::Ready;
+    while (std::getline(lines, line)) {
+      status = session_->feed(line);
+    }
+    if (status == KbSession::Status::NeedMore) {
+      session_ = std::make_unique<KbSession>(kb_, out_);
+      throw InputError("the command's text has no end line (CMD <<END ... END)");
+    }
+    return out_.str();
+  }
+
+ private:
+  kb::KnowledgeBase kb_;
+  std::ostringstream out_;
+  std::unique_ptr<KbSession> session_;
+};
+
+struct StudioCliOptions {
+  studio::StudioOptions server;
+  std::string plans = ".";
+  std::string web;
+  std::string codegenDir;
+  std::string codegenOut;
+  bool includeStandard = false;
+};
+
+void runStudio(StudioCliOptions& o) {
+  o.server.plans = o.plans;
+  o.server.web = o.web.empty() ? studio::defaultWebDir() : std::filesystem::path(o.web);
+  // SIGINT and SIGTERM are taken by this thread only (sigwait), so every server thread keeps
+  // running until the server is stopped in order.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  studio::StudioServer server(o.server, [] { return std::make_unique<SessionBackend>(); });
+  const int port = server.bind();
+  std::cout << "studio: http://" << o.server.host << ":" << port << "/\n";
+  if (!server.monitorEndpoint().empty()) {
+    std::cout << "monitor: " << server.monitorEndpoint() << "\n";
+  }
+  std::cout << "plans: " << std::filesystem::weakly_canonical(o.server.plans).string() << "\n"
+            << std::flush;
+  std::thread serving([&server] { server.run(); });
+  int signal = 0;
+  sigwait(&signals, &signal);
+  server.stop();
+  serving.join();
+  std::cout << "studio: stopped\n";
+}
+
+void runCodegen(const StudioCliOptions& o) {
+  auto loaded = engine::io::PlanLoader().load({o.codegenDir});
+  for (const auto& d : loaded.diagnostics) {
+    if (d.isError()) std::cerr << d.toString() << "\n";
+  }
+  if (!loaded.ok()) {
+    throw InputError(std::to_string(loaded.errors()) + " error(s) in the plans; nothing generated");
+  }
+  studio::CodeGenerator generator({o.includeStandard, "generated"});
+  const auto r = generator.generate(*loaded.model, o.codegenOut);
+  for (const auto& f : r.created) std::cout << "created " << f << "\n";
+  for (const auto& f : r.renamed) std::cout << "renamed " << f << "\n";
+  for (const auto& f : r.retired) std::cout << "retired " << f << "\n";
+  for (const auto& f : r.removed) std::cout << "removed " << f << "\n";
+  std::cout << "generated " << r.behaviours << " behaviour(s), " << r.conditions
+            << " condition(s), " << r.utilities << " utility function(s) in " << o.codegenOut
+            << " (" << r.written.size() << " generated files)\n";
+}
+
+}  // namespace
+
+void addStudioCommands(CLI::App& app) {
+  auto o = std::make_shared<StudioCliOptions>();
+  auto* studioCmd = app.add_subcommand(
+      "studio", "Serve KnowTeam Studio: plan designer, knowledge-base console, live team monitor");
+  studioCmd->add_option("--plans", o->plans, "The plan folder to edit")->capture_default_str();
+  studioCmd->add_option("--connect", o->server.connect,
+                        "Middleware address of a running team's publishers (repeatable)");
+  studioCmd->add_option("--listen", o->server.listen,
+                        "Middleware address engines publish to, e.g. tcp://127.0.0.1:*");
+  studioCmd->add_option("--port", o->server.port, "HTTP port (0: a free one)")->capture_default_str();
+  studioCmd->add_option("--host", o->server.host, "HTTP address")->capture_default_str();
+  studioCmd->add_option("--web", o->web, "The built web app (default: apps/studio/web/dist)");
+  studioCmd->add_option("--cn-db", o->server.conceptNet, "ConceptNet store for the lookup panel");
+  studioCmd->add_option("--codegen-out", o->server.codegenOut,
+                        "Where the designer's 'Generate code' writes (default: beside the plans)");
+  studioCmd->callback([o] { runStudio(*o); });
+
+  auto* codegen = app.add_subcommand(
+      "codegen", "Generate C++ for the behaviours, conditions and utility functions of plans");
+  codegen->add_option("dir", o->codegenDir, "Plan folder")->required();
+  codegen->add_option("--out", o->codegenOut, "Output folder")->required();
+  codegen->add_flag("--include-standard", o->includeStandard,
+                    "Also generate what the engine's standard library implements");
+  codegen->callback([o] { runCodegen(*o); });
+}
+
+}  // namespace knowteam::cli

@@ -1,0 +1,48 @@
+# KnowTeam Studio (issue 12): the server library behind `knowteam studio` and `knowteam codegen`,
+# and the web front end in web/ (TypeScript, built by npm from scripts/setup.sh).
+knowteam_add_library(studio
+  SOURCES
+    src/CodeGenerator.cpp
+    src/KbConsole.cpp
+    src/LiveMonitor.cpp
+    src/PlanFolder.cpp
+    src/StudioServer.cpp
+  DEPS knowteam::core knowteam::engine knowteam::net knowteam::commonsense nlohmann_json::nlohmann_json
+  PRIVATE_DEPS PkgConfig::httplib Threads::Threads)
+
+set(KNOWTEAM_STUDIO_WEB ${CMAKE_CURRENT_SOURCE_DIR}/web/dist CACHE PATH
+    "The built Studio web app that `knowteam studio` serves")
+
+knowteam_add_test(studio_tests LABEL studio
+  SOURCES
+    tests/PlanFolderTest.cpp
+    tests/CodeGeneratorTest.cpp
+  DEPS knowteam::studio)
+
+if(KNOWTEAM_BUILD_TESTS)
+  add_executable(studio_team_publisher tests/TeamPublisher.cpp)
+  target_link_libraries(studio_team_publisher PRIVATE knowteam::net)
+  knowteam_target_options(studio_team_publisher)
+
+  # Generated code compiles against the engine and registers every implementation.
+  add_test(NAME studio.codegen_compiles
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen-compiles.sh
+            $<TARGET_FILE:knowteam> ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/studio-codegen
+            ${CMAKE_SOURCE_DIR} $<TARGET_FILE:knowteam_engine> $<TARGET_FILE:knowteam_core>
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen/main.cpp)
+  set_tests_properties(studio.codegen_compiles PROPERTIES LABELS studio TIMEOUT 300)
+
+  # The web app in Debian's chromium, driven by playwright-core (screenshots in build/.../studio-screenshots).
+  find_program(KNOWTEAM_NODE node)
+  if(KNOWTEAM_NODE)
+    add_test(NAME studio.browser
+      COMMAND ${KNOWTEAM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/tests/browser.test.mjs
+              --knowteam $<TARGET_FILE:knowteam> --web ${KNOWTEAM_STUDIO_WEB}
+              --fixtures ${CMAKE_SOURCE_DIR}/examples/plans/coffee
+              --work ${CMAKE_BINARY_DIR}/studio-browser
+              --screenshots ${CMAKE_BINARY_DIR}/studio-screenshots
+              --publisher $<TARGET_FILE:studio_team_publisher>)
+    set_tests_properties(studio.browser PROPERTIES LABELS studio TIMEOUT 180)
+  endif()
+endif()
+target_compile_definitions(knowteam_studio PRIVATE KNOWTEAM_STUDIO_WEB="${KNOWTEAM_STUDIO_WEB}")

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "knowteam/engine/model/Model.hpp"
+
+namespace knowteam::studio {
+
+struct CodegenReport {
+  std::vector<std::string> written;   // generated files (rewritten every run), relative to out
+  std::vector<std::string> created;   // user files created because they were missing
+  std::vector<std::string> renamed;   // "old -> new" user files that followed a rename
+  std::vector<std::string> retired;   // user files of deleted elements, moved to user/retired/
+  std::vector<std::string> removed;   // stale generated files deleted
+  std::size_t behaviours = 0, conditions = 0, utilities = 0;
+};
+
+// C++ for the behaviours, conditions and utility functions of a plan model, registered against
+// engine::ImplementationRegistry. Generated bases (out/generated/, rewritten every run) hold what
+// the model says; user files (out/user/, created once, never overwritten) hold the hand-written
+// code. A manifest (out/generated/manifest.json) maps element ids to names, so that renaming an
+// element renames its user files and classes, and deleting one retires its user files.
+// Elements the engine's standard library implements are left out unless `includeStandard`.
+class CodeGenerator {
+ public:
+  struct Options {
+    bool includeStandard = false;
+    std::string nameSpace = "generated";
+  };
+
+  CodeGenerator() = default;
+  explicit CodeGenerator(Options options) : options_(std::move(options)) {}
+  CodegenReport generate(const engine::model::Model& model, const std::filesystem::path& out) const;
+
+ private:
+  Options options_;
+};
+
+}  // namespace knowteam::studio

@@ -1,0 +1,242 @@
+// KnowTeam Studio in a real browser: Debian's chromium, headless, driven by playwright-core.
+// Started by CTest (studio.browser) with the knowteam binary, the built web app, a plan folder to
+// copy, a work folder and the team stand-in that publishes engine messages on the middleware.
+// Every wait is Playwright's waiting for a selector or a text, bounded by a timeout; no sleeps.
+import { spawn, spawnSync } from "node:child_process";
+import fs from "node:fs";
+import path from "node:path";
+import readline from "node:readline";
+import { chromium } from "playwright-core";
+
+const args = {};
+for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, "")] = process.argv[i + 1];
+for (const k of ["knowteam", "web", "fixtures", "work", "screenshots", "publisher"]) {
+  if (!args[k]) { console.error(`missing --${k}`); process.exit(2); }
+}
+const chromiumPath = process.env.KNOWTEAM_CHROMIUM ?? "/usr/bin/chromium";
+const TIMEOUT = 15000;
+
+fs.rmSync(args.work, { recursive: true, force: true });
+const plans = path.join(args.work, "plans");
+fs.mkdirSync(plans, { recursive: true });
+fs.cpSync(args.fixtures, plans, { recursive: true });
+fs.mkdirSync(args.screenshots, { recursive: true });
+
+// A ConceptNet store for the lookup panel, from the shared household sample when it is there.
+const cnCsv = path.join(path.dirname(path.dirname(path.resolve(args.fixtures))), "..", "..", "shared", "conceptnet", "household.csv");
+const cnDb = path.join(args.work, "cn.db");
+const haveCn = fs.existsSync(cnCsv) &&
+  spawnSync(args.knowteam, ["cn", "import", cnCsv, "--db", cnDb, "--quiet"], { stdio: "ignore" }).status === 0;
+
+const children = [];
+function stopAll() {
+  for (const c of children) if (c.exitCode === null) c.kill("SIGTERM");
+}
+process.on("exit", stopAll);
+
+// Starts the Studio on a free port and reads its addresses from its first lines.
+function startStudio() {
+  const studioArgs = ["studio", "--plans", plans, "--port", "0", "--web", args.web,
+    "--listen", "tcp://127.0.0.1:*", "--codegen-out", path.join(args.work, "codegen")];
+  if (haveCn) studioArgs.push("--cn-db", cnDb);
+  const child = spawn(args.knowteam, studioArgs, { stdio: ["ignore", "pipe", "inherit"] });
+  children.push(child);
+  return new Promise((resolve, reject) => {
+    const found = {};
+    const timer = setTimeout(() => reject(new Error("the studio did not start within 20 s")), 20000);
+    child.on("exit", (code) => reject(new Error(`the studio exited with ${code}`)));
+    readline.createInterface({ input: child.stdout }).on("line", (line) => {
+      const m = line.match(/^(studio|monitor): (\S+)/);
+      if (m) found[m[1]] = m[2];
+      if (found.studio && found.monitor) { clearTimeout(timer); resolve(found); }
+    });
+  });
+}
+
+const results = [];
+async function test(name, body) {
+  try {
+    await body();
+    results.push([name, true]);
+    console.log(`ok - ${name}`);
+  } catch (e) {
+    results.push([name, false]);
+    console.log(`not ok - ${name}\n${e.stack ?? e}`);
+    await page.screenshot({ path: path.join(args.screenshots, `failed-${results.length}.png`) }).catch(() => {});
+  }
+}
+function expect(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+const { studio, monitor } = await startStudio();
+// The team: two agents' EngineInfo and PlanTreeInfo; it stops when its standard input closes.
+const team = spawn(args.publisher, [monitor, "2000"], { stdio: ["pipe", "ignore", "inherit"] });
+children.push(team);
+
+const browser = await chromium.launch({
+  executablePath: chromiumPath,
+  headless: true,
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+});
+const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
+page.setDefaultTimeout(TIMEOUT);
+const shot = (name) => page.screenshot({ path: path.join(args.screenshots, `${name}.png`) });
+const state = (name) => `#canvas g.state[data-name="${name}"] circle.shape`;
+
+await test("create a plan, add states, a transition and an entry point with a task, save, reload and see it", async () => {
+  await page.goto(studio);
+  await page.waitForSelector('.tree-file[data-path="Coffee.pml"]');
+  await page.selectOption("#new-kind", "plan");
+  await page.fill("#new-name", "Patrol");
+  await page.click("#new-create");
+  await page.waitForSelector("#open-title:has-text('Patrol.pml')");
+  await page.click("#add-state");
+  await page.click("#add-state");
+  await page.click("#add-success");
+  expect((await page.locator("#canvas g.state").count()) === 3, "three states");
+  // Undo and redo the last state.
+  await page.click("#undo");
+  await page.waitForFunction(() => document.querySelectorAll("#canvas g.state").length === 2);
+  await page.click("#redo");
+  await page.waitForFunction(() => document.querySelectorAll("#canvas g.state").length === 3);
+  // An entry point with the task Serve, starting in State1.
+  await page.click(state("State1"));
+  await page.click("#add-entry");
+  await page.waitForSelector("#prop-task");
+  await page.selectOption("#prop-task", { label: "Serve" });
+  await page.waitForSelector('#canvas g.entry text:has-text("Serve")');
+  // Transitions State1 -> State2 -> Success3.
+  await page.click("#add-transition");
+  await page.click(state("State1"));
+  await page.click(state("State2"));
+  await page.waitForFunction(() => document.querySelectorAll("#canvas g.transition").length === 1);
+  await page.fill("#prop-name", "Arrived");
+  await page.click("#add-transition");
+  await page.click(state("State2"));
+  await page.click(state("Success3"));
+  await page.waitForFunction(() => document.querySelectorAll("#canvas g.transition").length === 2);
+  await page.click("#save");
+  await page.waitForSelector("#message:has-text('saved Patrol.pml (canonical)')");
+  await shot("designer-new-plan");
+  const saved = JSON.parse(fs.readFileSync(path.join(plans, "Patrol.pml"), "utf8"));
+  expect(saved.states.length === 3 && saved.transitions.length === 2 && saved.entryPoints.length === 1, "the file holds the plan");
+  expect(saved.entryPoints[0].task === 2, "the entry point names task Serve (2)");
+  const check = spawnSync(args.knowteam, ["plan", "check", plans], { encoding: "utf8" });
+  expect(check.status === 0, `knowteam plan check accepts the folder: ${check.stdout}${check.stderr}`);
+
+  await page.reload();
+  await page.click('.tree-file[data-path="Patrol.pml"]');
+  await page.waitForFunction(() => document.querySelectorAll("#canvas g.state").length === 3);
+  expect((await page.locator("#canvas g.transition").count()) === 2, "two transitions after reload");
+  await page.waitForSelector('#canvas g.entry text:has-text("Serve")');
+  await page.waitForSelector('#canvas g.transition text:has-text("Arrived")');
+  await page.waitForSelector("#diagnostics .ok");
+  await shot("designer-reloaded");
+});
+
+await test("a broken reference shows its validation error", async () => {
+  const broken = JSON.parse(fs.readFileSync(path.join(plans, "Deliver.pml"), "utf8"));
+  broken.id = 700; broken.name = "Broken";
+  broken.entryPoints = [{ id: 701, task: 3, state: 710, plan: 700 }];
+  broken.states = [{ id: 710, name: "Lost", type: "State", parentPlan: 700, entryPoint: 701,
+    confAbstractPlanWrappers: [{ id: 711, abstractPlan: "Nowhere.beh#424242" }], inTransitions: [], outTransitions: [] }];
+  broken.transitions = [];
+  fs.writeFileSync(path.join(plans, "Broken.pml"), JSON.stringify(broken, null, 2));
+  await page.reload();
+  await page.click('.tree-file[data-path="Broken.pml"]');
+  const error = page.locator(".diagnostic.error", { hasText: "dangling reference" });
+  await error.first().waitFor();
+  expect((await error.first().textContent()).includes("424242"), "the error names the missing id");
+  await page.waitForSelector('#canvas g.state.has-error[data-name="Lost"]');
+  await error.first().click();
+  await page.waitForSelector("#prop-kind:has-text('state 710')");
+  await shot("designer-broken-reference");
+  // The fix from the designer: the properties view removes the broken use; saved, the folder loads.
+  await page.click(".remove-use");
+  await page.click("#save");
+  await page.waitForSelector("#message:has-text('saved Broken.pml (canonical)')");
+});
+
+await test("deleting a file that is still used is refused with the places", async () => {
+  await page.click('.tree-row:has([data-path="RunFor.beh"]) .delete-file');
+  await page.waitForSelector("#message:has-text('still used in 2 place(s)')");
+  await page.waitForSelector("#where-used li:has-text('Coffee.pml')");
+  expect(fs.existsSync(path.join(plans, "RunFor.beh")), "RunFor.beh is still there");
+  await page.click('.tree-row:has([data-path="Broken.pml"]) .delete-file');
+  await page.waitForSelector("#message:has-text('deleted Broken.pml')");
+  expect(!fs.existsSync(path.join(plans, "Broken.pml")), "Broken.pml is gone");
+});
+
+await test("generate code from the designer", async () => {
+  await page.click("#codegen");
+  await page.waitForSelector("#message:has-text('generated')");
+  expect(fs.existsSync(path.join(args.work, "codegen", "generated", "Registration.cpp")), "Registration.cpp written");
+});
+
+await test("an ASP condition is checked by clingo through the server", async () => {
+  await page.click('.tree-file[data-path="Patrol.pml"]');
+  await page.waitForSelector("#open-title:has-text('Patrol.pml')");
+  await page.click('#canvas g.transition text:has-text("Arrived")');
+  await page.waitForSelector("#prop-formalism");
+  await page.selectOption("#prop-formalism", "ASP");
+  await page.fill("#prop-condition-text", "holds :- arrived(X), not");
+  await page.click("#check-condition");
+  await page.waitForSelector("#formalism-result.error");
+  await page.fill("#prop-condition-text", "holds :- arrived(r1). arrived(r1).");
+  await page.click("#check-condition");
+  await page.waitForSelector("#formalism-result.ok");
+});
+
+await test("the console adds a rule and the model changes", async () => {
+  await page.click("#tab-console");
+  const run = async (command, count) => {
+    await page.fill("#kb-command", command);
+    await page.click("#kb-run");
+    await page.waitForFunction((n) => document.querySelectorAll("#kb-history li").length === n, count);
+  };
+  await run("add base <<END\nrobot(leonardo).\nEND", 1);
+  await run("ground base", 2);
+  await run("solve", 3);
+  await page.waitForSelector("#kb-models:has-text('robot(leonardo)')");
+  expect(!(await page.textContent("#kb-models")).includes("mobile"), "no mobile robot yet");
+  await run("add rules <<END\nmobile(R) :- robot(R).\nEND", 4);
+  await run("ground rules", 5);
+  await run("solve", 6);
+  await page.waitForSelector("#kb-models:has-text('mobile(leonardo)')");
+  await shot("console");
+  await page.click("#kb-undo");
+  await page.waitForFunction(() => document.querySelectorAll("#kb-history li").length === 5);
+  await page.fill("#kb-command", "ground nosuch(");
+  await page.click("#kb-run");
+  await page.waitForSelector("#kb-output.error");
+});
+
+await test("the monitor shows the state of a team running in the test", async () => {
+  await page.click("#tab-monitor");
+  await page.waitForSelector('.agent-row[data-agent="1001"] .agent-state:has-text("Search")');
+  await page.waitForSelector('.agent-row[data-agent="1002"] .agent-state:has-text("Deliver")');
+  await page.waitForSelector('#monitor-canvas g.state.current[data-name="Search"]');
+  await page.click('.agent-row[data-agent="1002"]');
+  await page.waitForSelector('#monitor-canvas g.state.current[data-name="Deliver"]');
+  await shot("monitor");
+});
+
+if (haveCn) {
+  await test("the ConceptNet panel looks up edges", async () => {
+    await page.click("#tab-conceptnet");
+    await page.fill("#cn-query", "AtLocation(cup, _)");
+    await page.click("#cn-run");
+    await page.waitForSelector("#cn-results .cn-edge");
+    await shot("conceptnet");
+  });
+}
+
+await browser.close();
+team.stdin.end();
+stopAll();
+const passed = results.filter(([, ok]) => ok).length;
+const failed = results.length - passed;
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed === 0 ? 0 : 1);
