@@ -18,9 +18,9 @@ std::optional<AgentState> Simulator::spawn(int agentId, std::string* error) {
     if (error) *error = std::move(why);
     return std::nullopt;
   };
-  if (started_) return refuse("agent " + std::to_string(agentId) + ": the game has started");
   const Spawn* s = world_.spawnOf(agentId);
   if (!s) return refuse("agent " + std::to_string(agentId) + " has no ladder in this world");
+  if (started_) return refuse("agent " + std::to_string(agentId) + ": the game has started");
   if (find(agentId)) return refuse("agent " + std::to_string(agentId) + " has already spawned");
   AgentState a;
   a.id = agentId;

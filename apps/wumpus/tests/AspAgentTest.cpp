@@ -3,6 +3,7 @@
 
 #include <map>
 
+#include "knowteam/core/Error.hpp"
 #include "knowteam/wumpus/Game.hpp"
 #include "knowteam/wumpus/WorldGenerator.hpp"
 
@@ -94,6 +95,33 @@ TEST(AspAgent, SharingHelpsMoreAgentsLeaveWithGold) {
     with += playGame(w, o, &pool).leftWithGold();
   }
   EXPECT_GT(with, without);
+}
+
+}  // namespace
+}  // namespace knowteam::wumpus
+
+namespace knowteam::wumpus {
+namespace {
+
+TEST(Observation, TravelsAsAnInformAndRefusesBadFacts) {
+  std::vector<Observation> news{{Observation::Kind::Perceived, {1, 2}, true, false, true, 7},
+                                {Observation::Kind::ArrowPassed, {3, 2}, false, false, false, 0},
+                                {Observation::Kind::Died, {0, 4}, false, false, false, 0}};
+  auto act = dialogue::decode(dialogue::encode(makeInform(AgentId(1), {AgentId(2)}, news, 1, 0)));
+  auto back = observationsOf(act);
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[0], news[0]);
+  EXPECT_EQ(back[1].cell, (Cell{3, 2}));
+  EXPECT_EQ(back[2].kind, Observation::Kind::Died);
+  EXPECT_THROW(parseFacts("perceived(1,2)."), InputError);
+  EXPECT_THROW(parseFacts("died(1,2)"), InputError);
+  EXPECT_THROW(parseFacts("died(a,2)."), InputError);
+  try {
+    parseFacts("died(1,1).\nwumpus(3,3).\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("<inform>:2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,58 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "knowteam/wumpus/Experiment.hpp"
+
+namespace knowteam::wumpus {
+namespace {
+
+ExperimentOptions small() {
+  ExperimentOptions o;
+  o.sizes = {4};
+  o.agents = {1, 2};
+  o.worlds = 2;
+  o.seed = 11;
+  o.threads = 2;
+  return o;
+}
+
+TEST(Experiment, ASmallRunIsDeterministicAndWritesCsvAndPlots) {
+  std::size_t progressCalls = 0;
+  auto o = small();
+  o.progress = [&](std::size_t, std::size_t) { ++progressCalls; };
+  const auto a = runExperiment(o);
+  // 1 agent: only without sharing; 2 agents: both.
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_EQ(progressCalls, 6u);
+  const auto b = runExperiment(small());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].worldSeed, b[i].worldSeed);
+    EXPECT_EQ(a[i].actions, b[i].actions);
+    EXPECT_EQ(a[i].leftWithGold, b[i].leftWithGold);
+    const auto range = hazardsFor(4);
+    EXPECT_GE(a[i].wumpi, range.minWumpi);
+    EXPECT_LE(a[i].traps, range.maxTraps);
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "knowteam-wumpus-experiment-test";
+  std::filesystem::create_directories(dir);
+  writeCsv(a, dir / "runs.csv");
+  std::ifstream csv(dir / "runs.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("world,seed,size,agents,sharing,wumpi,traps,kind,solved,left_with_gold,deaths,actions", 0), 0u);
+  const auto summary = summarise(a);
+  EXPECT_EQ(summary.size(), 3u);
+  EXPECT_NE(summaryTable(summary).find("| 4x4 | 2 | on |"), std::string::npos);
+  for (const auto& p : writePlots(summary, dir)) {
+    std::ifstream svg(p);
+    std::string first;
+    std::getline(svg, first);
+    EXPECT_EQ(first.rfind("<svg", 0), 0u) << p;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace knowteam::wumpus
