@@ -9,6 +9,7 @@ knowteam_add_library(commonsense
     src/ConceptStore.cpp
     src/ConceptUri.cpp
     src/DumpImporter.cpp
+    src/DumpJson.cpp
     src/Edge.cpp
     src/EdgeQuery.cpp
     src/LineReader.cpp
@@ -28,3 +29,8 @@ knowteam_add_test(commonsense_tests LABEL commonsense
     tests/RestServerTest.cpp
     tests/SearchTest.cpp
   DEPS knowteam::commonsense ZLIB::ZLIB)
+if(TARGET commonsense_tests)
+  # Stores the tests build once and share (a few hundred MiB) live in the build tree, not /tmp.
+  target_compile_definitions(commonsense_tests PRIVATE
+    KNOWTEAM_TEST_STORE_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-stores")
+endif()

@@ -69,7 +69,7 @@ std::vector<AntonymConflict> AspTranslator::findConflicts(const std::vector<Edge
     auto it = antonymsOf.find(key);
     if (it == antonymsOf.end()) {
       std::set<std::string> found;
-      EdgeQuery q = EdgeQuery::relAny("/r/Antonym", e.end);
+      EdgeQuery q = EdgeQuery::relAny("/r/Antonym", e.end).withLimit(EdgeQuery::kNoLimit);
       q.normalised = options_.normalise;
       for (const auto& a : store_.query(q)) {
         const auto start = constant(a.start);

@@ -12,7 +12,7 @@ namespace knowteam::commonsense {
 namespace {
 
 constexpr const char* kSchemaName = "knowteam-conceptnet";
-constexpr const char* kSchemaVersion = "1";
+constexpr const char* kSchemaVersion = "2";
 
 // docs/formats/conceptnet.md describes every table and index.
 constexpr const char* kSchema = R"sql(
@@ -21,15 +21,16 @@ CREATE TABLE IF NOT EXISTS relations (id INTEGER PRIMARY KEY, uri TEXT NOT NULL 
 CREATE TABLE IF NOT EXISTS datasets (id INTEGER PRIMARY KEY, uri TEXT NOT NULL UNIQUE);
 CREATE TABLE IF NOT EXISTS concepts (
   id INTEGER PRIMARY KEY,
-  uri TEXT NOT NULL UNIQUE,
+  uri TEXT NOT NULL,
   term TEXT NOT NULL,
   language TEXT NOT NULL,
   norm TEXT NOT NULL);
+CREATE UNIQUE INDEX IF NOT EXISTS concepts_uri ON concepts(uri);
 CREATE INDEX IF NOT EXISTS concepts_term ON concepts(term);
 CREATE INDEX IF NOT EXISTS concepts_norm ON concepts(norm);
 CREATE TABLE IF NOT EXISTS edges (
   id INTEGER PRIMARY KEY,
-  uri TEXT NOT NULL UNIQUE,
+  uri TEXT NOT NULL,
   rel_id INTEGER NOT NULL REFERENCES relations(id),
   start_id INTEGER NOT NULL REFERENCES concepts(id),
   end_id INTEGER NOT NULL REFERENCES concepts(id),
@@ -40,8 +41,9 @@ CREATE TABLE IF NOT EXISTS edges (
   surface_text TEXT,
   surface_start TEXT,
   surface_end TEXT);
-CREATE INDEX IF NOT EXISTS edges_start_rel ON edges(start_id, rel_id);
-CREATE INDEX IF NOT EXISTS edges_end_rel ON edges(end_id, rel_id);
+CREATE UNIQUE INDEX IF NOT EXISTS edges_key ON edges(start_id, rel_id, end_id);
+CREATE INDEX IF NOT EXISTS edges_start_rel ON edges(start_id, rel_id, weight DESC);
+CREATE INDEX IF NOT EXISTS edges_end_rel ON edges(end_id, rel_id, weight DESC);
 CREATE TABLE IF NOT EXISTS imports (
   id INTEGER PRIMARY KEY,
   source TEXT NOT NULL,
@@ -54,11 +56,18 @@ CREATE TABLE IF NOT EXISTS imports (
   malformed INTEGER NOT NULL);
 )sql";
 
+// A query reads in two steps: the ids of one page of edges from an index alone (the (concept,
+// rel, weight) indexes hold the weight and the row id, so a page of 20 stops after 20 index
+// entries when one concept id matches), then the full rows and concept URIs of that page only.
 // Relations and datasets are a few dozen rows: their URIs come from memory (names()), not joins.
-constexpr const char* kSelectEdges =
-    "SELECT e.uri, e.rel_id, s.uri, t.uri, e.weight, e.dataset_id, e.license, e.sources, "
-    "e.surface_text, e.surface_start, e.surface_end FROM edges e "
-    "JOIN concepts s ON s.id = e.start_id JOIN concepts t ON t.id = e.end_id WHERE ";
+constexpr const char* kSelectPage =
+    "SELECT x.uri, x.rel_id, s.uri, t.uri, x.weight, x.dataset_id, x.license, x.sources, "
+    "x.surface_text, x.surface_start, x.surface_end FROM (SELECT e.id, e.weight FROM edges e "
+    "WHERE ";
+constexpr const char* kSelectPageEnd =
+    " ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?) AS p JOIN edges x ON x.id = p.id "
+    "JOIN concepts s ON s.id = x.start_id JOIN concepts t ON t.id = x.end_id "
+    "ORDER BY p.weight DESC, p.id";
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
 constexpr const char* kInsertConcept =
@@ -67,15 +76,22 @@ constexpr const char* kInsertEdge =
     "INSERT OR IGNORE INTO edges(uri, rel_id, start_id, end_id, weight, dataset_id, license, "
     "sources, surface_text, surface_start, surface_end) VALUES (?,?,?,?,?,?,?,?,?,?,?)";
 
-// Secondary indexes: dropped while an empty store is filled and built once at the end, which is
-// several times faster than keeping them up to date row by row. The UNIQUE edge URI index stays:
-// it is what makes re-imports idempotent.
-constexpr const char* kDropSecondary =
-    "DROP INDEX edges_start_rel; DROP INDEX edges_end_rel; DROP INDEX concepts_term; "
-    "DROP INDEX concepts_norm";
+// Indexes: dropped while an empty store is filled and built once at the end (settle()), which is
+// several times faster than keeping them up to date row by row. While they are dropped the
+// writer knows every concept (its id cache holds the whole store), and an edge that occurs twice
+// in the input is found when the UNIQUE edge key is built: the later copies are deleted then.
+constexpr const char* kDropIndexes =
+    "DROP INDEX edges_key; DROP INDEX edges_start_rel; DROP INDEX edges_end_rel; "
+    "DROP INDEX concepts_uri; DROP INDEX concepts_term; DROP INDEX concepts_norm";
+constexpr const char* kCreateKey = "CREATE UNIQUE INDEX edges_key ON edges(start_id, rel_id, end_id)";
+constexpr const char* kDeleteLaterCopies =
+    "CREATE INDEX edges_key ON edges(start_id, rel_id, end_id); "
+    "DELETE FROM edges WHERE EXISTS (SELECT 1 FROM edges d WHERE d.start_id = edges.start_id "
+    "AND d.rel_id = edges.rel_id AND d.end_id = edges.end_id AND d.id < edges.id)";
 constexpr const char* kCreateSecondary =
-    "CREATE INDEX edges_start_rel ON edges(start_id, rel_id); "
-    "CREATE INDEX edges_end_rel ON edges(end_id, rel_id); "
+    "CREATE INDEX edges_start_rel ON edges(start_id, rel_id, weight DESC); "
+    "CREATE INDEX edges_end_rel ON edges(end_id, rel_id, weight DESC); "
+    "CREATE UNIQUE INDEX concepts_uri ON concepts(uri); "
     "CREATE INDEX concepts_term ON concepts(term); CREATE INDEX concepts_norm ON concepts(norm)";
 
 std::string optionalText(const sqlite::Statement& s, int column) {
@@ -86,7 +102,7 @@ void bindOptional(sqlite::Statement& s, int index, const std::string& text) {
   if (text.empty()) {
     s.bindNull(index);
   } else {
-    s.bind(index, text);
+    s.bindStatic(index, text);
   }
 }
 
@@ -107,7 +123,19 @@ struct ConceptStore::Impl {
   // Ids of rows that are committed or belong to the open writer; cleared on rollback.
   std::unordered_map<std::string, std::int64_t> conceptIds, relationIds, datasetIds;
   std::unordered_map<std::int64_t, std::string> relationNames, datasetNames;
+  // The last relation and dataset looked up: a dump is sorted by relation, so most edges hit.
+  std::pair<std::string, std::int64_t> lastRelation{"", 0}, lastDataset{"", 0};
   bool writerOpen = false;
+
+  void forgetIds() {
+    conceptIds.clear();
+    relationIds.clear();
+    datasetIds.clear();
+    relationNames.clear();
+    datasetNames.clear();
+    lastRelation = {"", 0};
+    lastDataset = {"", 0};
+  }
 
   sqlite::Statement& statement(const std::string& sql) {
     auto it = statements.find(sql);
@@ -158,7 +186,8 @@ struct ConceptStore::Impl {
     }
     if (version != kSchemaVersion) {
       throw InputError(
-          "store schema version " + version + " is not the supported version " + kSchemaVersion,
+          "store schema version " + version + " is not the supported version " + kSchemaVersion +
+              "; import the dumps again into a new store",
           Location(file.string()));
     }
   }
@@ -240,44 +269,54 @@ struct ConceptStore::Impl {
     } else if (!q.other.empty()) {
       throw InputError("'other' needs 'node': other names the far end of node's edges");
     }
-    std::string sql = kSelectEdges;
+    std::string sql = kSelectPage;
     if (where.empty()) {
       sql += "1";
     }
     for (std::size_t i = 0; i < where.size(); ++i) {
       sql += (i ? " AND " : "") + where[i];
     }
-    sql += " ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?";
+    sql += kSelectPageEnd;
     auto& s = statement(sql);
     int index = 1;
     for (const auto& b : binds) {
       s.bind(index++, b);
     }
-    s.bind(index++, q.limit == 0 ? std::int64_t{-1} : static_cast<std::int64_t>(q.limit));
+    s.bind(index++, q.limit == EdgeQuery::kNoLimit ? std::int64_t{-1}
+                                                   : static_cast<std::int64_t>(q.limit));
     s.bind(index, static_cast<std::int64_t>(q.offset));
     std::vector<Edge> edges;
+    if (q.limit != EdgeQuery::kNoLimit) {
+      edges.reserve(q.limit);
+    }
     while (s.step()) {
-      Edge e;
-      e.uri = s.text(0);
+      Edge& e = edges.emplace_back();
+      s.text(0, e.uri);
       e.rel = name(relationNames, "relations", s.integer(1));
-      e.start = s.text(2);
-      e.end = s.text(3);
+      s.text(2, e.start);
+      s.text(3, e.end);
       e.weight = s.real(4);
-      e.dataset = s.isNull(5) ? std::string() : name(datasetNames, "datasets", s.integer(5));
-      e.license = optionalText(s, 6);
-      e.sources = optionalText(s, 7);
-      e.surfaceText = optionalText(s, 8);
-      e.surfaceStart = optionalText(s, 9);
-      e.surfaceEnd = optionalText(s, 10);
-      edges.push_back(std::move(e));
+      if (!s.isNull(5)) {
+        e.dataset = name(datasetNames, "datasets", s.integer(5));
+      }
+      s.text(6, e.license);
+      s.text(7, e.sources);
+      s.text(8, e.surfaceText);
+      s.text(9, e.surfaceStart);
+      s.text(10, e.surfaceEnd);
     }
     s.reset();
     return edges;
   }
 
-  std::int64_t idOf(std::unordered_map<std::string, std::int64_t>& cache, const char* table,
+  std::int64_t idOf(std::unordered_map<std::string, std::int64_t>& cache,
+                    std::pair<std::string, std::int64_t>& last, const char* table,
                     const std::string& uri) {
+    if (last.second != 0 && last.first == uri) {
+      return last.second;
+    }
     if (auto it = cache.find(uri); it != cache.end()) {
+      last = *it;
       return it->second;
     }
     auto& find = statement(std::string("SELECT id FROM ") + table + " WHERE uri = ?");
@@ -293,6 +332,7 @@ struct ConceptStore::Impl {
     }
     find.reset();
     cache.emplace(uri, id);
+    last = {uri, id};
     return id;
   }
 
@@ -300,37 +340,46 @@ struct ConceptStore::Impl {
     if (auto it = conceptIds.find(uri); it != conceptIds.end()) {
       return it->second;
     }
-    auto& find = hot(kFindConcept);
-    find.bind(1, uri);
     std::int64_t id = 0;
-    if (find.step()) {
-      id = find.integer(0);
-    } else {
+    // A bulk writer's cache holds every concept of the store (and concepts_uri is dropped).
+    if (!bulk) {
+      auto& find = hot(kFindConcept);
+      find.bind(1, uri);
+      if (find.step()) {
+        id = find.integer(0);
+      }
+      find.reset();
+    }
+    if (id == 0) {
       const auto parsed = ConceptUri::parse(uri);
       if (!parsed) {
         throw InputError("not a concept URI: '" + uri + "'");
       }
+      const auto term = parsed->term();
+      const auto norm = normaliser.normaliseUri(uri);
       auto& insert = hot(kInsertConcept);
-      insert.bind(1, uri).bind(2, parsed->term()).bind(3, parsed->language);
-      insert.bind(4, normaliser.normaliseUri(uri));
+      insert.bindStatic(1, uri).bindStatic(2, term).bindStatic(3, parsed->language);
+      insert.bindStatic(4, norm);
       insert.step();
+      insert.reset();
       id = sqlite3_last_insert_rowid(db.get());
     }
-    find.reset();
     conceptIds.emplace(uri, id);
     return id;
   }
 
   bool add(const Edge& e) {
-    const auto rel = idOf(relationIds, "relations", e.rel);
+    const auto rel = idOf(relationIds, lastRelation, "relations", e.rel);
     const auto start = conceptId(e.start);
     const auto end = conceptId(e.end);
+    const auto dataset =
+        e.dataset.empty() ? 0 : idOf(datasetIds, lastDataset, "datasets", e.dataset);
     auto& insert = hot(kInsertEdge);
-    insert.bind(1, e.uri).bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
-    if (e.dataset.empty()) {
+    insert.bindStatic(1, e.uri).bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
+    if (dataset == 0) {
       insert.bindNull(6);
     } else {
-      insert.bind(6, idOf(datasetIds, "datasets", e.dataset));
+      insert.bind(6, dataset);
     }
     bindOptional(insert, 7, e.license);
     bindOptional(insert, 8, e.sources);
@@ -338,7 +387,9 @@ struct ConceptStore::Impl {
     bindOptional(insert, 10, e.surfaceStart);
     bindOptional(insert, 11, e.surfaceEnd);
     insert.step();
-    return db.changes() == 1;
+    const bool added = db.changes() == 1;
+    insert.reset();  // the statement refers to e's text until here
+    return added;
   }
 
   std::vector<std::pair<std::string, std::uint64_t>> counts(const std::string& sql) {
@@ -441,14 +492,15 @@ ConceptStore::Writer ConceptStore::writer() {
   }
   impl_->db.exec("BEGIN IMMEDIATE");
   impl_->writerOpen = true;
-  auto& any = impl_->statement("SELECT EXISTS (SELECT 1 FROM edges)");
+  auto& any = impl_->statement(
+      "SELECT EXISTS (SELECT 1 FROM edges) OR EXISTS (SELECT 1 FROM concepts)");
   any.step();
   impl_->bulk = any.integer(0) == 0;
   any.reset();
   if (impl_->bulk) {
     impl_->hotStatements.clear();  // prepared statements may refer to the dropped indexes
     impl_->statements.clear();
-    impl_->db.exec(kDropSecondary);
+    impl_->db.exec(kDropIndexes);
   }
   auto state = std::make_unique<Writer::State>();
   state->impl = impl_.get();
@@ -467,11 +519,7 @@ ConceptStore::Writer::~Writer() {
   } catch (const Error&) {
     // Nothing else can be done in a destructor: SQLite rolls back on close as well.
   }
-  state_->impl->conceptIds.clear();
-  state_->impl->relationIds.clear();
-  state_->impl->datasetIds.clear();
-  state_->impl->relationNames.clear();
-  state_->impl->datasetNames.clear();
+  state_->impl->forgetIds();
   state_->impl->writerOpen = false;
   state_->impl->bulk = false;
   state_->impl->hotStatements.clear();
@@ -494,11 +542,30 @@ void ConceptStore::Writer::record(const ImportRecord& r) {
   s.step();
 }
 
-void ConceptStore::Writer::commit() {
-  if (state_->impl->bulk) {
-    state_->impl->db.exec(kCreateSecondary);
-    state_->impl->bulk = false;
+std::uint64_t ConceptStore::Writer::settle() {
+  auto& impl = *state_->impl;
+  if (!impl.bulk) {
+    return 0;
   }
+  impl.bulk = false;
+  impl.hotStatements.clear();
+  impl.statements.clear();
+  std::uint64_t copies = 0;
+  try {
+    impl.db.exec(kCreateKey);
+  } catch (const InputError&) {
+    // The input held an edge more than once (a failed statement leaves the transaction as it was).
+    impl.db.exec(kDeleteLaterCopies);
+    copies = static_cast<std::uint64_t>(impl.db.changes());
+    impl.db.exec("DROP INDEX edges_key");
+    impl.db.exec(kCreateKey);
+  }
+  impl.db.exec(kCreateSecondary);
+  return copies;
+}
+
+void ConceptStore::Writer::commit() {
+  settle();
   state_->impl->db.exec("COMMIT");
   state_->done = true;
   state_->impl->writerOpen = false;

@@ -1,12 +1,17 @@
 #include "knowteam/commonsense/DumpImporter.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <array>
+#include <charconv>
 #include <chrono>
 #include <cmath>
-#include <optional>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
 
+#include "DumpJson.hpp"
 #include "LineReader.hpp"
 #include "knowteam/commonsense/ConceptUri.hpp"
 #include "knowteam/core/Error.hpp"
@@ -43,12 +48,14 @@ std::string utcNow() {
   return text;
 }
 
-std::string stringField(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_string()) {
-    return {};
-  }
-  return it->get<std::string>();
+// Empties the fields a line may leave out, keeping their memory for the next line.
+void clearOptional(Edge& edge) {
+  edge.dataset.clear();
+  edge.license.clear();
+  edge.sources.clear();
+  edge.surfaceText.clear();
+  edge.surfaceStart.clear();
+  edge.surfaceEnd.clear();
 }
 
 class LineImporter {
@@ -107,22 +114,9 @@ class LineImporter {
     if (!keepLanguages(f[2], f[3]) || !keepRelation(f[1])) {
       return false;
     }
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(f[4]);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::invalid_argument(std::string("the json column is not JSON: ") + e.what());
-    }
-    if (!j.is_object()) {
-      throw std::invalid_argument("the json column is not a JSON object");
-    }
+    clearOptional(edge);
     double weight = 1.0;
-    if (const auto w = j.find("weight"); w != j.end()) {
-      if (!w->is_number()) {
-        throw std::invalid_argument("weight is not a number");
-      }
-      weight = w->get<double>();
-    }
+    scanDumpJson(f[4], edge, weight);
     if (!std::isfinite(weight)) {
       throw std::invalid_argument("weight is not finite");
     }
@@ -134,13 +128,6 @@ class LineImporter {
     edge.start = f[2];
     edge.end = f[3];
     edge.weight = weight;
-    edge.dataset = stringField(j, "dataset");
-    edge.license = stringField(j, "license");
-    const auto sources = j.find("sources");
-    edge.sources = sources == j.end() ? std::string() : sources->dump();
-    edge.surfaceText = stringField(j, "surfaceText");
-    edge.surfaceStart = stringField(j, "surfaceStart");
-    edge.surfaceEnd = stringField(j, "surfaceEnd");
     return true;
   }
 
@@ -158,13 +145,8 @@ class LineImporter {
     }
     double weight = 1.0;
     if (n == 4) {
-      try {
-        std::size_t used = 0;
-        weight = std::stod(std::string(f[3]), &used);
-        if (used != f[3].size()) {
-          throw std::invalid_argument("");
-        }
-      } catch (const std::exception&) {
+      const auto [ptr, ec] = std::from_chars(f[3].data(), f[3].data() + f[3].size(), weight);
+      if (ec != std::errc() || ptr != f[3].data() + f[3].size() || !std::isfinite(weight)) {
         throw std::invalid_argument("label '" + std::string(f[3]) + "' is not a number");
       }
       // Li et al.'s evaluation files mark corrupted (false) triples with label 0.
@@ -172,7 +154,7 @@ class LineImporter {
         return false;
       }
     }
-    edge = Edge{};
+    clearOptional(edge);
     edge.rel = relationUri(f[0]);
     edge.start = conceptUri(f[1], options_.triplesLanguage);
     edge.end = conceptUri(f[2], options_.triplesLanguage);
@@ -219,59 +201,191 @@ std::string toString(DumpFormat format) {
   return "?";
 }
 
+namespace {
+
+// Lines are read and parsed on a thread of their own and handed over in batches to the caller's
+// thread, which writes them into SQLite: the two halves take about the same time.
+struct Batch {
+  std::vector<Edge> edges;  // edges[0, count) are this batch's; the rest keep their memory
+  std::size_t count = 0;
+  std::uint64_t lines = 0;      // lines read when the batch was closed
+  std::uint64_t bytesRead = 0;  // file bytes consumed then
+  bool progressPoint = false;   // closed at a multiple of progressEvery
+};
+
+class BatchQueue {
+ public:
+  explicit BatchQueue(std::size_t batches) {
+    for (std::size_t i = 0; i < batches; ++i) {
+      free_.push_back(std::make_unique<Batch>());
+    }
+  }
+
+  // Producer: an empty batch to fill; nullptr once the consumer gave up.
+  std::unique_ptr<Batch> takeFree() { return take(free_); }
+  void putFull(std::unique_ptr<Batch> b) { put(full_, std::move(b)); }
+  // Producer: no more batches.
+  void close() {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    changed_.notify_all();
+  }
+  // Consumer: the next filled batch; nullptr when the producer closed and all are taken.
+  std::unique_ptr<Batch> takeFull() { return take(full_); }
+  void putFree(std::unique_ptr<Batch> b) { put(free_, std::move(b)); }
+  // Consumer: stop the producer.
+  void cancel() {
+    std::lock_guard lock(mutex_);
+    cancelled_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  std::unique_ptr<Batch> take(std::deque<std::unique_ptr<Batch>>& from) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return !from.empty() || cancelled_ || (closed_ && &from == &full_); });
+    if (cancelled_ || from.empty()) {
+      return nullptr;
+    }
+    auto b = std::move(from.front());
+    from.pop_front();
+    return b;
+  }
+  void put(std::deque<std::unique_ptr<Batch>>& to, std::unique_ptr<Batch> b) {
+    std::lock_guard lock(mutex_);
+    to.push_back(std::move(b));
+    changed_.notify_all();
+  }
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::unique_ptr<Batch>> free_, full_;
+  bool closed_ = false;
+  bool cancelled_ = false;
+};
+
+constexpr std::size_t kBatchEdges = 2048;
+constexpr std::uint64_t kBatchLines = 16384;
+constexpr std::size_t kBatches = 4;
+
+// Reads every line of `reader` into batches; fills the producer's half of `report`.
+void produce(LineReader& reader, const ImportOptions& options, BatchQueue& queue,
+             ImportReport& report) {
+  LineImporter importer(options);
+  std::string_view line;
+  bool eof = false;
+  while (!eof) {
+    auto batch = queue.takeFree();
+    if (!batch) {
+      return;
+    }
+    batch->count = 0;
+    batch->progressPoint = false;
+    const auto firstLine = report.lines;
+    while (batch->count < kBatchEdges && report.lines - firstLine < kBatchLines) {
+      if (!reader.next(line)) {
+        eof = true;
+        break;
+      }
+      ++report.lines;
+      const bool point = options.progressEvery > 0 && report.lines % options.progressEvery == 0;
+      if (!line.empty()) {
+        const DumpFormat format = report.format == DumpFormat::Auto ? detect(line) : report.format;
+        if (batch->edges.size() == batch->count) {
+          batch->edges.emplace_back();
+        }
+        try {
+          if (format == DumpFormat::Auto) {
+            throw std::invalid_argument(
+                "neither a dump line (uri rel start end json) nor a triple (rel head tail); the "
+                "format is taken from the first line that is one of them");
+          }
+          report.format = format;
+          if (importer.parse(line, format, batch->edges[batch->count])) {
+            ++batch->count;
+          } else {
+            ++report.filtered;
+          }
+        } catch (const std::invalid_argument& e) {
+          ++report.malformed;
+          if (report.problems.size() < options.maxProblems) {
+            report.problems.push_back({reader.lineNumber(), e.what()});
+          }
+        }
+      }
+      if (point) {
+        batch->progressPoint = true;
+        break;
+      }
+    }
+    batch->lines = report.lines;
+    batch->bytesRead = reader.bytesRead();
+    queue.putFull(std::move(batch));
+  }
+}
+
+}  // namespace
+
 ImportReport importDump(ConceptStore& store, const std::filesystem::path& file,
                         const ImportOptions& options) {
   ImportReport report;
   report.file = file.string();
   report.format = options.format;
   LineReader reader(file);
-  LineImporter importer(options);
   auto writer = store.writer();
   ImportProgress progress;
   progress.fileBytes = reader.fileBytes();
   auto tell = [&] {
     if (options.progress) {
-      progress.lines = report.lines;
       progress.added = report.added;
-      progress.bytesRead = reader.bytesRead();
       options.progress(progress);
     }
   };
-  std::string_view line;
-  Edge edge;
-  while (reader.next(line)) {
-    ++report.lines;
-    if (options.progressEvery > 0 && report.lines % options.progressEvery == 0) {
-      tell();
-    }
-    if (line.empty()) {
-      continue;
-    }
-    DumpFormat format = report.format == DumpFormat::Auto ? detect(line) : report.format;
+  BatchQueue queue(kBatches);
+  ImportReport read;  // the reading thread's half: lines, format, filtered, malformed, problems
+  read.format = options.format;
+  std::exception_ptr readError;
+  std::thread reading([&] {
     try {
-      if (format == DumpFormat::Auto) {
-        throw std::invalid_argument(
-            "neither a dump line (uri rel start end json) nor a triple (rel head tail); the "
-            "format is taken from the first line that is one of them");
-      }
-      report.format = format;
-      if (!importer.parse(line, format, edge)) {
-        ++report.filtered;
-        continue;
-      }
-    } catch (const std::invalid_argument& e) {
-      ++report.malformed;
-      if (report.problems.size() < options.maxProblems) {
-        report.problems.push_back({reader.lineNumber(), e.what()});
-      }
-      continue;
+      produce(reader, options, queue, read);
+    } catch (...) {
+      readError = std::current_exception();
     }
-    if (writer.add(edge)) {
-      ++report.added;
-    } else {
-      ++report.duplicates;
+    queue.close();
+  });
+  try {
+    while (auto batch = queue.takeFull()) {
+      for (std::size_t i = 0; i < batch->count; ++i) {
+        if (writer.add(batch->edges[i])) {
+          ++report.added;
+        } else {
+          ++report.duplicates;
+        }
+      }
+      progress.lines = batch->lines;
+      progress.bytesRead = batch->bytesRead;
+      if (batch->progressPoint) {
+        tell();
+      }
+      queue.putFree(std::move(batch));
     }
+  } catch (...) {
+    queue.cancel();
+    reading.join();
+    throw;  // the writer rolls back
   }
+  reading.join();
+  if (readError) {
+    std::rethrow_exception(readError);  // the writer rolls back
+  }
+  report.format = read.format;
+  report.lines = read.lines;
+  report.filtered = read.filtered;
+  report.malformed = read.malformed;
+  report.problems = std::move(read.problems);
+  const auto copies = writer.settle();
+  report.added -= copies;
+  report.duplicates += copies;
   ImportRecord record;
   record.source = std::filesystem::absolute(file).string();
   record.format = toString(report.format);
@@ -283,6 +397,8 @@ ImportReport importDump(ConceptStore& store, const std::filesystem::path& file,
   record.malformed = report.malformed;
   writer.record(record);
   writer.commit();
+  progress.lines = report.lines;
+  progress.bytesRead = reader.bytesRead();
   tell();
   return report;
 }

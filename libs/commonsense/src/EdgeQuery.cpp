@@ -7,6 +7,12 @@
 
 namespace knowteam::commonsense {
 
+EdgeQuery EdgeQuery::withLimit(std::size_t n) const {
+  EdgeQuery q = *this;
+  q.limit = n;
+  return q;
+}
+
 EdgeQuery EdgeQuery::connected(std::string c) {
   EdgeQuery q;
   q.node = std::move(c);

@@ -35,6 +35,15 @@ Statement& Statement::bind(int index, std::string_view text) {
   return *this;
 }
 
+Statement& Statement::bindStatic(int index, std::string_view text) {
+  const int rc = sqlite3_bind_text(stmt_.get(), index, text.data(), static_cast<int>(text.size()),
+                                   SQLITE_STATIC);
+  if (rc != SQLITE_OK) {
+    fail(db_, rc, "cannot bind a value");
+  }
+  return *this;
+}
+
 Statement& Statement::bind(int index, double value) {
   sqlite3_bind_double(stmt_.get(), index, value);
   return *this;
@@ -74,6 +83,16 @@ std::string Statement::text(int column) const {
   }
   return std::string(reinterpret_cast<const char*>(p),
                      static_cast<std::size_t>(sqlite3_column_bytes(stmt_.get(), column)));
+}
+
+void Statement::text(int column, std::string& out) const {
+  const auto* p = sqlite3_column_text(stmt_.get(), column);
+  if (p == nullptr) {
+    out.clear();
+    return;
+  }
+  out.assign(reinterpret_cast<const char*>(p),
+             static_cast<std::size_t>(sqlite3_column_bytes(stmt_.get(), column)));
 }
 
 Database::Database(const std::filesystem::path& file, bool readOnly) {

@@ -17,6 +17,8 @@ class Statement {
   Statement(sqlite3* db, std::string_view sql);
 
   Statement& bind(int index, std::string_view text);
+  // Without a copy: the text must stay unchanged until the statement is reset.
+  Statement& bindStatic(int index, std::string_view text);
   Statement& bind(int index, double value);
   Statement& bind(int index, std::int64_t value);
   Statement& bindNull(int index);
@@ -27,6 +29,8 @@ class Statement {
   std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_.get(), column); }
   double real(int column) const { return sqlite3_column_double(stmt_.get(), column); }
   std::string text(int column) const;
+  // The column's text into `out` (reusing its memory); NULL gives "".
+  void text(int column, std::string& out) const;
   bool isNull(int column) const { return sqlite3_column_type(stmt_.get(), column) == SQLITE_NULL; }
 
  private:

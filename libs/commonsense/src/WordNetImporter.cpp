@@ -199,6 +199,9 @@ ImportReport importWordNet(ConceptStore& store, const std::filesystem::path& dir
       options.progress({done, report.added, done, synsets.size()});
     }
   }
+  const auto copies = writer.settle();
+  report.added -= copies;
+  report.duplicates += copies;
   ImportRecord record;
   record.source = "wordnet:" + std::filesystem::absolute(directory).string();
   record.format = "wordnet";

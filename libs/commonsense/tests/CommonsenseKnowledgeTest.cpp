@@ -71,7 +71,7 @@ TEST_F(HouseholdKnowledge, ConstantsAreNormalisedAndReversible) {
   // Every household concept becomes a constant clingo accepts, and comes back.
   kb::KnowledgeBase kb;
   std::string program;
-  for (const auto& e : store_.query(EdgeQuery::connected("glass"))) {
+  for (const auto& e : store_.query(EdgeQuery::connected("glass").withLimit(0))) {
     program += translator.atom(e) + ".\n";
   }
   kb.add("base", {}, program, "<household>");

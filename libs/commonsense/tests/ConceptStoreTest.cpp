@@ -160,6 +160,101 @@ TEST(DumpImport, MalformedLinesAreReportedWithTheirLineNumberAndSkipped) {
   EXPECT_EQ(store.query(EdgeQuery::relBetween("IsA", "mug", "cup")).at(0).weight, 2.0);
 }
 
+std::string dumpLine(const std::string& start, const std::string& end, const std::string& json) {
+  return "/a/[/r/IsA/," + start + "/," + end + "/]\t/r/IsA\t" + start + "\t" + end + "\t" + json +
+         "\n";
+}
+
+TEST(DumpImport, TheJsonColumnIsReadAsJsonWithoutADocument) {
+  ScratchDir dir("json");
+  const std::string text =
+      // 1: escapes, \u escapes (one a surrogate pair), raw UTF-8, nested sources, unknown keys
+      dumpLine("/c/en/mug", "/c/en/cup",
+               "{ \"other\": {\"a\": [1, -2.5e3, true, false, null, {}]}, \"surfaceText\": "
+               "\"[[a \\\"mug\\\"]] is a caf\\u00e9 \\ud83d\\ude00 cup\\n\", \"surfaceStart\": "
+               "\"caf\xc3\xa9\", \"weight\": 2.5E0, \"sources\": [{\"contributor\": \"/s/x\"}], "
+               "\"dataset\": \"/d/x\", \"license\": 7 }") +
+      dumpLine("/c/en/a", "/c/en/b", "{\"weight\": 1} x") +                 // 2: text after it
+      dumpLine("/c/en/a", "/c/en/c", "{\"surfaceText\": \"\xc3(\"}") +     // 3: bad UTF-8
+      dumpLine("/c/en/a", "/c/en/d", "{\"surfaceText\": \"\\udc00\"}") +   // 4: lone surrogate
+      dumpLine("/c/en/a", "/c/en/e", "{\"weight\": 1e400}") +              // 5: not finite
+      dumpLine("/c/en/a", "/c/en/f", "[1, 2]") +                          // 6: not an object
+      dumpLine("/c/en/a", "/c/en/g", "{\"weight\": 01}") +                 // 7: bad number
+      dumpLine("/c/en/a", "/c/en/h", "{\"weight\": 1,}") +                 // 8: trailing comma
+      dumpLine("/c/en/a", "/c/en/i", "{\"dataset\": \"a\x01z\"}") +       // 9: control char
+      dumpLine("/c/en/a", "/c/en/j", "{}");                               // 10: all defaults
+  test::writeFile(dir / "dump.csv", text);
+  ConceptStore store(dir / "cn.db");
+  const auto report = importDump(store, dir / "dump.csv");
+  EXPECT_EQ(report.added, 2u);
+  ASSERT_EQ(report.malformed, 8u);
+  ASSERT_EQ(report.problems.size(), 8u);
+  const std::vector<std::pair<std::uint64_t, std::string>> expected = {
+      {2, "text after the JSON value"}, {3, "invalid UTF-8"},   {4, "lone low surrogate"},
+      {5, "weight is not finite"},      {6, "not a JSON object"}, {7, "expected ','"},
+      {8, "expected a key"},            {9, "control character"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(report.problems[i].line, expected[i].first) << report.problems[i].message;
+    EXPECT_NE(report.problems[i].message.find(expected[i].second), std::string::npos)
+        << report.problems[i].message;
+  }
+  EXPECT_EQ(report.filtered, 0u);
+  const auto mug = store.query(EdgeQuery::relBetween("IsA", "mug", "cup"));
+  ASSERT_EQ(mug.size(), 1u);
+  EXPECT_EQ(mug[0].weight, 2.5);
+  EXPECT_EQ(mug[0].surfaceText, "[[a \"mug\"]] is a caf\xc3\xa9 \xf0\x9f\x98\x80 cup\n");
+  EXPECT_EQ(mug[0].surfaceStart, "caf\xc3\xa9");
+  EXPECT_EQ(mug[0].sources, "[{\"contributor\": \"/s/x\"}]");  // as the dump wrote it
+  EXPECT_EQ(mug[0].dataset, "/d/x");
+  EXPECT_EQ(mug[0].license, "");  // not a string: as if absent
+  const auto plain = store.query(EdgeQuery::relBetween("IsA", "a", "j"));
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_EQ(plain[0].weight, 1.0);
+  EXPECT_TRUE(plain[0].sources.empty());
+}
+
+TEST(DumpImport, DuplicatesCountOnceIntoEmptyAndFilledStores) {
+  ScratchDir dir("dups");
+  const auto a = dumpLine("/c/en/mug", "/c/en/cup", "{\"weight\": 2}");
+  const auto b = dumpLine("/c/en/cup", "/c/en/container", "{\"weight\": 1}");
+  const auto c = dumpLine("/c/en/glass", "/c/en/container", "{\"weight\": 3}");
+  test::writeFile(dir / "first.csv", a + b + a);  // an empty store: indexes built at commit
+  test::writeFile(dir / "second.csv", b + c + c);  // a filled store: indexes kept up to date
+  ConceptStore store(dir / "cn.db");
+  const auto first = importDump(store, dir / "first.csv");
+  EXPECT_EQ(first.added, 2u);
+  EXPECT_EQ(first.duplicates, 1u);
+  const auto second = importDump(store, dir / "second.csv");
+  EXPECT_EQ(second.added, 1u);
+  EXPECT_EQ(second.duplicates, 2u);
+  EXPECT_EQ(store.stats().edges, 3u);
+  EXPECT_EQ(store.stats().concepts, 4u);
+  const auto into = store.query(EdgeQuery::relTo("IsA", "container"));
+  ASSERT_EQ(into.size(), 2u);
+  EXPECT_EQ(into[0].start, "/c/en/glass");
+  EXPECT_EQ(into[1].start, "/c/en/cup");
+  ConceptStore again(dir / "cn.db", ConceptStore::Mode::ReadOnly);
+  EXPECT_TRUE(again.contains("IsA", "mug", "cup"));
+}
+
+TEST(DumpImport, AFailedImportIntoAnEmptyStoreLeavesItEmptyAndUsable) {
+  ScratchDir dir("failed-bulk");
+  gzipTo(readAll(sharedData("household.csv")), dir / "ok.csv.gz");
+  auto bytes = readAll(dir / "ok.csv.gz");
+  bytes.resize(bytes.size() * 3 / 4);
+  test::writeFile(dir / "cut.csv.gz", bytes);
+  {
+    ConceptStore store(dir / "cn.db");
+    EXPECT_THROW(importDump(store, dir / "cut.csv.gz"), InputError);
+    EXPECT_EQ(store.stats().edges, 0u);
+    EXPECT_EQ(store.stats().concepts, 0u);
+    EXPECT_EQ(importDump(store, dir / "ok.csv.gz").added, 2853u);
+    EXPECT_EQ(store.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(0)).size(), 15u);
+  }
+  ConceptStore reopened(dir / "cn.db", ConceptStore::Mode::ReadOnly);
+  EXPECT_EQ(reopened.query(EdgeQuery::relFrom("AtLocation", "cup")).at(0).end, "/c/en/table");
+}
+
 TEST(DumpImport, AGarbageFirstLineDoesNotDecideTheFormat) {
   ScratchDir dir("first");
   test::writeFile(dir / "dump.csv", "x\ty\n" + readAll(sharedData("household.csv")));
@@ -236,7 +331,7 @@ class HouseholdStore : public ::testing::Test {
 ScratchDir* HouseholdStore::dir_ = nullptr;
 
 TEST_F(HouseholdStore, ConceptQuery) {
-  const auto edges = store_.query(EdgeQuery::connected("cup"));
+  const auto edges = store_.query(EdgeQuery::connected("cup").withLimit(EdgeQuery::kNoLimit));
   EXPECT_EQ(edges.size(), 24u + 0u + 0u) << "SOURCES.md: 24 edges on cup";
   for (const auto& e : edges) {
     EXPECT_TRUE(e.start.starts_with("/c/en/cup") || e.end.starts_with("/c/en/cup")) << e.uri;
@@ -283,15 +378,17 @@ TEST_F(HouseholdStore, RelBetweenConcepts) {
 }
 
 TEST_F(HouseholdStore, RelAnyIsTheUnionOfBothDirections) {
-  const auto any = store_.query(EdgeQuery::relAny("AtLocation", "cup"));
-  EXPECT_EQ(any.size(), store_.query(EdgeQuery::relFrom("AtLocation", "cup")).size() +
-                            store_.query(EdgeQuery::relTo("AtLocation", "cup")).size());
+  const auto all = EdgeQuery::kNoLimit;
+  const auto any = store_.query(EdgeQuery::relAny("AtLocation", "cup").withLimit(all));
+  EXPECT_EQ(any.size(), store_.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(all)).size() +
+                            store_.query(EdgeQuery::relTo("AtLocation", "cup").withLimit(all)).size());
 }
 
 TEST_F(HouseholdStore, SensesAndPaging) {
   // /c/en/glass matches every sense; /c/en/glass/n/wn/artifact only that one.
-  const auto all = store_.query(EdgeQuery::relFrom("IsA", "glass"));
+  const auto all = store_.query(EdgeQuery::relFrom("IsA", "glass").withLimit(EdgeQuery::kNoLimit));
   EdgeQuery sense = EdgeQuery::relFrom("IsA", "/c/en/glass/n/wn/artifact");
+  sense.limit = EdgeQuery::kNoLimit;
   const auto some = store_.query(sense);
   EXPECT_LT(some.size(), all.size());
   ASSERT_FALSE(some.empty());
@@ -302,7 +399,7 @@ TEST_F(HouseholdStore, SensesAndPaging) {
   page.limit = 10;
   page.offset = 5;
   const auto paged = store_.query(page);
-  const auto full = store_.query(EdgeQuery::connected("glass"));
+  const auto full = store_.query(EdgeQuery::connected("glass").withLimit(EdgeQuery::kNoLimit));
   ASSERT_EQ(paged.size(), 10u);
   EXPECT_EQ(paged[0], full[5]);
   // SOURCES.md counts 461 edge ends on glass; two edges link two senses of glass itself.
@@ -310,11 +407,38 @@ TEST_F(HouseholdStore, SensesAndPaging) {
 }
 
 TEST_F(HouseholdStore, NormalisedMatching) {
-  EdgeQuery forks = EdgeQuery::relFrom("AtLocation", "forks");
+  EdgeQuery forks = EdgeQuery::relFrom("AtLocation", "forks").withLimit(EdgeQuery::kNoLimit);
   EXPECT_TRUE(store_.query(forks).empty());
   forks.normalised = true;
   EXPECT_EQ(store_.query(forks).size(),
-            store_.query(EdgeQuery::relFrom("AtLocation", "fork")).size());
+            store_.query(EdgeQuery::relFrom("AtLocation", "fork").withLimit(0)).size());
+}
+
+TEST_F(HouseholdStore, QueriesReturnOnePageOfTwentyByDefaultAsConceptNetsApi) {
+  // glass has 459 edges; the default query gives the 20 heaviest, offset pages through the rest.
+  const auto full = store_.query(EdgeQuery::connected("glass").withLimit(EdgeQuery::kNoLimit));
+  ASSERT_EQ(full.size(), 459u);
+  const auto first = store_.query(EdgeQuery::connected("glass"));
+  ASSERT_EQ(first.size(), EdgeQuery::kDefaultLimit);
+  EdgeQuery next = EdgeQuery::connected("glass");
+  next.offset = 20;
+  const auto second = store_.query(next);
+  ASSERT_EQ(second.size(), 20u);
+  for (std::size_t i = 0; i < 20; ++i) {
+    EXPECT_EQ(first[i], full[i]);
+    EXPECT_EQ(second[i], full[20 + i]);
+  }
+  next.offset = 450;
+  EXPECT_EQ(store_.query(next).size(), 9u);
+  // Rel(c,_) pages in the same order as the whole answer, for every relation of glass.
+  for (const auto* rel : {"IsA", "HasProperty", "AtLocation", "Synonym"}) {
+    const auto all = store_.query(EdgeQuery::relFrom(rel, "glass").withLimit(0));
+    const auto page = store_.query(EdgeQuery::relFrom(rel, "glass").withLimit(3));
+    ASSERT_EQ(page.size(), std::min<std::size_t>(3, all.size())) << rel;
+    for (std::size_t i = 0; i < page.size(); ++i) {
+      EXPECT_EQ(page[i], all[i]) << rel;
+    }
+  }
 }
 
 TEST_F(HouseholdStore, ReadOnlyAndForeignFiles) {

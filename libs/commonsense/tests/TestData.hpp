@@ -20,12 +20,19 @@ inline std::filesystem::path cn100k(const std::string& file) {
   return sharedData("raw/BinWang28__InductivE/dataset_only/CN-100K/" + file);
 }
 
+// Where the tests keep their stores: in the build tree (CMake defines the directory), so that a
+// clean checkout never sees stores of another build and nothing is left in /tmp.
+inline std::filesystem::path testStoreDir() {
+  const std::filesystem::path dir(KNOWTEAM_TEST_STORE_DIR);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // A fresh directory per test, removed at the end.
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("knowteam-cn-" + name + "-" + std::to_string(::getpid()))) {
+      : path_(testStoreDir() / ("scratch-" + name + "-" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -49,9 +56,8 @@ inline void writeFile(const std::filesystem::path& file, const std::string& text
 inline std::filesystem::path cachedStore(
     const std::string& name, const std::function<void(const std::filesystem::path&)>& build) {
   const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch().count();
-  const auto base = std::filesystem::temp_directory_path() /
-                    ("knowteam-cn-cache-" + name + "-" + std::to_string(::getuid()) + "-" +
-                     std::to_string(built));
+  const auto base = testStoreDir() / ("knowteam-cn-cache-" + name + "-" +
+                                      std::to_string(::getuid()) + "-" + std::to_string(built));
   const auto file = std::filesystem::path(base.string() + ".db");
   const int lock = ::open((base.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0600);
   ::flock(lock, LOCK_EX);
@@ -61,7 +67,9 @@ inline std::filesystem::path cachedStore(
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(base.parent_path(), ec)) {
       const auto entryName = entry.path().filename().string();
-      if (entryName.starts_with(prefix) && entryName.ends_with(".db")) {
+      const bool ours = entry.path() == std::filesystem::path(base.string() + ".lock");
+      if (entryName.starts_with(prefix) && !ours &&
+          (entryName.ends_with(".db") || entryName.ends_with(".lock"))) {
         std::filesystem::remove(entry.path(), ec);
       }
     }

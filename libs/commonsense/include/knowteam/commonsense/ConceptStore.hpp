@@ -61,8 +61,14 @@ class ConceptStore {
     ~Writer();
     Writer(Writer&&) noexcept;
     Writer& operator=(Writer&&) = delete;
-    // False when an edge with this URI is already stored (re-imports add nothing twice).
+    // False when an edge with this (rel, start, end) is already stored, so re-imports add
+    // nothing twice. A writer that fills an empty store finds copies within its own input only in
+    // settle(): until then add() returns true for them.
     bool add(const Edge& edge);
+    // Builds the indexes a writer into an empty store postponed and deletes the later copies of
+    // edges that were added more than once; returns how many it deleted (0 for other writers).
+    // commit() settles a writer that was not settled; add() after settle() is allowed.
+    std::uint64_t settle();
     void record(const ImportRecord& record);
     void commit();
 

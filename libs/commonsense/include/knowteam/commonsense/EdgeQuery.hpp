@@ -9,7 +9,12 @@ namespace knowteam::commonsense {
 // anything. Concepts are URIs (/c/en/cup) or text ("coffee cup"); a term URI matches every sense
 // of it (/c/en/cup matches /c/en/cup/n/wn/artifact), a URI with a sense matches that sense and
 // the senses below it. Results come ordered by weight, highest first, then by edge id.
+// Like ConceptNet's API, a query returns one page of 20 edges unless `limit` says otherwise
+// (`offset` pages on; `limit = kNoLimit` returns every edge).
 struct EdgeQuery {
+  static constexpr std::size_t kDefaultLimit = 20;  // ConceptNet's REST default
+  static constexpr std::size_t kNoLimit = 0;
+
   std::string start;
   std::string end;
   std::string node;   // either end
@@ -17,8 +22,11 @@ struct EdgeQuery {
   std::string rel;    // "AtLocation" or "/r/AtLocation"
   // Compare concepts by their normal form (ConceptNormaliser): "forks" finds "fork" edges.
   bool normalised = false;
-  std::size_t limit = 0;  // 0: no limit
+  std::size_t limit = kDefaultLimit;  // kNoLimit (0): every edge
   std::size_t offset = 0;
+
+  // This query with another limit: EdgeQuery::relFrom("AtLocation", "cup").withLimit(kNoLimit).
+  EdgeQuery withLimit(std::size_t n) const;
 
   // The six query types of the thesis (Table 8.2).
   // Concept: edges connected to c.
