@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 BUILD := build
 CTEST_ARGS ?=
 
-.PHONY: setup build test test-asan test-tsan bench demo clean
+.PHONY: setup build test test-asan test-tsan bench demo studio clean
 
 setup:
 	@bash scripts/setup.sh
@@ -37,6 +37,10 @@ bench: build
 # the ALICA engine, and a robot taught over the middleware.
 demo: build
 	@bash scripts/demo.sh $(BUILD)/bin/knowteam
+
+# KnowTeam Studio on a plan folder (PLANS=DIR, default the coffee example); prints its address.
+studio: build
+	@$(BUILD)/bin/knowteam studio --plans $(or $(PLANS),examples/plans/coffee) --listen 'tcp://127.0.0.1:*'
 
 clean:
 	rm -rf $(BUILD)

@@ -17,6 +17,7 @@ knowteam_add_test(studio_tests LABEL studio
   SOURCES
     tests/PlanFolderTest.cpp
     tests/CodeGeneratorTest.cpp
+    tests/LiveMonitorTest.cpp
   DEPS knowteam::studio)
 
 if(KNOWTEAM_BUILD_TESTS)

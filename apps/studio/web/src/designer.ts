@@ -551,6 +551,21 @@ export class Designer {
         const rm = el("button", { class: "remove-use", text: "✕" });
         rm.addEventListener("click", () => this.edit(() => { e.confAbstractPlanWrappers = e.confAbstractPlanWrappers.filter((x: Json) => x !== w); }));
         this.props.append(el("div", { class: "use-row" }, el("span", { text: this.names().get(ref ?? -1) ?? `#${ref}` }), rm));
+        // Parameters of this occurrence (key-mapping inputs with constant values).
+        const inputs = (w.keyMapping?.input ?? []).filter((i: Json) => i.parentKey === null || i.parentKey === undefined);
+        const params = el("input", { class: "use-parameters", placeholder: "parameters: key=value, ...", value: inputs.map((i: Json) => `${i.childKey}=${JSON.stringify(i.value)}`).join(", ") });
+        params.addEventListener("change", () => this.edit(() => {
+          const parsed = params.value.split(",").map((x) => x.trim()).filter((x) => x.includes("=")).map((x) => {
+            const [k, ...v] = x.split("=");
+            const text = v.join("=").trim();
+            let value: Json = text;
+            try { value = JSON.parse(text); } catch { value = text; }
+            return { childKey: k.trim(), parentKey: null, value };
+          });
+          w.keyMapping = w.keyMapping ?? { input: [], output: [] };
+          w.keyMapping.input = [...(w.keyMapping.input ?? []).filter((i: Json) => i.parentKey !== null && i.parentKey !== undefined), ...parsed];
+        }));
+        this.props.append(params);
       }
       const options = [{ id: null, name: "add behaviour, plan or plantype…" }, ...["behaviour", "plan", "plantype"].flatMap((k) => this.repository(k).map((x) => ({ id: x.id, name: `${k} ${x.name}` })))];
       const add = el("select", { id: "prop-add-use" });

@@ -7,6 +7,8 @@ export class Monitor {
   private readonly table = el("table", { id: "agents" });
   private readonly status = el("div", { id: "monitor-status", text: "connecting…" });
   private readonly planTitle = el("h3", { id: "monitor-plan", text: "" });
+  private readonly planTree = el("pre", { id: "monitor-tree" });
+  private stateNames = new Map<number, string>();
   private readonly canvasHost = el("div", { id: "monitor-view" });
   private canvas: PlanCanvas;
   private selected: string | null = null;
@@ -16,7 +18,8 @@ export class Monitor {
 
   constructor(host: HTMLElement) {
     host.append(el("div", { class: "monitor" },
-      el("section", {}, el("h3", { text: "Agents" }), this.status, this.table),
+      el("section", {}, el("h3", { text: "Agents" }), this.status, this.table,
+        el("h3", { text: "Running-plan tree of the selected agent" }), this.planTree),
       el("section", { class: "grow" }, this.planTitle, this.canvasHost)));
     this.canvas = new PlanCanvas(this.canvasHost, "monitor-canvas");
   }
@@ -29,7 +32,9 @@ export class Monitor {
     }
     for (const f of tree.filter((x) => x.kind === "plan")) {
       const file = await api.file(f.path);
-      if (file.document) this.plans.set(file.document.name, { doc: file.document, layout: file.layout?.positions ? file.layout : { positions: {} } });
+      if (!file.document) continue;
+      this.plans.set(file.document.name, { doc: file.document, layout: file.layout?.positions ? file.layout : { positions: {} } });
+      for (const st of file.document.states ?? []) this.stateNames.set(st.id, `${file.document.name}/${st.name}`);
     }
     const events = new EventSource("/api/monitor/events");
     events.onmessage = (e) => this.show(JSON.parse(e.data));
@@ -53,10 +58,23 @@ export class Monitor {
     this.drawPlan();
   }
 
+  // PlanTreeInfo's depth-first state ids: -1 opens a child list, -2 closes it.
+  private tree(ids: number[]): string {
+    let depth = 0;
+    const lines: string[] = [];
+    for (const id of ids) {
+      if (id === -1) depth++;
+      else if (id === -2) depth = Math.max(0, depth - 1);
+      else lines.push(`${"  ".repeat(depth)}${this.stateNames.get(id) ?? `state ${id}`}`);
+    }
+    return lines.join("\n") || "(no plan-tree message yet)";
+  }
+
   private drawPlan(): void {
     const agent = this.snapshot.agents.find((a: Json) => a.id === this.selected);
     const plan = agent ? this.plans.get(agent.plan) : undefined;
     this.planTitle.textContent = agent ? `${agent.id}: plan ${agent.plan ?? "?"}, state ${agent.state ?? "?"}` : "";
+    this.planTree.textContent = agent ? this.tree(agent.stateIds ?? []) : "";
     if (!agent || !plan) return;
     const current = new Set<number>((agent.stateIds ?? []).filter((x: number) => x >= 0));
     for (const s of plan.doc.states) if (s.name === agent.state) current.add(s.id);

@@ -218,6 +218,7 @@ await test("the monitor shows the state of a team running in the test", async ()
   await page.waitForSelector('.agent-row[data-agent="1001"] .agent-state:has-text("Search")');
   await page.waitForSelector('.agent-row[data-agent="1002"] .agent-state:has-text("Deliver")');
   await page.waitForSelector('#monitor-canvas g.state.current[data-name="Search"]');
+  await page.waitForSelector("#monitor-tree:has-text('Coffee/Search')");
   await page.click('.agent-row[data-agent="1002"]');
   await page.waitForSelector('#monitor-canvas g.state.current[data-name="Deliver"]');
   await shot("monitor");
