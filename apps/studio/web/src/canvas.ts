@@ -1,7 +1,9 @@
 // The plan's state machines drawn as SVG on an unlimited canvas: pan by dragging the background,
 // zoom with the wheel. Used by the designer (editable) and by the live monitor (read-only).
 import type { Json } from "./api";
-import type { Layout, Point } from "./planDoc";
+import { refId, type Layout, type Point } from "./planDoc";
+
+export { refId };
 
 const SVG = "http://www.w3.org/2000/svg";
 export const STATE_RADIUS = 28;
@@ -25,7 +27,7 @@ export function defaultPosition(plan: Json, layout: Layout, id: number): Point {
   const p = layout.positions[String(id)];
   if (p) return p;
   const i = plan.states.findIndex((s: Json) => s.id === id);
-  const pos = { x: 140 + (i < 0 ? 0 : i) * 170, y: 220 + ((i < 0 ? 0 : i) % 2) * 60 };
+  const pos = { x: 140 + (i < 0 ? 0 : i) * 240, y: 220 + ((i < 0 ? 0 : i) % 2) * 70 };
   layout.positions[String(id)] = pos;
   return pos;
 }
@@ -33,7 +35,8 @@ export function defaultPosition(plan: Json, layout: Layout, id: number): Point {
 export function entryPosition(plan: Json, layout: Layout, ep: Json, index: number): Point {
   const p = layout.positions[String(ep.id)];
   if (p) return p;
-  const s = ep.state !== null ? defaultPosition(plan, layout, ep.state) : { x: 140 + index * 170, y: 220 };
+  const initial = refId(ep.state);
+  const s = initial !== null ? defaultPosition(plan, layout, initial) : { x: 140 + index * 240, y: 220 };
   const pos = { x: s.x, y: s.y - 110 };
   layout.positions[String(ep.id)] = pos;
   return pos;
@@ -138,8 +141,8 @@ export class PlanCanvas {
     for (const s of plan.synchronisations ?? []) for (const t of s.syncedTransitions ?? []) syncOf.set(t, s);
 
     for (const t of plan.transitions) {
-      const from = plan.states.find((s: Json) => s.id === t.inState);
-      const to = plan.states.find((s: Json) => s.id === t.outState);
+      const from = plan.states.find((s: Json) => s.id === refId(t.inState));
+      const to = plan.states.find((s: Json) => s.id === refId(t.outState));
       if (!from || !to) continue;
       const a = pos(from.id);
       const b = pos(to.id);
@@ -159,7 +162,8 @@ export class PlanCanvas {
       g.append(svg("path", { d, class: "hit" }));
       g.append(svg("path", { d, class: "line", "marker-end": `url(#${this.root.id}-arrow)` }));
       const label = svg("text", { x: cx, y: cy - 6, class: "label" });
-      const cond = t.condition !== null && t.condition !== undefined ? m.names.get(Number(t.condition)) ?? `#${t.condition}` : "";
+      const condId = refId(t.condition);
+      const cond = condId !== null ? m.names.get(condId) ?? `#${condId}` : "";
       const inline = t.preCondition ? `${t.preCondition.pluginName || "C++"}: ${t.preCondition.conditionString || t.preCondition.name || ""}` : "";
       label.textContent = [t.name, cond, inline].filter((x) => x).join(" · ");
       g.append(label);
@@ -177,13 +181,15 @@ export class PlanCanvas {
     plan.entryPoints.forEach((ep: Json, i: number) => {
       const p = entryPosition(plan, m.layout, ep, i);
       const g = svg("g", { class: cls("node entry", ep.id), "data-id": ep.id });
-      if (ep.state !== null && ep.state !== undefined && plan.states.some((s: Json) => s.id === ep.state)) {
-        const s = pos(ep.state);
+      const initial = refId(ep.state);
+      if (initial !== null && plan.states.some((s: Json) => s.id === initial)) {
+        const s = pos(initial);
         g.append(svg("line", { x1: p.x, y1: p.y + 18, x2: s.x, y2: s.y - STATE_RADIUS - 2, class: "line", "marker-end": `url(#${this.root.id}-arrow)` }));
       }
       g.append(svg("rect", { x: p.x - 60, y: p.y - 18, width: 120, height: 36, rx: 6, class: "shape" }));
       const label = svg("text", { x: p.x, y: p.y + 5, class: "label" });
-      const task = ep.task !== null && ep.task !== undefined ? m.names.get(Number(ep.task)) ?? `#${ep.task}` : "no task";
+      const taskId = refId(ep.task);
+      const task = taskId !== null ? m.names.get(taskId) ?? `#${taskId}` : "no task";
       const max = ep.maxCardinality >= 2147483647 ? "∞" : ep.maxCardinality;
       label.textContent = `${task} [${ep.minCardinality}..${max}]`;
       g.append(label);
@@ -203,8 +209,8 @@ export class PlanCanvas {
       g.append(label);
       (s.confAbstractPlanWrappers ?? []).forEach((w: Json, i: number) => {
         const t = svg("text", { x: p.x, y: p.y + STATE_RADIUS + 32 + i * 14, class: "uses" });
-        const ref = typeof w.abstractPlan === "string" ? Number(w.abstractPlan.split("#").pop()) : Number(w.abstractPlan);
-        t.textContent = m.names.get(ref) ?? `#${ref}`;
+        const ref = refId(w.abstractPlan);
+        t.textContent = (ref !== null && m.names.get(ref)) || `#${ref}`;
         g.append(t);
       });
       title(g, s.id);

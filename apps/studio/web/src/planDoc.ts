@@ -11,6 +11,14 @@ export interface Layout {
   positions: Record<string, Point>;
 }
 
+// A reference as the designer files write it: 42, "42", "#42" or "File.ext#42".
+export function refId(value: Json): number | null {
+  if (value === null || value === undefined) return null;
+  if (typeof value === "number") return value;
+  const n = Number(String(value).split("#").pop());
+  return Number.isFinite(n) ? n : null;
+}
+
 let counter = 0;
 // 64-bit ids unique in the model: milliseconds times 1000 plus a counter stays below 2^53.
 export function newId(): number {
@@ -127,9 +135,9 @@ export function removeElement(plan: Json, id: number): void {
 export function normalise(plan: Json): Json {
   for (const s of plan.states) {
     s.parentPlan = plan.id;
-    s.inTransitions = plan.transitions.filter((t: Json) => t.outState === s.id).map((t: Json) => t.id);
-    s.outTransitions = plan.transitions.filter((t: Json) => t.inState === s.id).map((t: Json) => t.id);
-    const ep = plan.entryPoints.find((e: Json) => e.state === s.id);
+    s.inTransitions = plan.transitions.filter((t: Json) => refId(t.outState) === s.id).map((t: Json) => t.id);
+    s.outTransitions = plan.transitions.filter((t: Json) => refId(t.inState) === s.id).map((t: Json) => t.id);
+    const ep = plan.entryPoints.find((e: Json) => refId(e.state) === s.id);
     s.entryPoint = ep ? ep.id : null;
   }
   for (const e of plan.entryPoints) e.plan = plan.id;

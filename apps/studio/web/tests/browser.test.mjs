@@ -189,6 +189,29 @@ await test("an ASP condition is checked by clingo through the server", async () 
   await page.waitForSelector("#formalism-result.ok");
 });
 
+await test("a behaviour dragged from the repository into a state runs there", async () => {
+  await page.click('.tree-file[data-path="Patrol.pml"]');
+  await page.waitForSelector("#open-title:has-text('Patrol.pml')");
+  await page.dragAndDrop('#repository .repo-item.behaviour:has-text("RunFor")', state("State2"));
+  await page.waitForSelector('#canvas g.state[data-name="State2"] text.uses:has-text("RunFor")');
+  await page.fill(".use-parameters", "seconds=0.5");
+  await page.press(".use-parameters", "Enter");
+  await page.click("#save");
+  await page.waitForSelector("#message:has-text('saved Patrol.pml (canonical)')");
+  const saved = JSON.parse(fs.readFileSync(path.join(plans, "Patrol.pml"), "utf8"));
+  const wrapper = saved.states.find((s) => s.name === "State2").confAbstractPlanWrappers[0];
+  expect(wrapper.abstractPlan === 20, "State2 runs RunFor (20)");
+  expect(JSON.stringify(wrapper.keyMapping.input).includes('"seconds"'), "with its parameter");
+});
+
+await test("deleting a task that is still used is refused with the places", async () => {
+  await page.click('.tree-file[data-path="tasks.tsk"]');
+  await page.waitForSelector("#form-tasks");
+  await page.click(".task-row:has(input[value='Serve']) .delete-task");
+  await page.waitForSelector("#message:has-text('task Serve is still used')");
+  await page.waitForSelector("#where-used li:has-text('Patrol.pml')");
+});
+
 await test("the console adds a rule and the model changes", async () => {
   await page.click("#tab-console");
   const run = async (command, count) => {
