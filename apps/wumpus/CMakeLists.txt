@@ -40,3 +40,22 @@ knowteam_add_test(wumpus_tests LABEL wumpus
     tests/SimulatorTest.cpp
     tests/WorldFileTest.cpp
   DEPS knowteam::wumpus)
+
+# knowteam wumpus as users call it.
+set(_wwf ${CMAKE_SOURCE_DIR}/examples/wumpus/two-agents.wwf)
+knowteam_add_cli_test(cli.wumpus_classify LABEL wumpus EXIT 0
+  MATCH "world: completely solvable.*agent 1 at \\(0,0\\) facing RIGHT: solvable"
+  COMMAND wumpus classify ${_wwf})
+knowteam_add_cli_test(cli.wumpus_play LABEL wumpus EXIT 0 MATCH "solved: 2 of 2 agents left with gold"
+  COMMAND wumpus play ${_wwf} --sharing --quiet)
+knowteam_add_cli_test(cli.wumpus_generate LABEL wumpus EXIT 0 MATCH "\"playGroundSize\": 5"
+  COMMAND wumpus generate --size 5 --traps 2 --wumpi 2 --agents 3 --seed 4)
+knowteam_add_cli_test(cli.wumpus_generate_too_full LABEL wumpus EXIT 1 MATCH "cannot hold"
+  COMMAND wumpus generate --size 3 --traps 5 --wumpi 4 --agents 2)
+knowteam_add_cli_test(cli.wumpus_broken_tile LABEL wumpus EXIT 1
+  MATCH "outside.wwf \\[playground\\[1\\] \\(7,1\\)\\]: tile is outside the 4x4 world"
+  COMMAND wumpus classify ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/outside.wwf)
+knowteam_add_cli_test(cli.wumpus_broken_json LABEL wumpus EXIT 1 MATCH "syntax.wwf:4:[0-9]+: not JSON"
+  COMMAND wumpus play ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/syntax.wwf)
+knowteam_add_cli_test(cli.wumpus_experiment_bad_sharing LABEL wumpus EXIT 1 MATCH "--sharing 'maybe'"
+  COMMAND wumpus experiment --sharing maybe)

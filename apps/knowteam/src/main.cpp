@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   knowteam::cli::addNetCommands(app);
   knowteam::cli::addPlanCommands(app);
   knowteam::cli::addDialogueCommands(app);
+  knowteam::cli::addWumpusCommands(app);
   knowteam::cli::addStudioCommands(app);
 
   try {

@@ -79,8 +79,8 @@ World parseWorldFile(std::string_view text, const std::string& origin) {
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     std::string msg = e.what();
-    auto pos = msg.find("]: ");
-    throw InputError("not JSON: " + (pos == std::string::npos ? msg : msg.substr(pos + 3)),
+    auto pos = msg.find("] ");
+    throw InputError("not JSON: " + (pos == std::string::npos ? msg : msg.substr(pos + 2)),
                      lineOf(text, e.byte > 0 ? e.byte - 1 : 0, origin));
   }
   Reader r{origin, {}};
