@@ -1,8 +1,9 @@
 // Benchmark 2 of issue 3: the cost of the KnowledgeBase wrapper (worker thread, bookkeeping,
 // snapshot) over raw clingo calls, on the update cycle of kb_externals (flip 1 % of the
 // externals, solve, read the model). The raw peer looks the externals' literals up once, as a
-// user who knows clingo would (bench::RawCycle). The knowledge base runs the cycle two ways:
-// assignExternals + solve (two calls to its worker thread) and assignAndSolve (one).
+// user who knows clingo would (bench::RawCycle). The knowledge base runs the cycle three ways:
+// assignExternals + solve (two calls to its worker thread), assignAndSolve (one), and
+// assignAndSolve on a knowledge base whose hand-offs never spin (handOffSpin 0).
 //   build/bin/bench/kb_wrapper [OUTDIR]
 // Goal: the wrapper costs at most 10 % more.
 #include <cstdio>
@@ -18,7 +19,8 @@ namespace {
 volatile std::size_t sink = 0;
 
 struct Wrapped {
-  explicit Wrapped(int n) : world(n) {
+  explicit Wrapped(int n, kb::KnowledgeBaseOptions options = {})
+      : world(n), kb(std::move(options)) {
     kb.add("base", {}, bench::edgeFacts(world.edges()) + bench::kReachability);
     kb.ground("base");
     bench::Changes all;
@@ -35,11 +37,15 @@ struct Result {
   bench::Medians twoCalls;
   bench::Medians oneCall;
   bench::Medians raw;
+  bench::Medians oneCallBlocking;  // assignAndSolve with handOffSpin 0
 };
 
 Result measure(int n, std::size_t cycles) {
   Wrapped two(n);
   Wrapped one(n);
+  kb::KnowledgeBaseOptions blocking;
+  blocking.handOffSpin = std::chrono::microseconds(0);
+  Wrapped oneBlocking(n, blocking);
   bench::RawCycle raw(n);
   const std::vector<std::function<void()>> variants = {
       [&] {
@@ -51,6 +57,11 @@ Result measure(int n, std::size_t cycles) {
                one.kb.assignAndSolve(bench::flipChanges(one.world), 1).models.at(0).symbols.size();
       },
       [&] { sink = sink + raw.cycle(); },
+      [&] {
+        sink = sink + oneBlocking.kb.assignAndSolve(bench::flipChanges(oneBlocking.world), 1)
+                          .models.at(0)
+                          .symbols.size();
+      },
   };
   // Blocks of cycles of each variant in turn, so that load on the machine hits all alike; the
   // first cycle of each block warms the caches up for that variant and is not counted.
@@ -66,7 +77,8 @@ Result measure(int n, std::size_t cycles) {
       }
     }
   }
-  return {bench::medians(samples[0]), bench::medians(samples[1]), bench::medians(samples[2])};
+  return {bench::medians(samples[0]), bench::medians(samples[1]), bench::medians(samples[2]),
+          bench::medians(samples[3])};
 }
 
 double overhead(double ours, double raw) {
@@ -77,26 +89,28 @@ double overhead(double ours, double raw) {
 
 int main(int argc, char** argv) {
   bench::Table table("kb_wrapper");
-  std::printf("%6s | %-39s | %-39s\n", "", "wall clock (median), overhead vs raw",
-              "process CPU (median), overhead vs raw");
-  std::printf("%6s | %8s %8s %8s %6s %6s | %8s %8s %8s %6s %6s\n", "N", "raw", "2 calls", "1 call",
-              "2 c.", "1 c.", "raw", "2 calls", "1 call", "2 c.", "1 c.");
+  // 2 calls: assignExternals + solve; 1 call: assignAndSolve; 1, block: assignAndSolve with
+  // handOffSpin 0 (every hand-off blocks instead of spinning first). Overheads against raw.
+  std::printf("%6s | %-44s | %-44s\n", "", "wall clock (median)", "process CPU (median)");
+  std::printf("%6s | %8s %11s %11s %11s | %8s %11s %11s %11s\n", "N", "raw", "2 calls", "1 call",
+              "1, block", "raw", "2 calls", "1 call", "1, block");
   for (int n : {100, 1000, 5000}) {
     const std::size_t cycles = n <= 1000 ? 300 : 60;
     const auto r = measure(n, cycles);
     std::printf(
-        "%6d | %8.4f %8.4f %8.4f %+5.1f%% %+5.1f%% | %8.4f %8.4f %8.4f %+5.1f%% %+5.1f%%  (ms)\n",
-        n, r.raw.wallNs / 1e6, r.twoCalls.wallNs / 1e6, r.oneCall.wallNs / 1e6,
-        overhead(r.twoCalls.wallNs, r.raw.wallNs), overhead(r.oneCall.wallNs, r.raw.wallNs),
-        r.raw.cpuNs / 1e6, r.twoCalls.cpuNs / 1e6, r.oneCall.cpuNs / 1e6,
-        overhead(r.twoCalls.cpuNs, r.raw.cpuNs), overhead(r.oneCall.cpuNs, r.raw.cpuNs));
+        "%6d | %8.4f %+10.1f%% %+10.1f%% %+10.1f%% | %8.4f %+10.1f%% %+10.1f%% %+10.1f%%  (ms)\n",
+        n, r.raw.wallNs / 1e6, overhead(r.twoCalls.wallNs, r.raw.wallNs),
+        overhead(r.oneCall.wallNs, r.raw.wallNs), overhead(r.oneCallBlocking.wallNs, r.raw.wallNs),
+        r.raw.cpuNs / 1e6, overhead(r.twoCalls.cpuNs, r.raw.cpuNs),
+        overhead(r.oneCall.cpuNs, r.raw.cpuNs), overhead(r.oneCallBlocking.cpuNs, r.raw.cpuNs));
     const auto name = [n](const char* what) { return "cycle N=" + std::to_string(n) + " " + what; };
-    table.add(
-        {name("assignExternals+solve, wall"), "raw clingo calls", r.twoCalls.wallNs, r.raw.wallNs});
-    table.add({name("assignAndSolve, wall"), "raw clingo calls", r.oneCall.wallNs, r.raw.wallNs});
-    table.add(
-        {name("assignExternals+solve, CPU"), "raw clingo calls", r.twoCalls.cpuNs, r.raw.cpuNs});
-    table.add({name("assignAndSolve, CPU"), "raw clingo calls", r.oneCall.cpuNs, r.raw.cpuNs});
+    const std::string peer = "raw clingo calls";
+    table.add({name("assignExternals+solve, wall"), peer, r.twoCalls.wallNs, r.raw.wallNs});
+    table.add({name("assignAndSolve, wall"), peer, r.oneCall.wallNs, r.raw.wallNs});
+    table.add({name("assignAndSolve no spin, wall"), peer, r.oneCallBlocking.wallNs, r.raw.wallNs});
+    table.add({name("assignExternals+solve, CPU"), peer, r.twoCalls.cpuNs, r.raw.cpuNs});
+    table.add({name("assignAndSolve, CPU"), peer, r.oneCall.cpuNs, r.raw.cpuNs});
+    table.add({name("assignAndSolve no spin, CPU"), peer, r.oneCallBlocking.cpuNs, r.raw.cpuNs});
   }
   table.report(bench::outputDir(argc, argv));
   return 0;
