@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <sys/resource.h>
 #include <zlib.h>
 
 #include "BenchTable.hpp"
@@ -24,6 +25,14 @@ namespace {
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// CPU seconds of this process (all its threads) or of its finished children.
+double cpuSeconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec / 1e6; };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 std::vector<std::vector<std::string>> templates() {
@@ -80,16 +89,19 @@ int main(int argc, char** argv) {
   const auto db = out / "cn_import.db";
   std::filesystem::remove(db);
   auto start = Clock::now();
+  double cpu = cpuSeconds(RUSAGE_SELF);
   cs::ImportReport all;
   {
     cs::ConceptStore store(db);
     all = cs::importDump(store, gz);
   }
   const double ours = secondsSince(start);
+  const double oursCpu = cpuSeconds(RUSAGE_SELF) - cpu;
 
   // Ours with the language filter most users want (--lang en).
   std::filesystem::remove(db);
   start = Clock::now();
+  cpu = cpuSeconds(RUSAGE_SELF);
   cs::ImportReport en;
   {
     cs::ConceptStore store(db);
@@ -98,6 +110,7 @@ int main(int argc, char** argv) {
     en = cs::importDump(store, gz, options);
   }
   const double oursEn = secondsSince(start);
+  const double oursEnCpu = cpuSeconds(RUSAGE_SELF) - cpu;
 
   // Re-import into the full store: every edge is a duplicate.
   std::filesystem::remove(db);
@@ -106,11 +119,13 @@ int main(int argc, char** argv) {
     cs::importDump(store, gz);
   }
   start = Clock::now();
+  cpu = cpuSeconds(RUSAGE_SELF);
   {
     cs::ConceptStore store(db);
     cs::importDump(store, gz);
   }
   const double again = secondsSince(start);
+  const double againCpu = cpuSeconds(RUSAGE_SELF) - cpu;
 
   // Floor 1: decompress and split lines, nothing else.
   start = Clock::now();
@@ -140,22 +155,29 @@ int main(int argc, char** argv) {
       " 'CREATE TABLE edges(uri TEXT UNIQUE, rel, start, end, json);' '.mode tabs' '.import " +
       plain.string() + " edges' > /dev/null 2>&1";
   start = Clock::now();
+  cpu = cpuSeconds(RUSAGE_CHILDREN);
   const int rc = std::system(command.c_str());
   const double sqliteShell = secondsSince(start);
+  const double sqliteShellCpu = cpuSeconds(RUSAGE_CHILDREN) - cpu;
   if (rc != 0) {
     std::fprintf(stderr, "sqlite3 shell failed (is the sqlite3 package installed?)\n");
   }
 
   const double n = static_cast<double>(edges);
-  std::printf("\n%-52s %12s %14s\n", "import", "seconds", "edges/s");
-  auto row = [&](const char* name, double s, double count) {
-    std::printf("%-52s %12.2f %14.0f\n", name, s, count / s);
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  std::printf("\nload average (1, 5, 15 min): %s\n", load.c_str());
+  std::printf("\n%-52s %9s %12s %9s %14s\n", "import", "seconds", "edges/s", "CPU s",
+              "per CPU-s");
+  auto row = [&](const char* name, double s, double count, double cpuS) {
+    std::printf("%-52s %9.2f %12.0f %9.2f %14.0f\n", name, s, count / s, cpuS,
+                cpuS > 0 ? count / cpuS : 0.0);
   };
-  row("ours: .csv.gz, all languages", ours, static_cast<double>(all.added));
-  row("ours: .csv.gz, --lang en (lines/s)", oursEn, n);
-  row("ours: re-import, all duplicates (lines/s)", again, n);
-  row("floor: gzread + split lines", floorGz, n);
-  row("peer: sqlite3 shell .import (plain TSV)", sqliteShell, n);
+  row("ours: .csv.gz, all languages", ours, static_cast<double>(all.added), oursCpu);
+  row("ours: .csv.gz, --lang en (lines/s)", oursEn, n, oursEnCpu);
+  row("ours: re-import, all duplicates (lines/s)", again, n, againCpu);
+  row("floor: gzread + split lines", floorGz, n, 0);
+  row("peer: sqlite3 shell .import (plain TSV)", sqliteShell, n, sqliteShellCpu);
   std::printf("full dump (34M lines) at our all-languages rate: %.0f s\n\n", 34.0e6 / (n / ours));
 
   bench::Table table("cn_import");

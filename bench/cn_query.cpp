@@ -1,16 +1,20 @@
 // Query latency of the ConceptNet store built from ../shared/conceptnet, and the searches.
 //   build/bin/bench/cn_query [OUTDIR]
-// Rel(c,_) through the C++ API against two peers measured in the same run: the same rows by a
-// bare SQL statement on ids resolved beforehand (what the store could do at best), and the same
-// query through our ConceptNet-compatible REST server over loopback (what a ConceptNet client,
-// like the thesis's robots, pays). Algorithm 2 (cup, room) and Algorithm 3 (thirsty) in full.
+// Rel(c,_) through the C++ API as a user calls it (the default query: one page of 20 edges, as
+// ConceptNet's API), and every edge (limit 0), against two peers measured in the same run: the
+// same page by a bare SQL statement on ids resolved beforehand (what the store could do at best),
+// and the same query through our ConceptNet-compatible REST server over loopback (what a
+// ConceptNet client, like the thesis's robots, pays; its default page is 20 as well).
+// Algorithm 2 (cup, room) and Algorithm 3 (thirsty) in full.
 #include <httplib.h>
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <thread>
+#include <time.h>
 
 #include "BenchTable.hpp"
 #include "knowteam/commonsense/AssistanceSearch.hpp"
@@ -49,6 +53,27 @@ std::vector<double> timeEach(std::size_t n, F&& f) {
     const auto start = Clock::now();
     f(i);
     out.push_back(std::chrono::duration<double, std::nano>(Clock::now() - start).count());
+  }
+  return out;
+}
+
+double threadCpuNs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+}
+
+// The CPU time of this thread for each call: what a call costs without the time the scheduler
+// gave other processes (on a loaded machine the wall-clock p99 is mostly that). Reading the
+// clock costs well under a microsecond, included.
+template <typename F>
+std::vector<double> cpuEach(std::size_t n, F&& f) {
+  std::vector<double> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double start = threadCpuNs();
+    f(i);
+    out.push_back(threadCpuNs() - start);
   }
   return out;
 }
@@ -93,18 +118,23 @@ int main(int argc, char** argv) {
   const std::size_t n = pairs.size();
 
   std::vector<std::size_t> sizes(n);
-  const auto apiTimes = timeEach(n, [&](std::size_t i) {
-    sizes[i] = store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)).size();
-  });
-  const auto api = percentiles(apiTimes);
-  // The same latencies for answers of at most 20 edges (what a search step usually gets).
-  std::vector<double> smallTimes;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (sizes[i] <= 20) {
-      smallTimes.push_back(apiTimes[i]);
-    }
+  const auto apiAll = percentiles(timeEach(n, [&](std::size_t i) {
+    sizes[i] = store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)
+                               .withLimit(cs::EdgeQuery::kNoLimit))
+                   .size();
+  }));
+  std::size_t pageFull = 0;
+  std::size_t largest = 0;
+  for (const auto size : sizes) {
+    pageFull += size >= cs::EdgeQuery::kDefaultLimit ? 1 : 0;
+    largest = std::max(largest, size);
   }
-  const auto small = percentiles(smallTimes);
+  // The default query last, so that it does not profit from a cache the other one warmed less.
+  auto defaultQuery = [&](std::size_t i) {
+    sink = sink + store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)).size();
+  };
+  const auto api = percentiles(timeEach(n, defaultQuery));
+  const auto apiCpu = percentiles(cpuEach(n, defaultQuery));
 
   // Peer 1: bare SQL on ids resolved beforehand.
   sqlite3* raw = nullptr;
@@ -128,16 +158,18 @@ int main(int argc, char** argv) {
   sqlite3_stmt* bare = nullptr;
   sqlite3_prepare_v2(raw,
                      "SELECT uri, end_id, weight FROM edges WHERE start_id = ? AND rel_id = ? "
-                     "ORDER BY weight DESC",
+                     "ORDER BY weight DESC LIMIT 20",
                      -1, &bare, nullptr);
-  const auto sql = percentiles(timeEach(n, [&](std::size_t i) {
+  auto bareQuery = [&](std::size_t i) {
     sqlite3_bind_int64(bare, 1, ids[i].first);
     sqlite3_bind_int64(bare, 2, ids[i].second);
     while (sqlite3_step(bare) == SQLITE_ROW) {
       sink = sink + static_cast<std::size_t>(sqlite3_column_bytes(bare, 0));
     }
     sqlite3_reset(bare);
-  }));
+  };
+  const auto sql = percentiles(timeEach(n, bareQuery));
+  const auto sqlCpu = percentiles(cpuEach(n, bareQuery));
   sqlite3_finalize(bare);
   sqlite3_close(raw);
 
@@ -150,7 +182,7 @@ int main(int argc, char** argv) {
   client.set_tcp_nodelay(true);
   const std::size_t restN = std::min<std::size_t>(n, 500);
   const auto rest = percentiles(timeEach(restN, [&](std::size_t i) {
-    const auto path = "/query?start=" + pairs[i].second + "&rel=" + pairs[i].first + "&limit=1000";
+    const auto path = "/query?start=" + pairs[i].second + "&rel=" + pairs[i].first;
     const auto r = client.Get(path.c_str());
     sink = sink + (r ? r->body.size() : 0);
   }));
@@ -172,14 +204,21 @@ int main(int argc, char** argv) {
   const auto alg3 = percentiles(
       timeEach(20, [&](std::size_t) { assists = assist.run("thirsty").assists.size(); }));
 
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  std::printf("\nload average (1, 5, 15 min): %s\n", load.c_str());
+  std::printf("Rel(c,_) answers: %zu of %zu fill a page of 20; the largest has %zu edges\n", pageFull,
+              n, largest);
   std::printf("\n%-48s %8s %12s %12s %12s\n", "latency", "n", "p50 us", "p99 us", "mean us");
   auto row = [](const char* name, std::size_t count, const Percentiles& p) {
     std::printf("%-48s %8zu %12.1f %12.1f %12.1f\n", name, count, p.p50 / 1e3, p.p99 / 1e3,
                 p.mean / 1e3);
   };
-  row("Rel(c,_) C++ API", n, api);
-  row("Rel(c,_) C++ API, answers of <= 20 edges", smallTimes.size(), small);
-  row("Rel(c,_) bare SQL on resolved ids (peer)", n, sql);
+  row("Rel(c,_) C++ API, default query (page of 20)", n, api);
+  row("Rel(c,_) C++ API, every edge (limit 0)", n, apiAll);
+  row("Rel(c,_) bare SQL on resolved ids, LIMIT 20 (peer)", n, sql);
+  row("Rel(c,_) C++ API, default query, thread CPU time", n, apiCpu);
+  row("Rel(c,_) bare SQL LIMIT 20 (peer), thread CPU time", n, sqlCpu);
   row("Rel(c,_) REST /query over loopback (peer)", restN, rest);
   row("Algorithm 2 (cup, room), normalised", 50, alg2);
   row("Algorithm 2 (cup, room), exact", 50, alg2exact);
@@ -189,8 +228,10 @@ int main(int argc, char** argv) {
   bench::Table table("cn_query");
   table.add({"Rel(c,_) C++ API p50", "bare SQL on resolved ids p50", api.p50, sql.p50});
   table.add({"Rel(c,_) C++ API p99", "bare SQL on resolved ids p99", api.p99, sql.p99});
+  table.add({"Rel(c,_) C++ API CPU p99", "bare SQL CPU p99", apiCpu.p99, sqlCpu.p99});
   table.add({"Rel(c,_) C++ API p50", "REST /query loopback p50", api.p50, rest.p50});
-  table.add({"Rel(c,_) <= 20 edges p99", "", small.p99, 0});
+  table.add({"Rel(c,_) every edge p50", "Rel(c,_) default page p50", apiAll.p50, api.p50});
+  table.add({"Rel(c,_) every edge p99", "Rel(c,_) default page p99", apiAll.p99, api.p99});
   table.add({"Algorithm 2 (cup, room) p50", "Algorithm 2 exact p50", alg2.p50, alg2exact.p50});
   table.add({"Algorithm 2 (cup, room) p99", "", alg2.p99, 0});
   table.add({"Algorithm 3 (thirsty) p50", "", alg3.p50, 0});

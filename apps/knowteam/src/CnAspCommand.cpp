@@ -33,6 +33,7 @@ void runAsp(const AspArgs& a) {
   for (const auto& text : a.queries) {
     auto q = cs::EdgeQuery::parse(text);
     q.normalised = a.normalisedMatch;
+    q.limit = cs::EdgeQuery::kNoLimit;  // every edge of the query becomes a fact
     for (auto& e : store.query(q)) {
       edges.push_back(std::move(e));
     }
