@@ -13,6 +13,7 @@ knowteam_add_library(engine
     src/allocation/BestFirstTaskAllocator.cpp
     src/allocation/CapabilityRoleAllocator.cpp
     src/allocation/StaticRoleAllocator.cpp
+    src/allocation/TransportRelaxation.cpp
     src/runtime/BehaviourPool.cpp
     src/runtime/BehaviourRun.cpp
     src/runtime/Blackboard.cpp

@@ -200,13 +200,18 @@ std::vector<const model::EntryPoint*> entryPoints(const Allocation& a) {
   return out;
 }
 
-TEST(BestFirstAllocation, IsOptimalAgainstBruteForceOnRandomNestedInstances) {
+class BestFirstAllocationModes : public ::testing::TestWithParam<bool> {};
+
+// With the relaxation first (the default) and with the search alone.
+TEST_P(BestFirstAllocationModes, IsOptimalAgainstBruteForceOnRandomNestedInstances) {
   int solvable = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const Instance instance(seed);
     BestFirstTaskAllocator bestFirst;
     BruteForce brute;
-    const auto ours = bestFirst.allocate(instance.request(bestFirst));
+    auto mine = instance.request(bestFirst);
+    mine.relaxFirst = GetParam();
+    const auto ours = bestFirst.allocate(mine);
     const auto truth = brute.allocate(instance.request(brute));
     ASSERT_EQ(ours.has_value(), truth.has_value()) << "seed " << seed;
     if (!ours) {
@@ -224,6 +229,9 @@ TEST(BestFirstAllocation, IsOptimalAgainstBruteForceOnRandomNestedInstances) {
   EXPECT_GT(solvable, 100);
   EXPECT_LT(solvable, 300);
 }
+
+INSTANTIATE_TEST_SUITE_P(RelaxationFirstOrSearchOnly, BestFirstAllocationModes,
+                         ::testing::Bool());
 
 TEST(BestFirstAllocation, EveryAgentOfTheContextComputesTheSameAssignment) {
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {

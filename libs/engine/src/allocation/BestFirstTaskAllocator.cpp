@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <queue>
 
+#include "TransportRelaxation.hpp"
 #include "knowteam/engine/allocation/TaskAllocator.hpp"
 
 namespace knowteam::engine {
@@ -56,96 +58,6 @@ std::vector<int> successesPerEntryPoint(const AllocationRequest& r, const model:
 // One candidate plan: the search.
 class Search {
  public:
-  Search(const AllocationRequest& r, const model::Plan& plan) : r_(r), plan_(plan) {
-    n_ = r.agents.size();
-    m_ = plan.entryPoints.size();
-    successes_ = successesPerEntryPoint(r, plan);
-    options_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      for (std::size_t e = 0; e < m_; ++e) {
-        if (mayTake(r.agents[i], plan.entryPoints[e])) {
-          options_[i].push_back({static_cast<int>(e),
-                                 contribution(r, plan, plan.entryPoints[e], r.agents[i])});
-        }
-      }
-      // Better first; ties in model order. Idle (-1, 0.0) comes last, and only for an agent
-      // that may take some entry point (idle: they are full); one that may take none cannot be
-      // part of this plan, and no assignment is valid.
-      std::stable_sort(options_[i].begin(), options_[i].end(),
-                       [](const Option& a, const Option& b) { return a.value > b.value; });
-      if (!options_[i].empty()) {
-        options_[i].push_back({-1, 0.0});
-      }
-    }
-    // Symmetry: the previous agent with the same options, role and place.
-    previousTwin_.assign(n_, -1);
-    for (std::size_t i = 0; i < n_; ++i) {
-      for (std::size_t j = i; j-- > 0;) {
-        const auto& a = r.agents[i];
-        const auto& b = r.agents[j];
-        if (a.role == b.role && a.mayWork == b.mayWork && a.currentPlan == b.currentPlan &&
-            a.currentEntryPoint == b.currentEntryPoint && sameOptions(options_[i], options_[j])) {
-          previousTwin_[i] = static_cast<int>(j);
-          break;
-        }
-      }
-    }
-  }
-
-  std::optional<Allocation> run() {
-    Node root;
-    root.counts.assign(m_, 0);
-    root.bound = bound(root);
-    if (!feasible(root)) {
-      return std::nullopt;
-    }
-    push(std::move(root));
-    std::size_t expanded = 0;
-    while (!queue_.empty() && expanded < r_.nodeBudget) {
-      const std::size_t index = queue_.top().index;
-      queue_.pop();
-      ++expanded;
-      const Node node = nodes_[index];  // copy: nodes_ grows below
-      if (node.depth == n_) {
-        auto assignment = assignmentOf(index);
-        if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
-          return finish(assignment, node.value, expanded);
-        }
-        continue;
-      }
-      const std::size_t i = node.depth;
-      const int twinChoice = previousTwin_[i] >= 0 ? choiceOf(index, previousTwin_[i]) : -2;
-      for (std::size_t k = 0; k < options_[i].size(); ++k) {
-        const Option& o = options_[i][k];
-        if (twinChoice != -2 && static_cast<int>(k) < twinChoice) {
-          continue;  // canonical order among identical agents
-        }
-        if (o.entryPoint >= 0) {
-          const auto e = static_cast<std::size_t>(o.entryPoint);
-          if (node.counts[e] >= plan_.entryPoints[e].maxCardinality) {
-            continue;
-          }
-        }
-        Node child;
-        child.parent = static_cast<std::int64_t>(index);
-        child.depth = i + 1;
-        child.choice = static_cast<int>(k);
-        child.counts = node.counts;
-        if (o.entryPoint >= 0) {
-          ++child.counts[static_cast<std::size_t>(o.entryPoint)];
-        }
-        child.value = node.value + o.value;
-        if (!feasible(child)) {
-          continue;
-        }
-        child.bound = child.value + bound(child);
-        push(std::move(child));
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
   struct Option {
     int entryPoint;  // index into plan.entryPoints; -1: idle
     double value;
@@ -173,6 +85,198 @@ class Search {
     }
   };
 
+
+  Search(const AllocationRequest& r, const model::Plan& plan) : r_(r), plan_(plan) {
+    n_ = r.agents.size();
+    m_ = plan.entryPoints.size();
+    successes_ = successesPerEntryPoint(r, plan);
+    std::vector<std::vector<Option>> byAgent(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (std::size_t e = 0; e < m_; ++e) {
+        if (mayTake(r.agents[i], plan.entryPoints[e])) {
+          byAgent[i].push_back({static_cast<int>(e),
+                                contribution(r, plan, plan.entryPoints[e], r.agents[i])});
+        }
+      }
+      // Better first; ties in model order. Idle (-1, 0.0) comes last, and only for an agent
+      // that may take some entry point (idle: they are full); one that may take none cannot be
+      // part of this plan, and no assignment is valid.
+      std::stable_sort(byAgent[i].begin(), byAgent[i].end(),
+                       [](const Option& a, const Option& b) { return a.value > b.value; });
+      if (!byAgent[i].empty()) {
+        byAgent[i].push_back({-1, 0.0});
+      }
+    }
+    // Identical agents (same role, place and options) are searched one after the other, and in
+    // canonical order only: each takes an option no better than the one before it took.
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < n_; ++i) {
+      bool placed = false;
+      for (auto& g : groups) {
+        const auto& a = r.agents[i];
+        const auto& b = r.agents[g.front()];
+        if (a.role == b.role && a.mayWork == b.mayWork && a.currentPlan == b.currentPlan &&
+            a.currentEntryPoint == b.currentEntryPoint && sameOptions(byAgent[i], byAgent[g.front()])) {
+          g.push_back(i);
+          placed = true;
+          break;
+        }
+      }
+      if (!placed) {
+        groups.push_back({i});
+      }
+    }
+    groups_ = groups;
+    byAgent_ = byAgent;
+    for (const auto& g : groups) {
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        order_.push_back(g[k]);
+        options_.push_back(byAgent[g[k]]);
+        twinBefore_.push_back(k > 0);
+      }
+    }
+  }
+
+  // Best-first within the node budget; when the budget runs out first (large teams with tight
+  // cardinalities), a depth-first dive along the best bounds gives a valid, not necessarily
+  // optimal, allocation, so a solvable problem is never reported unsolvable. Both are
+  // deterministic.
+  std::optional<Allocation> run() {
+    // The root's interval: its upper end is the exact optimum of the transportation relaxation.
+    // When that optimum is a valid allocation whose entry points expand, it is the answer.
+    if (r_.relaxFirst) {
+      TransportProblem tp;
+      for (std::size_t e = 0; e < m_; ++e) {
+        tp.minimum.push_back(std::max(0, plan_.entryPoints[e].minCardinality - successes_[e]));
+        tp.maximum.push_back(plan_.entryPoints[e].maxCardinality);
+      }
+      for (const auto& g : groups_) {
+        tp.classSize.push_back(static_cast<int>(g.size()));
+        std::vector<double> row(m_, std::numeric_limits<double>::quiet_NaN());
+        for (const auto& o : byAgent_[g.front()]) {
+          if (o.entryPoint >= 0) {
+            row[static_cast<std::size_t>(o.entryPoint)] = o.value;
+          }
+        }
+        tp.value.push_back(std::move(row));
+      }
+      const auto relaxed = solveTransport(tp);
+      if (!relaxed.feasible) {
+        return std::nullopt;  // the minimums cannot be met even without the other rules
+      }
+      std::vector<const model::EntryPoint*> assignment(n_, nullptr);
+      for (std::size_t k = 0; k < groups_.size(); ++k) {
+        auto counts = relaxed.count[k];
+        std::size_t member = 0;
+        for (const auto& o : byAgent_[groups_[k].front()]) {  // better entry points first
+          if (o.entryPoint < 0) {
+            continue;
+          }
+          auto& c = counts[static_cast<std::size_t>(o.entryPoint)];
+          for (; c > 0 && member < groups_[k].size(); --c, ++member) {
+            assignment[groups_[k][member]] =
+                &plan_.entryPoints[static_cast<std::size_t>(o.entryPoint)];
+          }
+        }
+      }
+      if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
+        return finish(assignment, assignmentUtility(r_, plan_, assignment), 1, true);
+      }
+    }
+    Node root;
+    root.counts.assign(m_, 0);
+    root.bound = bound(root);
+    if (!feasible(root) || root.bound == -std::numeric_limits<double>::infinity()) {
+      return std::nullopt;
+    }
+    nodes_.push_back(root);
+    queue_.push({root.bound, 0, 0});
+    std::size_t expanded = 0;
+    while (!queue_.empty() && expanded < r_.nodeBudget) {
+      const std::size_t index = queue_.top().index;
+      queue_.pop();
+      ++expanded;
+      if (nodes_[index].depth == n_) {
+        auto assignment = assignmentOf(index);
+        if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
+          return finish(assignment, nodes_[index].value, expanded, true);
+        }
+        continue;
+      }
+      for (auto& child : children(index)) {
+        push(std::move(child));
+      }
+    }
+    if (queue_.empty()) {
+      return std::nullopt;  // searched everything: nothing valid
+    }
+    return dive(expanded);
+  }
+
+ private:
+  std::vector<Node> children(std::size_t index) const {
+    std::vector<Node> out;
+    const Node& node = nodes_[index];
+    const std::size_t i = node.depth;
+    const int twinChoice = twinBefore_[i] ? node.choice : -2;
+    for (std::size_t k = 0; k < options_[i].size(); ++k) {
+      const Option& o = options_[i][k];
+      if (twinChoice != -2 && static_cast<int>(k) < twinChoice) {
+        continue;  // canonical order among identical agents
+      }
+      if (o.entryPoint >= 0) {
+        const auto e = static_cast<std::size_t>(o.entryPoint);
+        if (node.counts[e] >= plan_.entryPoints[e].maxCardinality) {
+          continue;
+        }
+      }
+      Node child;
+      child.parent = static_cast<std::int64_t>(index);
+      child.depth = i + 1;
+      child.choice = static_cast<int>(k);
+      child.counts = node.counts;
+      if (o.entryPoint >= 0) {
+        ++child.counts[static_cast<std::size_t>(o.entryPoint)];
+      }
+      child.value = node.value + o.value;
+      if (!feasible(child)) {
+        continue;
+      }
+      const double rest = bound(child);
+      if (rest == -std::numeric_limits<double>::infinity()) {
+        continue;
+      }
+      child.bound = child.value + rest;
+      out.push_back(std::move(child));
+    }
+    return out;
+  }
+
+  std::optional<Allocation> dive(std::size_t expanded) {
+    std::vector<std::size_t> stack{0};
+    const std::size_t budget = r_.nodeBudget;
+    for (std::size_t steps = 0; !stack.empty() && steps < budget; ++steps) {
+      const std::size_t index = stack.back();
+      stack.pop_back();
+      ++expanded;
+      if (nodes_[index].depth == n_) {
+        auto assignment = assignmentOf(index);
+        if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
+          return finish(assignment, nodes_[index].value, expanded, false);
+        }
+        continue;
+      }
+      auto next = children(index);
+      std::stable_sort(next.begin(), next.end(),
+                       [](const Node& a, const Node& b) { return a.bound < b.bound; });
+      for (auto& child : next) {  // the best ends on top
+        nodes_.push_back(std::move(child));
+        stack.push_back(nodes_.size() - 1);
+      }
+    }
+    return std::nullopt;
+  }
+
   static bool sameOptions(const std::vector<Option>& a, const std::vector<Option>& b) {
     if (a.size() != b.size()) {
       return false;
@@ -192,20 +296,86 @@ class Search {
     queue_.push({b, d, nodes_.size() - 1});
   }
 
-  // The best each unassigned agent can still add, on an entry point with room.
+  // The interval's upper end: the best each unassigned agent can still add on an entry point
+  // with room, less what the cardinalities must cost at least. Too many agents whose best is the
+  // same entry point: the surplus moves, each losing at least the gap to its next best. Entry
+  // points below their minimum: that many agents go there, each losing at least the gap from
+  // its best to its best such entry point. Either loss alone is a valid deduction, so the larger
+  // one is taken. Returns -infinity when the minimums cannot be met.
   double bound(const Node& node) const {
+    const auto room = [&](int e) {
+      return e < 0 || node.counts[static_cast<std::size_t>(e)] <
+                          plan_.entryPoints[static_cast<std::size_t>(e)].maxCardinality;
+    };
+    std::vector<int> deficit(m_, 0);
+    int missing = 0;
+    for (std::size_t e = 0; e < m_; ++e) {
+      deficit[e] =
+          std::max(0, plan_.entryPoints[e].minCardinality - node.counts[e] - successes_[e]);
+      missing += deficit[e];
+    }
     double sum = 0.0;
+    std::vector<std::vector<double>> surplusLoss(m_);
+    std::vector<double> regrets;
     for (std::size_t i = node.depth; i < n_; ++i) {
+      double best = 0.0;
+      double second = 0.0;
+      int bestEntry = -1;
+      bool found = false;
+      bool foundSecond = false;
+      double bestDeficit = 0.0;
+      bool mayFillDeficit = false;
       for (const auto& o : options_[i]) {
-        if (o.entryPoint < 0 ||
-            node.counts[static_cast<std::size_t>(o.entryPoint)] <
-                plan_.entryPoints[static_cast<std::size_t>(o.entryPoint)].maxCardinality) {
-          sum += std::max(o.value, 0.0);
-          break;
+        if (!room(o.entryPoint)) {
+          continue;
+        }
+        const double v = std::max(o.value, 0.0);
+        if (!found) {
+          best = v;
+          bestEntry = o.entryPoint;
+          found = true;
+        } else if (!foundSecond) {
+          second = v;
+          foundSecond = true;
+        }
+        if (o.entryPoint >= 0 && deficit[static_cast<std::size_t>(o.entryPoint)] > 0 &&
+            !mayFillDeficit) {
+          bestDeficit = v;
+          mayFillDeficit = true;
+        }
+      }
+      sum += best;
+      if (bestEntry >= 0) {
+        surplusLoss[static_cast<std::size_t>(bestEntry)].push_back(best - second);
+      }
+      if (mayFillDeficit) {
+        regrets.push_back(best - bestDeficit);
+      }
+    }
+    if (static_cast<int>(regrets.size()) < missing) {
+      return -std::numeric_limits<double>::infinity();
+    }
+    double surplus = 0.0;
+    for (std::size_t e = 0; e < m_; ++e) {
+      auto& losses = surplusLoss[e];
+      const int roomLeft = plan_.entryPoints[e].maxCardinality - node.counts[e];
+      const int over = static_cast<int>(losses.size()) - roomLeft;
+      if (over > 0) {
+        std::nth_element(losses.begin(), losses.begin() + (over - 1), losses.end());
+        std::sort(losses.begin(), losses.begin() + over);
+        for (int k = 0; k < over; ++k) {
+          surplus += losses[static_cast<std::size_t>(k)];
         }
       }
     }
-    return sum;
+    double shortfall = 0.0;
+    if (missing > 0) {
+      std::partial_sort(regrets.begin(), regrets.begin() + missing, regrets.end());
+      for (int k = 0; k < missing; ++k) {
+        shortfall += regrets[static_cast<std::size_t>(k)];
+      }
+    }
+    return sum - std::max(surplus, shortfall);
   }
 
   // Enough agents left to reach every minimum cardinality.
@@ -217,18 +387,6 @@ class Search {
     return missing <= static_cast<int>(n_ - node.depth);
   }
 
-  int choiceOf(std::size_t index, int agent) const {
-    std::int64_t at = static_cast<std::int64_t>(index);
-    while (at >= 0) {
-      const Node& n = nodes_[static_cast<std::size_t>(at)];
-      if (static_cast<int>(n.depth) - 1 == agent) {
-        return n.choice;
-      }
-      at = n.parent;
-    }
-    return -2;
-  }
-
   std::vector<const model::EntryPoint*> assignmentOf(std::size_t index) const {
     std::vector<const model::EntryPoint*> out(n_, nullptr);
     std::int64_t at = static_cast<std::int64_t>(index);
@@ -236,7 +394,7 @@ class Search {
       const Node& n = nodes_[static_cast<std::size_t>(at)];
       if (n.depth > 0) {
         const auto& o = options_[n.depth - 1][static_cast<std::size_t>(n.choice)];
-        out[n.depth - 1] =
+        out[order_[n.depth - 1]] =
             o.entryPoint < 0 ? nullptr : &plan_.entryPoints[static_cast<std::size_t>(o.entryPoint)];
       }
       at = n.parent;
@@ -263,8 +421,9 @@ class Search {
   }
 
   Allocation finish(const std::vector<const model::EntryPoint*>& assignment, double value,
-                    std::size_t expanded) const {
+                    std::size_t expanded, bool optimal) const {
     Allocation a;
+    a.optimal = optimal;
     a.plan = &plan_;
     a.utility = value;
     a.nodes = expanded;
@@ -283,7 +442,11 @@ class Search {
   std::size_t m_ = 0;
   std::vector<int> successes_;
   std::vector<std::vector<Option>> options_;
-  std::vector<int> previousTwin_;
+  std::vector<std::vector<Option>> byAgent_;       // by index into the request's agents
+  std::vector<std::vector<std::size_t>> groups_;  // identical agents, in id order
+  std::vector<std::size_t> order_;  // search position -> index into the request's agents
+  std::vector<bool> twinBefore_;     // the agent before in the search is identical
+
   std::vector<Node> nodes_;
   std::priority_queue<QueueEntry> queue_;
 };
@@ -348,6 +511,7 @@ double assignmentUtility(const AllocationRequest& r, const model::Plan& plan,
 std::optional<Allocation> BestFirstTaskAllocator::allocate(const AllocationRequest& request) {
   std::optional<Allocation> best;
   std::size_t nodes = 0;
+  bool optimal = true;
   // Candidates that did not fail here first; the failed ones only when none of those works.
   for (const bool failedOnes : {false, true}) {
     for (const auto* plan : request.candidates) {
@@ -362,6 +526,7 @@ std::optional<Allocation> BestFirstTaskAllocator::allocate(const AllocationReque
       auto a = Search(request, *plan).run();
       if (a) {
         nodes += a->nodes;
+        optimal = optimal && a->optimal;
         if (!best || a->utility > best->utility) {
           best = std::move(a);
         }
@@ -369,6 +534,7 @@ std::optional<Allocation> BestFirstTaskAllocator::allocate(const AllocationReque
     }
     if (best) {
       best->nodes = nodes;
+      best->optimal = optimal;
       return best;
     }
   }

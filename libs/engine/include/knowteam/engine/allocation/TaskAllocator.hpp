@@ -48,7 +48,10 @@ struct AllocationRequest {
   // with the same view backtracks alike.
   std::function<bool(const model::Plan&, const model::EntryPoint&, const std::vector<AgentId>&)>
       expandable;
-  std::size_t nodeBudget = 200000;  // search nodes per candidate
+  // Solve the transportation relaxation first (BestFirstTaskAllocator); false: search only.
+  bool relaxFirst = true;
+  // Search nodes per candidate before the best-first search gives way to a depth-first dive.
+  std::size_t nodeBudget = 20000;
 };
 
 struct Allocation {
@@ -58,6 +61,7 @@ struct Allocation {
   // Every agent of the request, in its order; null: idle.
   std::vector<std::pair<AgentId, const model::EntryPoint*>> assignment;
   std::size_t nodes = 0;  // search nodes expanded
+  bool optimal = true;    // false: the node budget ran out and a dive found this one
   std::vector<AgentId> agentsOn(const model::EntryPoint* ep) const;
 };
 
@@ -79,13 +83,19 @@ bool isValidAssignment(const AllocationRequest& request, const model::Plan& plan
 double assignmentUtility(const AllocationRequest& request, const model::Plan& plan,
                          const std::vector<const model::EntryPoint*>& assignment);
 
-// Best-first search over partial assignments (agents in id order) with interval utilities: a
-// node's upper bound is its utility so far plus each unassigned agent's best contribution on an
-// entry point with room; the first complete node taken off the queue is optimal. Identical
+// Best-first search over partial assignments with interval utilities (thesis §3.4.3). The
+// root's interval ends at the exact optimum of the transportation relaxation (classes of
+// identical agents to entry points, as a min-cost flow); when that optimum is itself a valid
+// allocation whose entry points expand, it is returned at once (large teams: 100 agents, 10
+// tasks in well under a millisecond). Otherwise a node's upper bound is its utility so far plus
+// each unassigned agent's best contribution on an entry point with room, less the least the
+// cardinalities must cost; the first complete node taken off the queue is optimal. Identical
 // agents (same role, same place, same contributions) are assigned in canonical order only.
 // Complete assignments whose entry points cannot be expanded (request.expandable) are skipped,
 // so the search backtracks to the next best. Ties: higher bound, then deeper, then earlier
-// (entry points in model order, better first), so agents with the same view agree.
+// (entry points in model order, better first), so agents with the same view agree. Beyond
+// AllocationRequest::nodeBudget it returns the first valid allocation of a depth-first dive along
+// the best bounds (Allocation::optimal false): still deterministic, still valid.
 class BestFirstTaskAllocator final : public TaskAllocator {
  public:
   std::optional<Allocation> allocate(const AllocationRequest& request) override;
