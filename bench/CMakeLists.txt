@@ -58,3 +58,9 @@ endforeach()
 
 knowteam_add_bench(bench_engine_tick engine_tick.cpp)
 target_link_libraries(bench_engine_tick PRIVATE knowteam::engine)
+
+# The team (issue 5): allocation for large teams, and a team of 100 engines at 30 Hz.
+knowteam_add_bench(team_alloc team_alloc.cpp)
+target_link_libraries(team_alloc PRIVATE knowteam::engine)
+knowteam_add_bench(team_run team_run.cpp)
+target_link_libraries(team_run PRIVATE knowteam::engine)
