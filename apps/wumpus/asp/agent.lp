@@ -98,6 +98,9 @@ wdir(1,D) :- here(X,Y), way(X2,Y2,1), fwd(X,Y,D,X2,Y2).
 wdir(K+1,D) :- way(X,Y,K), way(X2,Y2,K+1), fwd(X,Y,D,X2,Y2).
 bend(K) :- wdir(K,D), wdir(K+1,D2), D != D2.
 #minimize { 1@0,K : bend(K) }.
+% Among equally good ways the one whose earliest caves come first: the optimum is unique, so an
+% agent that has solved before (clingo keeps what it learned) plans exactly as a fresh one.
+#minimize { X*n+Y@-K,K : way(X,Y,K) }.
 straight :- wdir(1,D), heading(D).
 lefty :- wdir(1,D), heading(H), turn(H,turn_left,D).
 going :- wdir(1,_).
