@@ -47,3 +47,12 @@ if(KNOWTEAM_BUILD_TESTS)
   endif()
 endif()
 target_compile_definitions(knowteam_studio PRIVATE KNOWTEAM_STUDIO_WEB="${KNOWTEAM_STUDIO_WEB}")
+
+# The commands' clear errors on bad input.
+knowteam_add_cli_test(cli.codegen_missing LABEL studio EXIT 1 MATCH "no such file or directory"
+  COMMAND codegen /nonexistent/plans --out ${CMAKE_BINARY_DIR}/studio-codegen-missing)
+knowteam_add_cli_test(cli.codegen_broken LABEL studio EXIT 1
+  MATCH "BrokenFile.pml:1:[0-9]+: error: invalid JSON.*error\\(s\\) in the plans; nothing generated"
+  COMMAND codegen ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/broken --out ${CMAKE_BINARY_DIR}/studio-codegen-broken)
+knowteam_add_cli_test(cli.studio_missing_plans LABEL studio EXIT 1 MATCH "plan folder .*: no such directory"
+  COMMAND studio --plans /nonexistent/plans)
