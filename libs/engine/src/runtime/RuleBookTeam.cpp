@@ -356,6 +356,12 @@ bool RuleBook::reconsider(RunningPlan& node, RunningPlan* parent, bool forced) {
     }
   }
 
+  // Nothing new about the team since the last check: the allocation is as valid as it was.
+  const std::uint64_t version = observer_ ? observer_->version() : 0;
+  if (!forced && !node.disagreeing_ && node.observed_ == version) {
+    return false;
+  }
+  node.observed_ = version;
   const auto request = makeRequest(parent, candidates, &node);
   std::vector<const model::EntryPoint*> observed;
   for (const auto& a : request.agents) {

@@ -48,6 +48,9 @@ bool TeamObserver::receive(const TeamMessage& message, TimePoint now) {
       t.roleId = a->roleId;
     }
     t.lastHeard = std::max(t.lastHeard, now);
+    if (changed) {
+      ++version_;
+    }
     if (joined) {
       logger_.info("agent {} ('{}') joined the team", from.toString(), a->name);
     }
@@ -60,10 +63,16 @@ bool TeamObserver::receive(const TeamMessage& message, TimePoint now) {
   Teammate& t = it->second;
   t.lastHeard = std::max(t.lastHeard, now);
   if (const auto* tree = std::get_if<PlanTreeInfo>(&message)) {
+    if (!t.hasTree || t.tree.stateIds != tree->stateIds ||
+        t.tree.entryPointIds != tree->entryPointIds ||
+        t.tree.succeededEntryPoints != tree->succeededEntryPoints) {
+      ++version_;
+    }
     t.tree = *tree;
     t.hasTree = true;
     t.treeHeard = now;
   } else if (const auto* role = std::get_if<RoleSwitch>(&message)) {
+    version_ += t.roleId != role->roleId ? 1 : 0;
     t.roleId = role->roleId;
   }
   return false;
@@ -78,6 +87,7 @@ bool TeamObserver::expire(TimePoint now) {
                    std::chrono::duration_cast<std::chrono::milliseconds>(timeout_).count());
       it = teammates_.erase(it);
       dropped = true;
+      ++version_;
     } else {
       ++it;
     }

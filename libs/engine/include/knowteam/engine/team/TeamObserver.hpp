@@ -41,6 +41,8 @@ class TeamObserver {
   bool fromStranger(const TeamMessage& message) const;
 
   AgentId self() const { return self_; }
+  // Grows whenever what the observer knows about positions or membership changes.
+  std::uint64_t version() const { return version_; }
   // Every live agent, self included, in id order.
   std::vector<AgentId> agents() const;
   const Teammate* find(AgentId id) const;
@@ -61,6 +63,7 @@ class TeamObserver {
   Logger logger_;
   std::map<AgentId, Teammate> teammates_;
   std::set<AgentId> incompatible_;  // logged once each
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace knowteam::engine
