@@ -9,8 +9,10 @@ $Cxx.namespace("knowteam::net::schema");
 # The state ids of the sender's running-plan tree and the entry points that have succeeded.
 struct PlanTreeInfo {
   senderId @0 :UInt64;
-  stateIds @1 :List(Int64);       # depth-first; -1 opens a child list, -2 closes it
+  stateIds @1 :List(Int64);       # the occupied states, depth-first (KnowTeam engines send them
+                                  # flat; -1 opens a child list, -2 closes it in older engines)
   succeededEps @2 :List(Int64);
+  entryPointIds @3 :List(Int64);  # the entry point held in each state's plan, parallel to stateIds
 }
 
 struct EntryPointAgents {
@@ -39,6 +41,7 @@ struct SyncData {
 struct SyncTalk {
   senderId @0 :UInt64;
   syncData @1 :List(SyncData);
+  synchronisationId @2 :Int64;
 }
 
 struct SyncReady {

@@ -1,0 +1,95 @@
+#include "knowteam/net/NetworkTeamChannel.hpp"
+
+#include "knowteam/core/Error.hpp"
+#include "knowteam/net/EngineMessageCodec.hpp"
+#include "knowteam/net/schemas/EngineMessages.capnp.h"
+
+namespace knowteam::net {
+
+namespace {
+
+PublisherOptions publisherOptions(const NetworkTeamChannelOptions& o) {
+  PublisherOptions p;
+  p.name = o.name;
+  p.curveTeamKey = o.curveTeamKey;
+  return p;
+}
+
+SubscriberOptions subscriberOptions(const NetworkTeamChannelOptions& o) {
+  SubscriberOptions s;
+  s.name = o.name;
+  s.curveTeamKey = o.curveTeamKey;
+  s.logger = o.logger;
+  return s;
+}
+
+}  // namespace
+
+NetworkTeamChannel::NetworkTeamChannel(Context& context, NetworkTeamChannelOptions options)
+    : options_(std::move(options)),
+      publisher_(context, publisherOptions(options_)),
+      subscriber_(context, subscriberOptions(options_)) {
+  for (const auto& a : options_.bind) {
+    bound_.push_back(publisher_.bind(a));
+  }
+  for (const auto& g : options_.groups) {
+    publisher_.connect(g);
+    subscriber_.connect(g);
+  }
+  for (const auto& p : options_.peers) {
+    subscriber_.connect(p);
+  }
+  for (const auto topic : engineTopics()) {
+    subscriber_.subscribe(topic);
+  }
+  namespace s = knowteam::net::schema;
+  const auto handler = [this](const MessageInfo& info, capnp::MessageReader& reader) {
+    deliver(info, reader);
+  };
+  for (const auto id : {capnp::typeId<s::PlanTreeInfo>(), capnp::typeId<s::AllocationAuthorityInfo>(),
+                        capnp::typeId<s::SyncTalk>(), capnp::typeId<s::SyncReady>(),
+                        capnp::typeId<s::RoleSwitch>(), capnp::typeId<s::EngineInfo>(),
+                        capnp::typeId<s::AgentQuery>(), capnp::typeId<s::AgentAnnouncement>()}) {
+    subscriber_.onSchema(id, handler);
+  }
+  subscriber_.start();
+}
+
+NetworkTeamChannel::~NetworkTeamChannel() { subscriber_.stop(); }
+
+void NetworkTeamChannel::addPeer(const std::string& address) { subscriber_.connect(address); }
+
+void NetworkTeamChannel::send(const engine::TeamMessage& message) {
+  capnp::MallocMessageBuilder builder;
+  const auto schemaId = encode(message, builder);
+  try {
+    publisher_.publishAs(topicOf(message), schemaId, builder);
+  } catch (const Error& e) {
+    options_.logger.warn("team message {} not sent: {}", engine::typeName(message), e.what());
+  }
+}
+
+void NetworkTeamChannel::setReceiver(Receiver receiver) {
+  std::lock_guard lock(receiverMutex_);
+  receiver_ = std::move(receiver);
+}
+
+void NetworkTeamChannel::deliver(const MessageInfo& info, capnp::MessageReader& reader) {
+  std::optional<engine::TeamMessage> message;
+  try {
+    message = decode(info.schemaId, reader);
+  } catch (const kj::Exception& e) {
+    options_.logger.warn("dropping a malformed team message on {}: {}", info.topic,
+                         e.getDescription().cStr());
+    return;
+  }
+  if (!message) {
+    return;
+  }
+  std::lock_guard lock(receiverMutex_);
+  if (receiver_) {
+    receiver_(*message);
+  }
+}
+
+}  // namespace knowteam::net
