@@ -68,3 +68,19 @@ endif()
 add_executable(net_make_seed_corpus EXCLUDE_FROM_ALL fuzz/MakeSeedCorpus.cpp)
 target_link_libraries(net_make_seed_corpus PRIVATE knowteam::net)
 knowteam_target_options(net_make_seed_corpus)
+
+# The engine's team channel over the middleware (an adapter beside the thing it adapts): its own
+# library, so libs/net itself does not depend on the engine.
+add_library(knowteam_engine_net STATIC
+  adapters/src/EngineMessageCodec.cpp
+  adapters/src/NetworkTeamChannel.cpp)
+add_library(knowteam::engine_net ALIAS knowteam_engine_net)
+target_include_directories(knowteam_engine_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/adapters/include)
+target_link_libraries(knowteam_engine_net PUBLIC knowteam::net knowteam::engine)
+knowteam_target_options(knowteam_engine_net)
+if(KNOWTEAM_BUILD_TESTS)
+  knowteam_add_test(engine_net_tests LABEL net
+    SOURCES adapters/tests/NetworkTeamChannelTest.cpp tests/NetTestSupport.cpp
+    DEPS knowteam::engine_net)
+  target_include_directories(engine_net_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+endif()
