@@ -11,13 +11,14 @@ add_executable(knowteam
   src/KbShell.cpp
   src/PlanCommands.cpp
   src/PlanRun.cpp
+  src/PlanTeam.cpp
   src/StudioCommands.cpp)
 target_link_libraries(knowteam PRIVATE knowteam::core knowteam::kb CLI11::CLI11)
 # The kb shell's line editing and history.
 pkg_check_modules(libedit REQUIRED IMPORTED_TARGET libedit)
 target_link_libraries(knowteam PRIVATE PkgConfig::libedit)
 target_link_libraries(knowteam PRIVATE knowteam::engine)
-target_link_libraries(knowteam PRIVATE knowteam::net)
+target_link_libraries(knowteam PRIVATE knowteam::net knowteam::engine_net)
 target_link_libraries(knowteam PRIVATE knowteam::commonsense)
 target_link_libraries(knowteam PRIVATE knowteam::dialogue)
 target_link_libraries(knowteam PRIVATE knowteam::studio)
@@ -132,4 +133,8 @@ set_tests_properties(cli.cn_stats cli.cn_query_relfrom cli.cn_query_bad cli.cn_a
 if(KNOWTEAM_BUILD_TESTS)
   add_test(NAME cli.teach COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/teach.sh $<TARGET_FILE:knowteam>)
   set_tests_properties(cli.teach PROPERTIES LABELS dialogue TIMEOUT 180)
+  # Three engines in three processes form a team over the middleware (issue 7).
+  add_test(NAME cli.team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/team.sh $<TARGET_FILE:knowteam>
+    ${CMAKE_SOURCE_DIR}/examples/plans/team)
+  set_tests_properties(cli.team PROPERTIES LABELS net TIMEOUT 60)
 endif()

@@ -6,6 +6,7 @@
 
 #include "Commands.hpp"
 #include "PlanRun.hpp"
+#include "PlanTeam.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/engine/io/CanonicalWriter.hpp"
 #include "knowteam/engine/io/PlanLoader.hpp"
@@ -18,22 +19,6 @@ using engine::io::LoadResult;
 using engine::io::PlanLoader;
 
 // Prints every finding; throws when the model did not load, so that the exit code is 1.
-std::unique_ptr<engine::model::Model> loadOrThrow(const std::vector<std::string>& dirs,
-                                                  bool quiet) {
-  std::vector<std::filesystem::path> roots(dirs.begin(), dirs.end());
-  LoadResult result = PlanLoader().load(roots);
-  for (const auto& d : result.diagnostics) {
-    if (d.isError() || !quiet) {
-      std::cerr << d.toString() << "\n";
-    }
-  }
-  if (!result.ok()) {
-    throw InputError(std::to_string(result.errors()) + " error(s) in " +
-                     std::to_string(result.files) + " plan file(s)");
-  }
-  return std::move(result.model);
-}
-
 void runCheck(const std::vector<std::string>& dirs) {
   std::vector<std::filesystem::path> roots(dirs.begin(), dirs.end());
   const LoadResult result = PlanLoader().load(roots);
@@ -138,12 +123,13 @@ struct PlanOptions {
   std::string master;
   std::string output;
   RunOptions run;
+  TeamOptions team;
 };
 
 }  // namespace
 
 void addPlanCommands(CLI::App& app) {
-  auto* plan = app.add_subcommand("plan", "ALICA plans: check, show, run, convert");
+  auto* plan = app.add_subcommand("plan", "ALICA plans: check, show, run, team, convert");
   plan->require_subcommand(1);
   auto options = std::make_shared<PlanOptions>();
 
@@ -156,7 +142,7 @@ void addPlanCommands(CLI::App& app) {
   show->add_option("dirs", options->dirs, "Plan directories or files")->required();
   show->add_option("--master", options->master, "Name of the top-level plan")->required();
   show->callback([options] {
-    const auto model = loadOrThrow(options->dirs, true);
+    const auto model = loadPlansOrThrow(options->dirs);
     std::vector<const engine::model::AbstractPlan*> path;
     showNode(findMaster(*model, options->master), "", path, std::cout);
   });
@@ -166,12 +152,13 @@ void addPlanCommands(CLI::App& app) {
   convert->add_option("dirs", options->dirs, "Plan directories or files")->required();
   convert->add_option("-o,--output", options->output, "Output file (*.plans.json)")->required();
   convert->callback([options] {
-    const auto model = loadOrThrow(options->dirs, true);
+    const auto model = loadPlansOrThrow(options->dirs);
     engine::io::CanonicalWriter().write(*model, options->output);
     std::cout << "wrote " << options->output << "\n";
   });
 
   addPlanRunCommand(*plan, options->run);
+  addPlanTeamCommand(*plan, options->team);
 }
 
 }  // namespace knowteam::cli

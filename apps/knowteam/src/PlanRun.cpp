@@ -11,19 +11,16 @@
 
 namespace knowteam::cli {
 
-namespace {
-
-// "NAME=IMPL" pairs of --bind and --placeholder.
 std::pair<std::string, std::string> splitPair(const std::string& text, const char* option) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
-    throw InputError(std::string(option) + " expects NAME=IMPLEMENTATION, not '" + text + "'");
+    throw InputError(std::string(option) + " expects NAME=VALUE, not '" + text + "'");
   }
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-void run(const RunOptions& o) {
-  std::vector<std::filesystem::path> roots(o.dirs.begin(), o.dirs.end());
+std::unique_ptr<engine::model::Model> loadPlansOrThrow(const std::vector<std::string>& dirs) {
+  std::vector<std::filesystem::path> roots(dirs.begin(), dirs.end());
   auto loaded = engine::io::PlanLoader().load(roots);
   for (const auto& d : loaded.diagnostics) {
     if (d.isError()) {
@@ -31,14 +28,16 @@ void run(const RunOptions& o) {
     }
   }
   if (!loaded.ok()) {
-    throw InputError(std::to_string(loaded.errors()) + " error(s) in the plan files");
+    throw InputError(std::to_string(loaded.errors()) + " error(s) in " +
+                     std::to_string(loaded.files) + " plan file(s)");
   }
-  if (o.frequency <= 0) {
-    throw InputError("--frequency must be positive");
-  }
+  return std::move(loaded.model);
+}
+
+engine::ImplementationRegistry registryWithBindings(const std::vector<std::string>& bindings) {
   auto registry = engine::ImplementationRegistry::withStandardLibrary();
   // --bind Move=RunFor: the model's Move runs the generic RunFor.
-  for (const auto& b : o.bindings) {
+  for (const auto& b : bindings) {
     const auto [name, impl] = splitPair(b, "--bind");
     const auto* behaviour = registry.findBehaviour({impl});
     const auto* condition = registry.findCondition({impl});
@@ -51,6 +50,17 @@ void run(const RunOptions& o) {
                        "'");
     }
   }
+  return registry;
+}
+
+namespace {
+
+void run(const RunOptions& o) {
+  const auto model = loadPlansOrThrow(o.dirs);
+  if (o.frequency <= 0) {
+    throw InputError("--frequency must be positive");
+  }
+  const auto registry = registryWithBindings(o.bindings);
   engine::EngineOptions options;
   options.masterPlan = o.master;
   options.role = o.role;
@@ -60,7 +70,7 @@ void run(const RunOptions& o) {
     options.placeholders.insert(splitPair(p, "--placeholder"));
   }
   SimulatedClock clock;
-  engine::Engine engine(*loaded.model, registry, clock, options);
+  engine::Engine engine(*model, registry, clock, options);
   engine.ruleLog().setListener([&o](const engine::RuleApplication& a) {
     std::cout << (o.json ? a.toJson().dump() : a.toString()) << "\n";
   });

@@ -2,8 +2,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "knowteam/engine/model/Model.hpp"
+#include "knowteam/engine/runtime/ImplementationRegistry.hpp"
 
 namespace knowteam::cli {
 
@@ -23,5 +27,12 @@ struct RunOptions {
 };
 
 void addPlanRunCommand(CLI::App& plan, RunOptions& options);
+
+// Shared by `plan run` and `plan team`: the model of the plan folders (every error printed,
+// then InputError), and the standard library with --bind NAME=GENERIC applied.
+std::unique_ptr<engine::model::Model> loadPlansOrThrow(const std::vector<std::string>& dirs);
+engine::ImplementationRegistry registryWithBindings(const std::vector<std::string>& bindings);
+// "NAME=VALUE" of --bind, --placeholder and --capability.
+std::pair<std::string, std::string> splitPair(const std::string& text, const char* option);
 
 }  // namespace knowteam::cli
