@@ -72,4 +72,27 @@ std::optional<std::string> enterFreshNetworkNamespace();
 // Moves the calling thread into the named namespace (ip netns). Error text or nullopt.
 std::optional<std::string> enterNamedNetworkNamespace(const std::string& name);
 
+// Three "hosts", each a network namespace with one veth link to a bridge in a fourth namespace
+// (the switch); host i has address 10.231.0.(i+1). The test creates them and the destructor
+// removes them, also when the test fails.
+class ThreeHosts {
+ public:
+  ThreeHosts();
+  ~ThreeHosts();
+  ThreeHosts(const ThreeHosts&) = delete;
+  ThreeHosts& operator=(const ThreeHosts&) = delete;
+
+  std::string host(int i) const;
+  static std::string ip(int i);
+  // Error text or nullopt.
+  std::optional<std::string> create();
+  // Cuts or restores host i's link at the switch. Error text or nullopt.
+  std::optional<std::string> setLink(int i, bool up);
+
+ private:
+  std::optional<std::string> make(const std::string& ns);
+  std::string prefix_;
+  std::vector<std::string> created_;
+};
+
 }  // namespace knowteam::net::test

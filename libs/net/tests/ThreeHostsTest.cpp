@@ -13,68 +13,7 @@
 namespace knowteam::net {
 namespace {
 
-// Three "hosts", each a network namespace with one veth link to a bridge in a fourth namespace
-// (the switch). The test creates them and removes them, also when it fails.
-class ThreeHosts {
- public:
-  ThreeHosts() : prefix_("kt" + std::to_string(::getpid() % 100000)) {}
-  ~ThreeHosts() {
-    for (const auto& ns : created_) {
-      test::run("ip netns del " + ns);
-    }
-  }
-
-  std::string host(int i) const { return prefix_ + "h" + std::to_string(i); }
-  static std::string ip(int i) { return "10.231.0." + std::to_string(i + 1); }
-
-  // Error text or nullopt.
-  std::optional<std::string> create() {
-    const std::string sw = prefix_ + "sw";
-    if (auto e = make(sw))
-      return e;
-    if (auto e = sh("ip -n " + sw + " link add br0 type bridge"))
-      return e;
-    if (auto e = sh("ip -n " + sw + " link set br0 up"))
-      return e;
-    for (int i = 0; i < 3; ++i) {
-      const std::string h = host(i);
-      const std::string port = "p" + std::to_string(i);
-      if (auto e = make(h))
-        return e;
-      if (auto e = sh("ip -n " + sw + " link add " + port + " type veth peer name eth0 netns " + h))
-        return e;
-      if (auto e = sh("ip -n " + sw + " link set " + port + " master br0 up"))
-        return e;
-      if (auto e = sh("ip -n " + h + " addr add " + ip(i) + "/24 dev eth0"))
-        return e;
-      if (auto e = sh("ip -n " + h + " link set eth0 up"))
-        return e;
-      if (auto e = sh("ip -n " + h + " link set lo up"))
-        return e;
-      if (auto e = sh("ip -n " + h + " route add 224.0.0.0/4 dev eth0"))
-        return e;
-    }
-    return std::nullopt;
-  }
-
- private:
-  std::optional<std::string> make(const std::string& ns) {
-    test::run("ip netns del " + ns);  // a leftover of a killed run
-    if (auto e = sh("ip netns add " + ns))
-      return e;
-    created_.push_back(ns);
-    return std::nullopt;
-  }
-  static std::optional<std::string> sh(const std::string& command) {
-    if (test::run(command) != 0) {
-      return "'" + command + "' failed";
-    }
-    return std::nullopt;
-  }
-
-  std::string prefix_;
-  std::vector<std::string> created_;
-};
+using test::ThreeHosts;
 
 TEST(ThreeHosts, ExchangeMessagesOverVethAndMulticast) {
   if (auto why = test::namespaceTestsUnavailable()) {

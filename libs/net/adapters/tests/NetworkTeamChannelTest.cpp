@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <condition_variable>
+#include <thread>
 #include <filesystem>
 #include <set>
 
@@ -139,6 +141,119 @@ TEST(NetworkTeamChannel, ThreeEnginesOverZeroMqFormATeamAndSplitTheTasks) {
   engines.clear();
   channels.clear();
   std::filesystem::remove_all(dir);
+}
+
+// Three hosts in network namespaces joined by veth links to a bridge, each running one engine
+// (its channel on tcp, subscribed to the other two). Cutting host 2's link: the other two drop it
+// after the team timeout and take Fetch and Guard between them; restoring it: it rejoins and the
+// three end with one allocation again.
+TEST(NetworkTeamChannel, AHostCutOffIsDroppedAndRejoinsWhenItsLinkIsBack) {
+  if (auto why = test::namespaceTestsUnavailable()) {
+    GTEST_SKIP() << *why;
+  }
+  test::ThreeHosts hosts;
+  if (auto error = hosts.create()) {
+    GTEST_SKIP() << "cannot build the three-host network: " << *error;
+  }
+  const auto model = teamModel();
+  ASSERT_NE(model, nullptr);
+  const auto registry = ImplementationRegistry::withStandardLibrary();
+  SystemClock clock;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::array<Engine*, 3> engines{};
+  std::array<std::optional<std::string>, 3> errors;
+  bool finished = false;
+  int ready = 0;
+  const auto host = [&](int self) {
+    std::unique_lock lock(mutex);
+    if (auto e = test::enterNamedNetworkNamespace(hosts.host(self))) {
+      errors[static_cast<std::size_t>(self)] = e;
+      ++ready;
+      changed.notify_all();
+      return;
+    }
+    lock.unlock();
+    Context context;  // its I/O threads start here, in this host's namespace
+    NetworkTeamChannelOptions o;
+    o.name = "host" + std::to_string(self);
+    o.bind = {"tcp://" + test::ThreeHosts::ip(self) + ":5801"};
+    for (int j = 0; j < 3; ++j) {
+      if (j != self) {
+        o.peers.push_back("tcp://" + test::ThreeHosts::ip(j) + ":5801");
+      }
+    }
+    NetworkTeamChannel channel(context, o);
+    EngineOptions options;
+    options.masterPlan = "Team";
+    options.agent = AgentId(static_cast<std::uint64_t>(self + 1));
+    EngineSeams seams;
+    seams.teamChannel = &channel;
+    Engine engine(*model, registry, clock, options, Logger{}, seams);
+    engine.ruleLog().setListener([&](const RuleApplication&) { changed.notify_all(); });
+    engine.start(30);
+    lock.lock();
+    engines[static_cast<std::size_t>(self)] = &engine;
+    ++ready;
+    changed.notify_all();
+    changed.wait_for(lock, 60s, [&] { return finished; });
+    engines[static_cast<std::size_t>(self)] = nullptr;
+    lock.unlock();
+    engine.stop();
+  };
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 3; ++i) {
+    threads.emplace_back(host, i);
+  }
+  const auto duties = [&](std::initializer_list<int> which) {
+    std::multiset<std::string> out;
+    for (const int i : which) {
+      if (auto* e = engines[static_cast<std::size_t>(i)]) {
+        const auto s = e->snapshot();
+        if (s.root && !s.root->children.empty() && !s.root->children[0].behaviour) {
+          out.insert(s.root->children[0].task);
+        }
+      }
+    }
+    return out;
+  };
+  const auto teamSize = [&](int i) {
+    auto* e = engines[static_cast<std::size_t>(i)];
+    return e == nullptr ? 0u : e->team().size();
+  };
+  std::unique_lock lock(mutex);
+  changed.wait_for(lock, 10s, [&] { return ready == 3; });
+  for (const auto& e : errors) {
+    if (e) {
+      finished = true;
+      lock.unlock();
+      changed.notify_all();
+      for (auto& t : threads) t.join();
+      FAIL() << *e;
+    }
+  }
+  const std::multiset<std::string> all{"Fetch", "Guard", "Patrol"};
+  const bool formed = changed.wait_for(lock, 20s, [&] { return duties({0, 1, 2}) == all; });
+  std::optional<std::string> cut = formed ? hosts.setLink(2, false) : std::nullopt;
+  const std::multiset<std::string> two{"Fetch", "Guard"};
+  const bool dropped = formed && !cut && changed.wait_for(lock, 20s, [&] {
+    return teamSize(0) == 2 && teamSize(1) == 2 && duties({0, 1}) == two;
+  });
+  std::optional<std::string> restored = dropped ? hosts.setLink(2, true) : std::nullopt;
+  const bool rejoined = dropped && !restored && changed.wait_for(lock, 30s, [&] {
+    return teamSize(0) == 3 && teamSize(1) == 3 && teamSize(2) == 3 && duties({0, 1, 2}) == all;
+  });
+  finished = true;
+  lock.unlock();
+  changed.notify_all();
+  for (auto& t : threads) {
+    t.join();
+  }
+  EXPECT_TRUE(formed) << "the three hosts never formed a team";
+  EXPECT_FALSE(cut) << *cut;
+  EXPECT_TRUE(dropped) << "hosts 0 and 1 did not drop host 2 and reallocate";
+  EXPECT_FALSE(restored) << *restored;
+  EXPECT_TRUE(rejoined) << "host 2 did not rejoin";
 }
 
 }  // namespace
