@@ -175,6 +175,35 @@ TEST_F(Team, APartitionAndItsHealingEndWithOneConsistentAllocation) {
   expectStableFor(3s);
 }
 
+// A scripted scenario: what happens when is written down before the run, and the run replays
+// exactly (the same seed gives the same rule logs).
+TEST_F(Team, AScriptedScenarioReplaysExactly) {
+  const auto script = [&](std::uint64_t seed) {
+    LinkFaults faults;
+    faults.jitter = 30ms;
+    faults.loss = 0.1;
+    start(faults, seed);
+    add({1, 2, 3});
+    harness->at(2s, [](TeamHarness& h) { h.add(AgentId(4), options()); });
+    harness->at(4s, [](TeamHarness& h) {
+      h.network().partition({{AgentId(1), AgentId(2)}, {AgentId(3), AgentId(4)}});
+    });
+    harness->at(7s, [](TeamHarness& h) { h.network().heal(); });
+    harness->at(9s, [](TeamHarness& h) { h.remove(AgentId(2)); });
+    harness->runFor(14s);
+    std::string logs;
+    for (const auto id : harness->agents()) {
+      logs += log(id);
+    }
+    return std::make_pair(logs, show());
+  };
+  const auto first = script(5);
+  EXPECT_TRUE(settled(3)) << first.second;
+  const auto again = script(5);
+  EXPECT_EQ(first.first, again.first);
+  EXPECT_EQ(first.second, again.second);
+}
+
 TEST_F(Team, TheTeamConvergesWithTwentyPercentMessageLoss) {
   LinkFaults faults;
   faults.delay = 5ms;
