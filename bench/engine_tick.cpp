@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
+#include "BenchModel.hpp"
 #include "BenchTable.hpp"
 #include "knowteam/core/SimulatedClock.hpp"
-#include "knowteam/engine/io/PlanLoader.hpp"
 #include "knowteam/engine/runtime/Engine.hpp"
 
 using namespace knowteam;
@@ -55,14 +55,7 @@ std::unique_ptr<engine::model::Model> makeModel(int n) {
             {"inState", 22},
             {"outState", 23},
             {"preCondition", {{"id", 27}, {"name", "IsSet"}, {"conditionString", "never"}}}}}}}}}};
-  auto result = engine::io::PlanLoader().loadTexts({{"bench.plans.json", doc.dump()}});
-  if (!result.ok()) {
-    for (const auto& d : result.diagnostics) {
-      std::fprintf(stderr, "%s\n", d.toString().c_str());
-    }
-    std::exit(1);
-  }
-  return std::move(result.model);
+  return bench::loadModel(doc);
 }
 
 // The peer: nodes with a status and a condition behind a virtual call, walked depth-first.

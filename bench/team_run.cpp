@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <map>
 
+#include "BenchModel.hpp"
 #include "BenchTable.hpp"
-#include "knowteam/engine/io/PlanLoader.hpp"
 #include "knowteam/engine/runtime/StandardLibrary.hpp"
 #include "knowteam/engine/team/TeamHarness.hpp"
 
@@ -59,14 +59,7 @@ std::unique_ptr<model::Model> makeModel(int minCardinality) {
           {{{"id", 11}, {"task", 2}, {"state", 12}, {"minCardinality", 0}, {"maxCardinality", 1000}}}},
          {"states", {{{"id", 12}, {"name", "S"}, {"confAbstractPlanWrappers", {{{"id", 13}, {"abstractPlan", 20}}}}}}}},
         {{"id", 20}, {"name", "Work"}, {"entryPoints", eps}, {"states", states}}}}};
-  auto result = io::PlanLoader().loadTexts({{"team.plans.json", doc.dump()}});
-  if (!result.ok()) {
-    for (const auto& d : result.diagnostics) {
-      std::fprintf(stderr, "%s\n", d.toString().c_str());
-    }
-    std::exit(1);
-  }
-  return std::move(result.model);
+  return bench::loadModel(doc);
 }
 
 double cpuSeconds() {

@@ -197,9 +197,8 @@ class Search {
       queue_.pop();
       ++expanded;
       if (nodes_[index].depth == n_) {
-        auto assignment = assignmentOf(index);
-        if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
-          return finish(assignment, nodes_[index].value, expanded, true);
+        if (auto a = accept(index, expanded, true)) {
+          return a;
         }
         continue;
       }
@@ -252,6 +251,15 @@ class Search {
     return out;
   }
 
+  // A complete node's allocation, when it is valid and its entry points expand.
+  std::optional<Allocation> accept(std::size_t index, std::size_t expanded, bool optimal) const {
+    const auto assignment = assignmentOf(index);
+    if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
+      return finish(assignment, nodes_[index].value, expanded, optimal);
+    }
+    return std::nullopt;
+  }
+
   std::optional<Allocation> dive(std::size_t expanded) {
     std::vector<std::size_t> stack{0};
     const std::size_t budget = r_.nodeBudget;
@@ -260,9 +268,8 @@ class Search {
       stack.pop_back();
       ++expanded;
       if (nodes_[index].depth == n_) {
-        auto assignment = assignmentOf(index);
-        if (isValidAssignment(r_, plan_, assignment) && expandable(assignment)) {
-          return finish(assignment, nodes_[index].value, expanded, false);
+        if (auto a = accept(index, expanded, false)) {
+          return a;
         }
         continue;
       }
