@@ -444,12 +444,20 @@ void RuleBook::detectConflict(RunningPlan& node, const RunningPlan* parent,
     node.disagreeing_ = false;
     return;
   }
+  const auto& o = engine_.options_;
   if (!node.disagreeing_) {
     node.disagreeing_ = true;
     node.disagreeSince_ = now_;
-    return;
+    // An allocation that keeps flipping (three disagreements within three conflict timeouts)
+    // is a conflict as much as one that stays wrong.
+    auto& recent = node.disagreements_;
+    recent.push_back(now_);
+    std::erase_if(recent, [&](TimePoint t) { return now_ - t > 3 * o.conflictTimeout; });
+    if (recent.size() < 3) {
+      return;
+    }
+    node.disagreeSince_ = now_ - o.conflictTimeout;
   }
-  const auto& o = engine_.options_;
   if (engine_.seams_.teamChannel == nullptr || now_ - node.disagreeSince_ < o.conflictTimeout ||
       request.agents.empty() ||
       request.agents.front().id != o.agent || now_ - node.authoritySent_ < o.conflictTimeout) {

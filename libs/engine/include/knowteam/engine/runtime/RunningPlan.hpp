@@ -98,6 +98,7 @@ class RunningPlan {
   // Disagreement of the observed allocation with the agent's own (conflict handling).
   bool disagreeing_ = false;
   TimePoint disagreeSince_{};
+  std::vector<TimePoint> disagreements_;  // when disagreements began, recently (oscillation)
   TimePoint authoritySent_{};
 };
 
