@@ -63,6 +63,8 @@ async function test(name, body) {
     results.push([name, false]);
     console.log(`not ok - ${name}\n${e.stack ?? e}`);
     await page.screenshot({ path: path.join(args.screenshots, `failed-${results.length}.png`) }).catch(() => {});
+    // The next scenario starts from a fresh page, not from whatever this one left behind.
+    await page.goto(studio).catch(() => {});
   }
 }
 function expect(condition, message) {
@@ -192,8 +194,16 @@ await test("an ASP condition is checked by clingo through the server", async () 
 await test("a behaviour dragged from the repository into a state runs there", async () => {
   await page.click('.tree-file[data-path="Patrol.pml"]');
   await page.waitForSelector("#open-title:has-text('Patrol.pml')");
-  await page.dragAndDrop('#repository .repo-item.behaviour:has-text("RunFor")', state("State2"));
-  await page.waitForSelector('#canvas g.state[data-name="State2"] text.uses:has-text("RunFor")');
+  // A drag can miss its target while the loaded machine is still laying out the canvas: a few
+  // bounded attempts, each waiting for the state first.
+  const used = '#canvas g.state[data-name="State2"] text.uses:has-text("RunFor")';
+  let dropped = false;
+  for (let attempt = 0; attempt < 3 && !dropped; ++attempt) {
+    await page.waitForSelector(state("State2"));
+    await page.dragAndDrop('#repository .repo-item.behaviour:has-text("RunFor")', state("State2"));
+    dropped = await page.waitForSelector(used, { timeout: 5000 }).then(() => true, () => false);
+  }
+  expect(dropped, "RunFor was dropped into State2");
   await page.fill(".use-parameters", "seconds=0.5");
   await page.press(".use-parameters", "Enter");
   await page.click("#save");
