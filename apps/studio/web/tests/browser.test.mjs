@@ -86,6 +86,17 @@ const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
 page.setDefaultTimeout(TIMEOUT);
 const shot = (name) => page.screenshot({ path: path.join(args.screenshots, `${name}.png`) });
 const state = (name) => `#canvas g.state[data-name="${name}"] circle.shape`;
+// Asks to delete something still used until the refusal and its places show (a validation that
+// is still running from the scenario before may redraw the properties view once): bounded.
+async function refusedWithPlaces(button, message, place) {
+  for (let attempt = 0; attempt < 3; ++attempt) {
+    await page.click(button);
+    await page.waitForSelector(`#message:has-text("${message}")`);
+    if (await page.waitForSelector(`#where-used li:has-text("${place}")`, { timeout: 5000 })
+      .then(() => true, () => false)) return;
+  }
+  throw new Error(`the places of "${message}" (${place}) never showed`);
+}
 
 await test("create a plan, add states, a transition and an entry point with a task, save, reload and see it", async () => {
   await page.goto(studio);
@@ -162,9 +173,8 @@ await test("a broken reference shows its validation error", async () => {
 });
 
 await test("deleting a file that is still used is refused with the places", async () => {
-  await page.click('.tree-row:has([data-path="RunFor.beh"]) .delete-file');
-  await page.waitForSelector("#message:has-text('still used in 2 place(s)')");
-  await page.waitForSelector("#where-used li:has-text('Coffee.pml')");
+  await refusedWithPlaces('.tree-row:has([data-path="RunFor.beh"]) .delete-file',
+    "still used in 2 place(s)", "Coffee.pml");
   expect(fs.existsSync(path.join(plans, "RunFor.beh")), "RunFor.beh is still there");
   await page.click('.tree-row:has([data-path="Broken.pml"]) .delete-file');
   await page.waitForSelector("#message:has-text('deleted Broken.pml')");
@@ -217,9 +227,8 @@ await test("a behaviour dragged from the repository into a state runs there", as
 await test("deleting a task that is still used is refused with the places", async () => {
   await page.click('.tree-file[data-path="tasks.tsk"]');
   await page.waitForSelector("#form-tasks");
-  await page.click(".task-row:has(input[value='Serve']) .delete-task");
-  await page.waitForSelector("#message:has-text('task Serve is still used')");
-  await page.waitForSelector("#where-used li:has-text('Patrol.pml')");
+  await refusedWithPlaces(".task-row:has(input[value='Serve']) .delete-task",
+    "task Serve is still used", "Patrol.pml");
 });
 
 await test("the console adds a rule and the model changes", async () => {
