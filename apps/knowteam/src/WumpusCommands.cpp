@@ -23,14 +23,22 @@ namespace {
 
 using namespace knowteam::wumpus;
 
-std::vector<int> parseIntList(const std::string& text, const char* option) {
-  std::vector<int> out;
+// "a,b,c" -> {"a", "b", "c"} (an empty text is one empty part).
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> parts;
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t end = text.find(',', start);
     if (end == std::string::npos) end = text.size();
-    const std::string part = text.substr(start, end - start);
+    parts.push_back(text.substr(start, end - start));
     start = end + 1;
+  }
+  return parts;
+}
+
+std::vector<int> parseIntList(const std::string& text, const char* option) {
+  std::vector<int> out;
+  for (const auto& part : splitCommas(text)) {
     const auto dash = part.find('-');
     try {
       if (dash != std::string::npos && dash > 0) {
@@ -49,12 +57,7 @@ std::vector<int> parseIntList(const std::string& text, const char* option) {
 
 std::vector<bool> parseSharing(const std::string& text) {
   std::vector<bool> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t end = text.find(',', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string part = text.substr(start, end - start);
-    start = end + 1;
+  for (const auto& part : splitCommas(text)) {
     if (part == "off") out.push_back(false);
     else if (part == "on") out.push_back(true);
     else throw InputError("--sharing '" + text + "': expected on, off or on,off");

@@ -22,9 +22,8 @@ class Team : public ::testing::Test {
  protected:
   void SetUp() override {
     tasksAndRole();
-    plans.plan(1000, "Master", true);
-    plans.ep(1000, 3000, 2000, kTaskT, 0, 100);
-    plans.state(1000, 2000, "S", "State", {1001});
+    plans.behaviour(5000, "Idle");
+    masterRunning(1001);
     plans.plan(1001, "Work");
     plans.ep(1001, 3010, 2010, kTaskA, 1, 1);
     plans.ep(1001, 3011, 2011, kTaskB, 1, 1);
@@ -32,7 +31,12 @@ class Team : public ::testing::Test {
     plans.state(1001, 2010, "DoA", "State", {5000});
     plans.state(1001, 2011, "DoB", "State", {5000});
     plans.state(1001, 2012, "DoC", "State", {5000});
-    plans.behaviour(5000, "Idle");
+  }
+  // Master: one task for everyone, its state S running plan `id`.
+  void masterRunning(long id) {
+    plans.plan(1000, "Master", true);
+    plans.ep(1000, 3000, 2000, kTaskT, 0, 100);
+    plans.state(1000, 2000, "S", "State", {id});
   }
   void tasksAndRole() {
     plans.task(kTaskA, "A");
@@ -306,9 +310,7 @@ class SyncTeam : public Team {
   void SetUp() override {
     tasksAndRole();
     plans.behaviour(5000, "Idle");
-    plans.plan(1000, "Master", true);
-    plans.ep(1000, 3000, 2000, kTaskT, 0, 100);
-    plans.state(1000, 2000, "S", "State", {1100});
+    masterRunning(1100);
     plans.plan(1100, "Lift");
     plans.ep(1100, 3100, 2100, kTaskA, 1, 1);
     plans.ep(1100, 3101, 2101, kTaskB, 1, 1);

@@ -186,7 +186,7 @@ class Search {
     Node root;
     root.counts.assign(m_, 0);
     root.bound = bound(root);
-    if (!feasible(root) || root.bound == -std::numeric_limits<double>::infinity()) {
+    if (root.bound == -std::numeric_limits<double>::infinity()) {
       return std::nullopt;
     }
     nodes_.push_back(root);
@@ -238,9 +238,6 @@ class Search {
         ++child.counts[static_cast<std::size_t>(o.entryPoint)];
       }
       child.value = node.value + o.value;
-      if (!feasible(child)) {
-        continue;
-      }
       const double rest = bound(child);
       if (rest == -std::numeric_limits<double>::infinity()) {
         continue;
@@ -383,15 +380,6 @@ class Search {
       }
     }
     return sum - std::max(surplus, shortfall);
-  }
-
-  // Enough agents left to reach every minimum cardinality.
-  bool feasible(const Node& node) const {
-    int missing = 0;
-    for (std::size_t e = 0; e < m_; ++e) {
-      missing += std::max(0, plan_.entryPoints[e].minCardinality - node.counts[e] - successes_[e]);
-    }
-    return missing <= static_cast<int>(n_ - node.depth);
   }
 
   std::vector<const model::EntryPoint*> assignmentOf(std::size_t index) const {

@@ -12,10 +12,6 @@ using model::AbstractPlanKind;
 
 namespace {
 
-std::string nameOf(const model::Element* e) {
-  return e == nullptr ? std::string("?") : (e->name.empty() ? std::to_string(e->id) : e->name);
-}
-
 std::vector<std::string> keysOf(const model::Element& e, const std::string& implementation = {}) {
   std::vector<std::string> keys;
   if (!implementation.empty()) {
@@ -664,9 +660,12 @@ void RuleBook::updatePlanStatus(RunningPlan& p) {
     return;
   }
   bool success = true;
+  const auto team = observer_ ? observer_->succeededIn(*p.plan_)
+                              : std::vector<const model::EntryPoint*>{};
   for (const auto& ep : p.plan_->entryPoints) {
     if (ep.successRequired) {
-      const int successes = (p.succeeded_.count(&ep) > 0 ? 1 : 0) + teamSuccesses(*p.plan_, ep);
+      const int successes = (p.succeeded_.count(&ep) > 0 ? 1 : 0) +
+                            static_cast<int>(std::count(team.begin(), team.end(), &ep));
       success = success && successes >= std::max(1, ep.minCardinality);
     }
   }

@@ -11,6 +11,11 @@
 
 namespace knowteam::engine {
 
+// An element for logs: its name, else its id; "?" for none.
+inline std::string nameOf(const model::Element* e) {
+  return e == nullptr ? std::string("?") : (e->name.empty() ? std::to_string(e->id) : e->name);
+}
+
 // The operational semantics: the running-plan tree of one agent and every rule of thesis §3.4.2
 // over it. Each iteration visits the tree top-down; at each node the applicable rule with the
 // highest priority is applied, again and again (at most maxRuleApplications times), then its
@@ -83,7 +88,6 @@ class RuleBook {
   void detectConflict(RunningPlan& node, const RunningPlan* parent,
                       const AllocationRequest& request, const Allocation& mine,
                       const std::vector<const model::EntryPoint*>& observed);
-  int teamSuccesses(const model::Plan& plan, const model::EntryPoint& ep) const;
   std::vector<const model::Plan*> candidatesFor(const RunningPlan& parent,
                                                 const model::AbstractPlan* target) const;
   void enterState(RunningPlan& p, const model::State* state);

@@ -14,10 +14,6 @@ namespace {
 // How deep Alloc looks below an entry point for a valid allocation before it commits to it.
 constexpr int kMaxExpandDepth = 4;
 
-std::string nameOf(const model::Element* e) {
-  return e == nullptr ? std::string("?") : (e->name.empty() ? std::to_string(e->id) : e->name);
-}
-
 std::string taskOf(const model::EntryPoint* ep) {
   return ep == nullptr ? std::string("(idle)") : nameOf(ep->task);
 }
@@ -161,14 +157,6 @@ std::vector<AgentId> RuleBook::syncInvolved(const model::Synchronisation& sync) 
     }
   }
   return {ids.begin(), ids.end()};
-}
-
-int RuleBook::teamSuccesses(const model::Plan& plan, const model::EntryPoint& ep) const {
-  if (!observer_) {
-    return 0;
-  }
-  const auto all = observer_->succeededIn(plan);
-  return static_cast<int>(std::count(all.begin(), all.end(), &ep));
 }
 
 // ---------------------------------------------------------------------------------------------

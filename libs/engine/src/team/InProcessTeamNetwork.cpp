@@ -148,17 +148,6 @@ std::size_t InProcessTeamNetwork::deliver() {
   return n;
 }
 
-std::optional<TimePoint> InProcessTeamNetwork::nextDue() const {
-  std::lock_guard lock(mutex_);
-  std::optional<TimePoint> next;
-  for (const auto& m : inFlight_) {
-    if (!next || m.due < *next) {
-      next = m.due;
-    }
-  }
-  return next;
-}
-
 NetworkStats InProcessTeamNetwork::stats() const {
   std::lock_guard lock(mutex_);
   return stats_;

@@ -125,18 +125,24 @@ bool is(std::uint64_t id) {
 
 }  // namespace
 
-std::string_view topicOf(const TeamMessage& message) {
-  static const std::string_view kTopics[] = {"team/plantree", "team/authority", "team/sync",
-                                             "team/ready",    "team/role",      "team/info",
-                                             "team/query",    "team/announce"};
-  return kTopics[message.index()];
-}
-
+// In the order of the TeamMessage alternatives.
 const std::vector<std::string_view>& engineTopics() {
-  static const std::vector<std::string_view> kAll = {
+  static const std::vector<std::string_view> kTopics = {
       "team/plantree", "team/authority", "team/sync",  "team/ready",
       "team/role",     "team/info",      "team/query", "team/announce"};
-  return kAll;
+  static_assert(std::variant_size_v<TeamMessage> == 8);
+  return kTopics;
+}
+
+std::string_view topicOf(const TeamMessage& message) { return engineTopics()[message.index()]; }
+
+const std::vector<std::uint64_t>& engineSchemaIds() {
+  static const std::vector<std::uint64_t> kIds = {
+      capnp::typeId<s::PlanTreeInfo>(), capnp::typeId<s::AllocationAuthorityInfo>(),
+      capnp::typeId<s::SyncTalk>(),     capnp::typeId<s::SyncReady>(),
+      capnp::typeId<s::RoleSwitch>(),   capnp::typeId<s::EngineInfo>(),
+      capnp::typeId<s::AgentQuery>(),   capnp::typeId<s::AgentAnnouncement>()};
+  return kIds;
 }
 
 std::uint64_t encode(const TeamMessage& message, capnp::MessageBuilder& builder) {

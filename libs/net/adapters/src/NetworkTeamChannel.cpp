@@ -2,7 +2,6 @@
 
 #include "knowteam/core/Error.hpp"
 #include "knowteam/net/EngineMessageCodec.hpp"
-#include "knowteam/net/schemas/EngineMessages.capnp.h"
 
 namespace knowteam::net {
 
@@ -42,15 +41,10 @@ NetworkTeamChannel::NetworkTeamChannel(Context& context, NetworkTeamChannelOptio
   for (const auto topic : engineTopics()) {
     subscriber_.subscribe(topic);
   }
-  namespace s = knowteam::net::schema;
-  const auto handler = [this](const MessageInfo& info, capnp::MessageReader& reader) {
-    deliver(info, reader);
-  };
-  for (const auto id : {capnp::typeId<s::PlanTreeInfo>(), capnp::typeId<s::AllocationAuthorityInfo>(),
-                        capnp::typeId<s::SyncTalk>(), capnp::typeId<s::SyncReady>(),
-                        capnp::typeId<s::RoleSwitch>(), capnp::typeId<s::EngineInfo>(),
-                        capnp::typeId<s::AgentQuery>(), capnp::typeId<s::AgentAnnouncement>()}) {
-    subscriber_.onSchema(id, handler);
+  for (const auto id : engineSchemaIds()) {
+    subscriber_.onSchema(id, [this](const MessageInfo& info, capnp::MessageReader& reader) {
+      deliver(info, reader);
+    });
   }
   subscriber_.start();
 }

@@ -55,8 +55,6 @@ class InProcessTeamNetwork {
 
   // Delivers every message due by the clock's now; returns how many.
   std::size_t deliver();
-  // When the next message is due, if any.
-  std::optional<TimePoint> nextDue() const;
   NetworkStats stats() const;
 
  private:

@@ -15,6 +15,8 @@ namespace knowteam::net {
 // (schemas/EngineMessages.capnp), each on its own topic.
 std::string_view topicOf(const engine::TeamMessage& message);
 const std::vector<std::string_view>& engineTopics();
+// The schema ids of the engine messages' wire forms.
+const std::vector<std::uint64_t>& engineSchemaIds();
 // Writes `message` as the root of `builder`; returns the schema id of the root.
 std::uint64_t encode(const engine::TeamMessage& message, capnp::MessageBuilder& builder);
 // nullopt for a schema that is no engine message.
