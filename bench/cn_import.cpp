@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <vector>
 #include <sys/resource.h>
+#include <vector>
 #include <zlib.h>
 
 #include "BenchTable.hpp"
@@ -167,8 +167,7 @@ int main(int argc, char** argv) {
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
   std::printf("\nload average (1, 5, 15 min): %s\n", load.c_str());
-  std::printf("\n%-52s %9s %12s %9s %14s\n", "import", "seconds", "edges/s", "CPU s",
-              "per CPU-s");
+  std::printf("\n%-52s %9s %12s %9s %14s\n", "import", "seconds", "edges/s", "CPU s", "per CPU-s");
   auto row = [&](const char* name, double s, double count, double cpuS) {
     std::printf("%-52s %9.2f %12.0f %9.2f %14.0f\n", name, s, count / s, cpuS,
                 cpuS > 0 ? count / cpuS : 0.0);

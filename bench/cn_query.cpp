@@ -119,8 +119,9 @@ int main(int argc, char** argv) {
 
   std::vector<std::size_t> sizes(n);
   const auto apiAll = percentiles(timeEach(n, [&](std::size_t i) {
-    sizes[i] = store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)
-                               .withLimit(cs::EdgeQuery::kNoLimit))
+    sizes[i] = store
+                   .query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)
+                              .withLimit(cs::EdgeQuery::kNoLimit))
                    .size();
   }));
   std::size_t pageFull = 0;
@@ -207,8 +208,8 @@ int main(int argc, char** argv) {
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
   std::printf("\nload average (1, 5, 15 min): %s\n", load.c_str());
-  std::printf("Rel(c,_) answers: %zu of %zu fill a page of 20; the largest has %zu edges\n", pageFull,
-              n, largest);
+  std::printf("Rel(c,_) answers: %zu of %zu fill a page of 20; the largest has %zu edges\n",
+              pageFull, n, largest);
   std::printf("\n%-48s %8s %12s %12s %12s\n", "latency", "n", "p50 us", "p99 us", "mean us");
   auto row = [](const char* name, std::size_t count, const Percentiles& p) {
     std::printf("%-48s %8zu %12.1f %12.1f %12.1f\n", name, count, p.p50 / 1e3, p.p99 / 1e3,

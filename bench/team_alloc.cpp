@@ -116,23 +116,25 @@ std::vector<const model::EntryPoint*> greedy(const AllocationRequest& r, const m
 
 int main(int argc, char** argv) {
   bench::Table table("team_alloc");
-  std::printf("%-26s %10s %10s %12s %12s %10s %s\n", "case", "nodes", "ms", "greedy ms",
-              "utility", "greedy u", "greedy valid");
+  std::printf("%-26s %10s %10s %12s %12s %10s %s\n", "case", "nodes", "ms", "greedy ms", "utility",
+              "greedy u", "greedy valid");
   for (const int agents : {10, 50, 100}) {
     for (const int taskCount : {5, 10, 20}) {
       Instance instance(agents, taskCount, 7);
       BestFirstTaskAllocator allocator;
       std::optional<Allocation> result;
-      const double ns = bench::measure([&] { result = allocator.allocate(instance.request); }, 1, 5);
+      const double ns =
+          bench::measure([&] { result = allocator.allocate(instance.request); }, 1, 5);
       std::vector<const model::EntryPoint*> g;
-      const double greedyNs = bench::measure([&] { g = greedy(instance.request, instance.plan); }, 1, 5);
+      const double greedyNs =
+          bench::measure([&] { g = greedy(instance.request, instance.plan); }, 1, 5);
       const double gu = assignmentUtility(instance.request, instance.plan, g);
       const bool gValid = isValidAssignment(instance.request, instance.plan, g);
       const std::string name =
           std::to_string(agents) + " agents, " + std::to_string(taskCount) + " tasks";
       std::printf("%-26s %10zu %10.3f %12.4f %12.3f %10.3f %s\n", name.c_str(),
-                  result ? result->nodes : 0, ns / 1e6, greedyNs / 1e6, result ? result->utility : 0.0,
-                  gu, gValid ? "yes" : "no");
+                  result ? result->nodes : 0, ns / 1e6, greedyNs / 1e6,
+                  result ? result->utility : 0.0, gu, gValid ? "yes" : "no");
       table.add({name, "greedy allocation", ns, greedyNs});
     }
   }

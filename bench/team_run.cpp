@@ -5,10 +5,9 @@
 // Peer in the same run: the same N engines each alone (no team channel, minimum cardinalities
 // 0), i.e. what the engines cost without a team. Goal (issue 5): 100 agents use at most one core.
 //   build/bin/bench/team_run [OUTDIR] [AGENTS]
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <map>
+#include <sys/resource.h>
 
 #include "BenchModel.hpp"
 #include "BenchTable.hpp"
@@ -40,25 +39,31 @@ std::unique_ptr<model::Model> makeModel(int minCardinality) {
                       {"confAbstractPlanWrappers", {{{"id", 400 + t}, {"abstractPlan", 30}}}}});
     priorities[std::to_string(100 + t)] = 1.0 - 0.05 * t;
   }
-  json doc = {
-      {"format", "knowteam-plans"},
-      {"version", 1},
-      {"taskRepositories", {{{"id", 1}, {"name", "tasks"}, {"tasks", tasks}}}},
-      {"roleSets",
-       {{{"id", 90},
-         {"name", "roles"},
-         {"defaultPriority", 0.5},
-         {"defaultRoleSet", true},
-         {"roles", {{{"id", 91}, {"name", "Robot"}, {"taskPriorities", priorities}}}}}}},
-      {"behaviours", {{{"id", 30}, {"name", "Idle"}, {"frequency", 30}}}},
-      {"plans",
-       {{{"id", 10},
-         {"name", "Master"},
-         {"masterPlan", true},
-         {"entryPoints",
-          {{{"id", 11}, {"task", 2}, {"state", 12}, {"minCardinality", 0}, {"maxCardinality", 1000}}}},
-         {"states", {{{"id", 12}, {"name", "S"}, {"confAbstractPlanWrappers", {{{"id", 13}, {"abstractPlan", 20}}}}}}}},
-        {{"id", 20}, {"name", "Work"}, {"entryPoints", eps}, {"states", states}}}}};
+  json doc = {{"format", "knowteam-plans"},
+              {"version", 1},
+              {"taskRepositories", {{{"id", 1}, {"name", "tasks"}, {"tasks", tasks}}}},
+              {"roleSets",
+               {{{"id", 90},
+                 {"name", "roles"},
+                 {"defaultPriority", 0.5},
+                 {"defaultRoleSet", true},
+                 {"roles", {{{"id", 91}, {"name", "Robot"}, {"taskPriorities", priorities}}}}}}},
+              {"behaviours", {{{"id", 30}, {"name", "Idle"}, {"frequency", 30}}}},
+              {"plans",
+               {{{"id", 10},
+                 {"name", "Master"},
+                 {"masterPlan", true},
+                 {"entryPoints",
+                  {{{"id", 11},
+                    {"task", 2},
+                    {"state", 12},
+                    {"minCardinality", 0},
+                    {"maxCardinality", 1000}}}},
+                 {"states",
+                  {{{"id", 12},
+                    {"name", "S"},
+                    {"confAbstractPlanWrappers", {{{"id", 13}, {"abstractPlan", 20}}}}}}}},
+                {{"id", 20}, {"name", "Work"}, {"entryPoints", eps}, {"states", states}}}}};
   return bench::loadModel(doc);
 }
 

@@ -253,8 +253,9 @@ query->add_option("--end", qa->query.end, "End concept");
 query->add_option("--rel", qa->query.rel, "Relation");
 query->add_option("--node", qa->query.node, "Concept at either end");
 query->add_option("--other", qa->query.other, "With --node: the concept at the other end");
-query->add_option("--limit", qa->query.limit,
-                  "At most this many edges, as ConceptNet's API pages them (0: all)")
+query
+    ->add_option("--limit", qa->query.limit,
+                 "At most this many edges, as ConceptNet's API pages them (0: all)")
     ->capture_default_str();
 query->add_option("--offset", qa->query.offset, "Skip this many edges");
 query->add_flag("--normalised", qa->query.normalised,

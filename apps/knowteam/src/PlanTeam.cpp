@@ -73,8 +73,8 @@ void runTeam(const TeamOptions& o) {
     team.push_back(a.value());
   }
   std::lock_guard lock(out);
-  const nlohmann::json summary = {{"agent", o.agent}, {"team", team}, {"tasks", tasks},
-                                  {"role", snapshot.role}};
+  const nlohmann::json summary = {
+      {"agent", o.agent}, {"team", team}, {"tasks", tasks}, {"role", snapshot.role}};
   std::cout << (o.json ? summary.dump() : "summary: " + summary.dump()) << std::endl;
 }
 

@@ -1,9 +1,8 @@
 // knowteam studio / knowteam codegen: the web Studio (apps/studio) and C++ code generation.
-#include <pthread.h>
-
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <pthread.h>
 #include <sstream>
 #include <thread>
 
@@ -85,17 +84,22 @@ void runStudio(StudioCliOptions& o) {
 void runCodegen(const StudioCliOptions& o) {
   auto loaded = engine::io::PlanLoader().load({o.codegenDir});
   for (const auto& d : loaded.diagnostics) {
-    if (d.isError()) std::cerr << d.toString() << "\n";
+    if (d.isError())
+      std::cerr << d.toString() << "\n";
   }
   if (!loaded.ok()) {
     throw InputError(std::to_string(loaded.errors()) + " error(s) in the plans; nothing generated");
   }
   studio::CodeGenerator generator({o.includeStandard, "generated"});
   const auto r = generator.generate(*loaded.model, o.codegenOut);
-  for (const auto& f : r.created) std::cout << "created " << f << "\n";
-  for (const auto& f : r.renamed) std::cout << "renamed " << f << "\n";
-  for (const auto& f : r.retired) std::cout << "retired " << f << "\n";
-  for (const auto& f : r.removed) std::cout << "removed " << f << "\n";
+  for (const auto& f : r.created)
+    std::cout << "created " << f << "\n";
+  for (const auto& f : r.renamed)
+    std::cout << "renamed " << f << "\n";
+  for (const auto& f : r.retired)
+    std::cout << "retired " << f << "\n";
+  for (const auto& f : r.removed)
+    std::cout << "removed " << f << "\n";
   std::cout << "generated " << r.behaviours << " behaviour(s), " << r.conditions
             << " condition(s), " << r.utilities << " utility function(s) in " << o.codegenOut
             << " (" << r.written.size() << " generated files)\n";
@@ -112,7 +116,8 @@ void addStudioCommands(CLI::App& app) {
                         "Middleware address of a running team's publishers (repeatable)");
   studioCmd->add_option("--listen", o->server.listen,
                         "Middleware address engines publish to, e.g. tcp://127.0.0.1:*");
-  studioCmd->add_option("--port", o->server.port, "HTTP port (0: a free one)")->capture_default_str();
+  studioCmd->add_option("--port", o->server.port, "HTTP port (0: a free one)")
+      ->capture_default_str();
   studioCmd->add_option("--host", o->server.host, "HTTP address")->capture_default_str();
   studioCmd->add_option("--web", o->web, "The built web app (default: apps/studio/web/dist)");
   studioCmd->add_option("--cn-db", o->server.conceptNet, "ConceptNet store for the lookup panel");

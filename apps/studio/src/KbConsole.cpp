@@ -32,7 +32,8 @@ json KbConsole::run(const std::string& command) {
     std::string output = backend_->execute(command);
     history_.push_back(command);
     const auto first = command.substr(0, command.find_first_of(" \n"));
-    if (first == "solve" || first == "models") lastModels_ = output;
+    if (first == "solve" || first == "models")
+      lastModels_ = output;
     return describe(true, output, "");
   } catch (const Error& e) {
     return describe(false, "", e.what());
@@ -41,7 +42,8 @@ json KbConsole::run(const std::string& command) {
 
 json KbConsole::undo() {
   std::lock_guard lock(mutex_);
-  if (history_.empty()) return describe(false, "", "nothing to undo");
+  if (history_.empty())
+    return describe(false, "", "nothing to undo");
   history_.pop_back();
   auto fresh = factory_();
   std::string models;
@@ -49,7 +51,8 @@ json KbConsole::undo() {
     // Every command here succeeded before, so it succeeds again on a fresh knowledge base.
     const std::string output = fresh->execute(command);
     const auto first = command.substr(0, command.find_first_of(" \n"));
-    if (first == "solve" || first == "models") models = output;
+    if (first == "solve" || first == "models")
+      models = output;
   }
   backend_ = std::move(fresh);
   lastModels_ = models;

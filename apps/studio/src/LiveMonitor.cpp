@@ -23,27 +23,31 @@ LiveMonitor::LiveMonitor()
     : context_(std::make_unique<net::Context>()),
       subscriber_(std::make_unique<net::Subscriber>(*context_, monitorOptions())) {
   subscriber_->subscribeAll();
-  subscriber_->on<schema::EngineInfo>([this](const net::MessageInfo&, schema::EngineInfo::Reader m) {
-    std::lock_guard lock(mutex_);
-    auto& a = agent(m.getSenderId());
-    a["masterPlan"] = std::string(m.getMasterPlan().cStr());
-    a["plan"] = std::string(m.getCurrentPlan().cStr());
-    a["state"] = std::string(m.getCurrentState().cStr());
-    a["role"] = std::string(m.getCurrentRole().cStr());
-    a["task"] = std::string(m.getCurrentTask().cStr());
-    json team = json::array();
-    for (auto id : m.getAgentIdsWithMe()) team.push_back(id);
-    a["team"] = std::move(team);
-    changed();
-  });
+  subscriber_->on<schema::EngineInfo>(
+      [this](const net::MessageInfo&, schema::EngineInfo::Reader m) {
+        std::lock_guard lock(mutex_);
+        auto& a = agent(m.getSenderId());
+        a["masterPlan"] = std::string(m.getMasterPlan().cStr());
+        a["plan"] = std::string(m.getCurrentPlan().cStr());
+        a["state"] = std::string(m.getCurrentState().cStr());
+        a["role"] = std::string(m.getCurrentRole().cStr());
+        a["task"] = std::string(m.getCurrentTask().cStr());
+        json team = json::array();
+        for (auto id : m.getAgentIdsWithMe())
+          team.push_back(id);
+        a["team"] = std::move(team);
+        changed();
+      });
   subscriber_->on<schema::PlanTreeInfo>(
       [this](const net::MessageInfo&, schema::PlanTreeInfo::Reader m) {
         std::lock_guard lock(mutex_);
         auto& a = agent(m.getSenderId());
         json states = json::array();
-        for (auto id : m.getStateIds()) states.push_back(id);
+        for (auto id : m.getStateIds())
+          states.push_back(id);
         json eps = json::array();
-        for (auto id : m.getSucceededEps()) eps.push_back(id);
+        for (auto id : m.getSucceededEps())
+          eps.push_back(id);
         a["stateIds"] = std::move(states);
         a["succeededEntryPoints"] = std::move(eps);
         changed();
@@ -56,14 +60,17 @@ LiveMonitor::LiveMonitor()
         a["roleId"] = m.getRoleId();
         changed();
       });
-  subscriber_->on<schema::RoleSwitch>([this](const net::MessageInfo&, schema::RoleSwitch::Reader m) {
-    std::lock_guard lock(mutex_);
-    agent(m.getSenderId())["roleId"] = m.getRoleId();
-    changed();
-  });
+  subscriber_->on<schema::RoleSwitch>(
+      [this](const net::MessageInfo&, schema::RoleSwitch::Reader m) {
+        std::lock_guard lock(mutex_);
+        agent(m.getSenderId())["roleId"] = m.getRoleId();
+        changed();
+      });
 }
 
-LiveMonitor::~LiveMonitor() { close(); }
+LiveMonitor::~LiveMonitor() {
+  close();
+}
 
 void LiveMonitor::connect(const std::vector<std::string>& addresses) {
   for (const auto& address : addresses) {
@@ -81,7 +88,8 @@ std::string LiveMonitor::bind(const std::string& address) {
 }
 
 void LiveMonitor::start() {
-  if (!subscriber_->running()) subscriber_->start();
+  if (!subscriber_->running())
+    subscriber_->start();
 }
 
 json& LiveMonitor::agent(std::uint64_t id) {
@@ -122,11 +130,13 @@ std::uint64_t LiveMonitor::waitNewer(std::uint64_t seen, std::chrono::millisecon
 void LiveMonitor::close() {
   {
     std::lock_guard lock(mutex_);
-    if (closed_) return;
+    if (closed_)
+      return;
     closed_ = true;
     cv_.notify_all();
   }
-  if (subscriber_ && subscriber_->running()) subscriber_->stop();
+  if (subscriber_ && subscriber_->running())
+    subscriber_->stop();
 }
 
 }  // namespace knowteam::studio

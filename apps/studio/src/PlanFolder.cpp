@@ -46,10 +46,11 @@ void writeText(const fs::path& file, const std::string& text) {
 
 std::string kindOfFile(const fs::path& file) {
   const std::string name = file.filename().string();
-  if (name.ends_with(".plans.json")) return "model";
+  if (name.ends_with(".plans.json"))
+    return "model";
   static const std::map<std::string, std::string> kinds = {
-      {".pml", "plan"},        {".beh", "behaviour"},       {".pty", "plantype"},
-      {".tsk", "tasks"},       {".rst", "roleset"},         {".cnd", "conditions"},
+      {".pml", "plan"},        {".beh", "behaviour"},    {".pty", "plantype"},
+      {".tsk", "tasks"},       {".rst", "roleset"},      {".cnd", "conditions"},
       {".plh", "placeholder"}, {".cfg", "configuration"}};
   const auto it = kinds.find(file.extension().string());
   return it == kinds.end() ? "other" : it->second;
@@ -79,11 +80,12 @@ std::optional<ElementId> referencedId(const json& value) {
 
 // Fields that use another element (not the back-references that only say where a part lives).
 bool isUseField(const std::string& key, const std::string& parentKey) {
-  static const std::set<std::string> uses = {"task",     "abstractPlan", "condition",
-                                             "subPlan",  "subVariable",  "variable",
-                                             "synchronisation"};
-  if (uses.count(key) > 0) return true;
-  // A plantype's annotated plans name their plan as "plan"; entry points' "plan" is a back-reference.
+  static const std::set<std::string> uses = {
+      "task", "abstractPlan", "condition", "subPlan", "subVariable", "variable", "synchronisation"};
+  if (uses.count(key) > 0)
+    return true;
+  // A plantype's annotated plans name their plan as "plan"; entry points' "plan" is a
+  // back-reference.
   return key == "plan" && parentKey == "annotatedPlans";
 }
 
@@ -148,34 +150,41 @@ void collectIds(const json& node, std::set<ElementId>& ids) {
       collectIds(value, ids);
     }
   } else if (node.is_array()) {
-    for (const auto& value : node) collectIds(value, ids);
+    for (const auto& value : node)
+      collectIds(value, ids);
   }
 }
 
 json elementSummary(const json& doc, const std::string& kind) {
   json elements = json::array();
   auto add = [&](const json& list, const char* what) {
-    if (!list.is_array()) return;
+    if (!list.is_array())
+      return;
     for (const auto& e : list) {
       if (e.is_object() && e.contains("id")) {
         elements.push_back({{"id", e["id"]}, {"name", e.value("name", "")}, {"kind", what}});
       }
     }
   };
-  if (kind == "tasks") add(doc.value("tasks", json()), "task");
-  if (kind == "roleset") add(doc.value("roles", json()), "role");
-  if (kind == "conditions") add(doc.value("conditions", json()), "condition");
+  if (kind == "tasks")
+    add(doc.value("tasks", json()), "task");
+  if (kind == "roleset")
+    add(doc.value("roles", json()), "role");
+  if (kind == "conditions")
+    add(doc.value("conditions", json()), "condition");
   return elements;
 }
 
 // The element with this id in the canonical document of the whole model.
 std::optional<json> canonicalElement(const json& model, ElementId id) {
-  for (const char* collection : {"plans", "behaviours", "planTypes", "taskRepositories",
-                                 "roleSets", "conditionRepositories", "placeholders"}) {
+  for (const char* collection : {"plans", "behaviours", "planTypes", "taskRepositories", "roleSets",
+                                 "conditionRepositories", "placeholders"}) {
     const auto it = model.find(collection);
-    if (it == model.end() || !it->is_array()) continue;
+    if (it == model.end() || !it->is_array())
+      continue;
     for (const auto& e : *it) {
-      if (e.value("id", ElementId{0}) == id) return e;
+      if (e.value("id", ElementId{0}) == id)
+        return e;
     }
   }
   return std::nullopt;
@@ -235,7 +244,8 @@ std::string PlanFolder::read(const std::string& relative) const {
 
 json PlanFolder::layout(const std::string& relative) const {
   const fs::path file = resolve(relative, false).replace_extension(".pmlex");
-  if (!fs::is_regular_file(file)) return nullptr;
+  if (!fs::is_regular_file(file))
+    return nullptr;
   json doc = json::parse(readText(file), nullptr, false);
   return doc.is_discarded() ? json() : doc;
 }
@@ -264,7 +274,8 @@ SaveOutcome PlanFolder::save(const std::string& relative, const json& document,
                              const json& layout) const {
   const fs::path file = resolve(relative, false);
   if (!PlanLoader::isPlanFile(file)) {
-    throw InputError("'" + relative + "' is not a plan file (.pml, .beh, .pty, .tsk, .rst, .cnd, .plh)");
+    throw InputError("'" + relative +
+                     "' is not a plan file (.pml, .beh, .pty, .tsk, .rst, .cnd, .plh)");
   }
   if (!document.is_object() || !document.contains("id")) {
     throw InputError(relative + ": the document must be a JSON object with an id");
@@ -278,7 +289,8 @@ SaveOutcome PlanFolder::save(const std::string& relative, const json& document,
   std::vector<PlanText> texts;
   for (const auto& f : PlanLoader::findFiles({root_})) {
     const std::string r = fs::relative(f, root_).generic_string();
-    if (r != rel) texts.push_back({r, readText(f)});
+    if (r != rel)
+      texts.push_back({r, readText(f)});
   }
   texts.push_back({rel, text});
   auto loaded = PlanLoader().loadTexts(texts);
@@ -319,27 +331,30 @@ std::vector<ElementUse> PlanFolder::whereUsed(ElementId id) const {
 }
 
 std::vector<ElementUse> PlanFolder::usesOfFile(const std::string& relative) const {
-  const std::string rel =
-      fs::relative(resolve(relative, true), root_).generic_string();
+  const std::string rel = fs::relative(resolve(relative, true), root_).generic_string();
   std::set<ElementId> defined;
   const auto files = parsedFiles();
   for (const auto& [r, doc] : files) {
-    if (r == rel) collectIds(doc, defined);
+    if (r == rel)
+      collectIds(doc, defined);
   }
   std::vector<std::pair<ElementId, ElementUse>> found;
   for (const auto& [r, doc] : files) {
-    if (r != rel) Walker{r, 0, true, found}.walk(doc, "", "", 0, "");
+    if (r != rel)
+      Walker{r, 0, true, found}.walk(doc, "", "", 0, "");
   }
   std::vector<ElementUse> uses;
   for (auto& [what, use] : found) {
-    if (defined.count(what) > 0) uses.push_back(std::move(use));
+    if (defined.count(what) > 0)
+      uses.push_back(std::move(use));
   }
   return uses;
 }
 
 std::vector<ElementUse> PlanFolder::remove(const std::string& relative) const {
   auto uses = usesOfFile(relative);
-  if (!uses.empty()) return uses;
+  if (!uses.empty())
+    return uses;
   const fs::path file = resolve(relative, true);
   fs::remove(file);
   fs::path layoutFile = file;
@@ -363,8 +378,11 @@ json PlanFolder::toJson(const Diagnostic& d) {
 }
 
 json PlanFolder::toJson(const ElementUse& use) {
-  return {{"file", use.file},       {"pointer", use.pointer}, {"holder", use.holder},
-          {"holderName", use.holderName}, {"field", use.field}};
+  return {{"file", use.file},
+          {"pointer", use.pointer},
+          {"holder", use.holder},
+          {"holderName", use.holderName},
+          {"field", use.field}};
 }
 
 }  // namespace knowteam::studio

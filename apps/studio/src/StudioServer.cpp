@@ -62,32 +62,37 @@ httplib::Server::Handler api(Handler handler) {
 }
 
 json bodyOf(const httplib::Request& req) {
-  if (req.body.empty()) return json::object();
+  if (req.body.empty())
+    return json::object();
   json body = json::parse(req.body, nullptr, false);
-  if (body.is_discarded()) throw InputError("the request body is not JSON");
+  if (body.is_discarded())
+    throw InputError("the request body is not JSON");
   return body;
 }
 
 std::string param(const httplib::Request& req, const char* name) {
-  if (!req.has_param(name)) throw InputError(std::string("missing parameter '") + name + "'");
+  if (!req.has_param(name))
+    throw InputError(std::string("missing parameter '") + name + "'");
   return req.get_param_value(name);
 }
 
 json diagnosticsJson(const std::vector<engine::io::Diagnostic>& diagnostics) {
   json list = json::array();
-  for (const auto& d : diagnostics) list.push_back(PlanFolder::toJson(d));
+  for (const auto& d : diagnostics)
+    list.push_back(PlanFolder::toJson(d));
   return list;
 }
 
 json usesJson(const std::vector<ElementUse>& uses) {
   json list = json::array();
-  for (const auto& u : uses) list.push_back(PlanFolder::toJson(u));
+  for (const auto& u : uses)
+    list.push_back(PlanFolder::toJson(u));
   return list;
 }
 
 json reportJson(const CodegenReport& r) {
-  return {{"written", r.written},       {"created", r.created},     {"renamed", r.renamed},
-          {"retired", r.retired},       {"removed", r.removed},     {"behaviours", r.behaviours},
+  return {{"written", r.written},       {"created", r.created},    {"renamed", r.renamed},
+          {"retired", r.retired},       {"removed", r.removed},    {"behaviours", r.behaviours},
           {"conditions", r.conditions}, {"utilities", r.utilities}};
 }
 
@@ -100,118 +105,120 @@ void routes(StudioServer::State& s) {
   auto& http = s.http;
 
   http.Get("/api/info", api([&s](const httplib::Request&, httplib::Response& res) {
-    reply(res, {{"plans", s.folder.root().string()},
-                {"codegenOut", s.options.codegenOut.string()},
-                {"conceptNet", s.conceptNet.has_value()},
-                {"monitor", s.monitor.snapshot()["addresses"]}});
-  }));
+             reply(res, {{"plans", s.folder.root().string()},
+                         {"codegenOut", s.options.codegenOut.string()},
+                         {"conceptNet", s.conceptNet.has_value()},
+                         {"monitor", s.monitor.snapshot()["addresses"]}});
+           }));
 
   http.Get("/api/tree", api([&s](const httplib::Request&, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    reply(res, s.folder.tree());
-  }));
+             std::lock_guard lock(s.folderMutex);
+             reply(res, s.folder.tree());
+           }));
 
   http.Get("/api/file", api([&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    const std::string path = param(req, "path");
-    const std::string text = s.folder.read(path);
-    json doc = json::parse(text, nullptr, false);
-    reply(res, {{"path", path},
-                {"text", text},
-                {"document", doc.is_discarded() ? json() : doc},
-                {"layout", s.folder.layout(path)}});
-  }));
+             std::lock_guard lock(s.folderMutex);
+             const std::string path = param(req, "path");
+             const std::string text = s.folder.read(path);
+             json doc = json::parse(text, nullptr, false);
+             reply(res, {{"path", path},
+                         {"text", text},
+                         {"document", doc.is_discarded() ? json() : doc},
+                         {"layout", s.folder.layout(path)}});
+           }));
 
   http.Put("/api/file", api([&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    const json body = bodyOf(req);
-    const auto outcome = s.folder.save(param(req, "path"), body.at("document"),
-                                       body.value("layout", json()));
-    reply(res, {{"saved", outcome.file},
-                {"canonical", outcome.canonical},
-                {"diagnostics", diagnosticsJson(outcome.diagnostics)}});
-  }));
+             std::lock_guard lock(s.folderMutex);
+             const json body = bodyOf(req);
+             const auto outcome = s.folder.save(param(req, "path"), body.at("document"),
+                                                body.value("layout", json()));
+             reply(res, {{"saved", outcome.file},
+                         {"canonical", outcome.canonical},
+                         {"diagnostics", diagnosticsJson(outcome.diagnostics)}});
+           }));
 
   http.Delete("/api/file", api([&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    const std::string path = param(req, "path");
-    const auto uses = s.folder.remove(path);
-    if (!uses.empty()) {
-      reply(res,
-            {{"error", "'" + path + "' is still used in " + std::to_string(uses.size()) +
-                           " place(s); nothing was deleted"},
-             {"usedBy", usesJson(uses)}},
-            409);
-      return;
-    }
-    reply(res, {{"deleted", path}});
-  }));
+                std::lock_guard lock(s.folderMutex);
+                const std::string path = param(req, "path");
+                const auto uses = s.folder.remove(path);
+                if (!uses.empty()) {
+                  reply(
+                      res,
+                      {{"error", "'" + path + "' is still used in " + std::to_string(uses.size()) +
+                                     " place(s); nothing was deleted"},
+                       {"usedBy", usesJson(uses)}},
+                      409);
+                  return;
+                }
+                reply(res, {{"deleted", path}});
+              }));
 
   http.Post("/api/validate", api([&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    const json body = bodyOf(req);
-    std::optional<std::pair<std::string, std::string>> draft;
-    if (body.contains("path") && body.contains("document")) {
-      draft.emplace(body["path"].get<std::string>(), body["document"].dump(2));
-    }
-    reply(res, {{"diagnostics", diagnosticsJson(s.folder.validate(draft))}});
-  }));
+              std::lock_guard lock(s.folderMutex);
+              const json body = bodyOf(req);
+              std::optional<std::pair<std::string, std::string>> draft;
+              if (body.contains("path") && body.contains("document")) {
+                draft.emplace(body["path"].get<std::string>(), body["document"].dump(2));
+              }
+              reply(res, {{"diagnostics", diagnosticsJson(s.folder.validate(draft))}});
+            }));
 
   http.Get("/api/where-used", api([&s](const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    const std::string text = param(req, "id");
-    engine::model::ElementId id = 0;
-    try {
-      id = std::stoll(text);
-    } catch (const std::exception&) {
-      throw InputError("id '" + text + "' is not a number");
-    }
-    reply(res, {{"id", id}, {"usedBy", usesJson(s.folder.whereUsed(id))}});
-  }));
+             std::lock_guard lock(s.folderMutex);
+             const std::string text = param(req, "id");
+             engine::model::ElementId id = 0;
+             try {
+               id = std::stoll(text);
+             } catch (const std::exception&) {
+               throw InputError("id '" + text + "' is not a number");
+             }
+             reply(res, {{"id", id}, {"usedBy", usesJson(s.folder.whereUsed(id))}});
+           }));
 
   http.Post("/api/codegen", api([&s](const httplib::Request&, httplib::Response& res) {
-    std::lock_guard lock(s.folderMutex);
-    auto loaded = engine::io::PlanLoader().load({s.folder.root()});
-    if (!loaded.ok()) {
-      reply(res,
-            {{"error", std::to_string(loaded.errors()) + " error(s) in the plans; fix them first"},
-             {"diagnostics", diagnosticsJson(loaded.diagnostics)}},
-            400);
-      return;
-    }
-    auto report = CodeGenerator().generate(*loaded.model, s.options.codegenOut);
-    json body = reportJson(report);
-    body["out"] = s.options.codegenOut.string();
-    reply(res, body);
-  }));
+              std::lock_guard lock(s.folderMutex);
+              auto loaded = engine::io::PlanLoader().load({s.folder.root()});
+              if (!loaded.ok()) {
+                reply(res,
+                      {{"error",
+                        std::to_string(loaded.errors()) + " error(s) in the plans; fix them first"},
+                       {"diagnostics", diagnosticsJson(loaded.diagnostics)}},
+                      400);
+                return;
+              }
+              auto report = CodeGenerator().generate(*loaded.model, s.options.codegenOut);
+              json body = reportJson(report);
+              body["out"] = s.options.codegenOut.string();
+              reply(res, body);
+            }));
 
   // The ASP formalism of conditions: the text is checked by clingo in a fresh knowledge base.
   http.Post("/api/asp/check", api([&s](const httplib::Request& req, httplib::Response& res) {
-    const json body = bodyOf(req);
-    const std::string program = body.at("program").get<std::string>();
-    auto kb = s.kbFactory();
-    try {
-      kb->execute("add base <<END_OF_PROGRAM\n" + program + "\nEND_OF_PROGRAM");
-      kb->execute("ground base");
-      reply(res, {{"ok", true}, {"message", "clingo accepts the program"}});
-    } catch (const Error& e) {
-      reply(res, {{"ok", false}, {"message", e.what()}});
-    }
-  }));
+              const json body = bodyOf(req);
+              const std::string program = body.at("program").get<std::string>();
+              auto kb = s.kbFactory();
+              try {
+                kb->execute("add base <<END_OF_PROGRAM\n" + program + "\nEND_OF_PROGRAM");
+                kb->execute("ground base");
+                reply(res, {{"ok", true}, {"message", "clingo accepts the program"}});
+              } catch (const Error& e) {
+                reply(res, {{"ok", false}, {"message", e.what()}});
+              }
+            }));
 
   http.Get("/api/kb", api([&s](const httplib::Request&, httplib::Response& res) {
-    reply(res, s.console.state());
-  }));
+             reply(res, s.console.state());
+           }));
   http.Post("/api/kb", api([&s](const httplib::Request& req, httplib::Response& res) {
-    reply(res, s.console.run(bodyOf(req).at("command").get<std::string>()));
-  }));
+              reply(res, s.console.run(bodyOf(req).at("command").get<std::string>()));
+            }));
   http.Post("/api/kb/undo", api([&s](const httplib::Request&, httplib::Response& res) {
-    reply(res, s.console.undo());
-  }));
+              reply(res, s.console.undo());
+            }));
 
   http.Get("/api/monitor", api([&s](const httplib::Request&, httplib::Response& res) {
-    reply(res, s.monitor.snapshot());
-  }));
+             reply(res, s.monitor.snapshot());
+           }));
   // Server-sent events: one `data:` line with the whole monitor snapshot per change.
   http.Get("/api/monitor/events", [&s](const httplib::Request&, httplib::Response& res) {
     auto seen = std::make_shared<std::uint64_t>(0);
@@ -219,10 +226,12 @@ void routes(StudioServer::State& s) {
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(
         "text/event-stream", [&s, seen, first](std::size_t, httplib::DataSink& sink) {
-          if (s.stopping.load()) return false;
+          if (s.stopping.load())
+            return false;
           if (!*first) {
             const auto version = s.monitor.waitNewer(*seen, std::chrono::milliseconds(1000));
-            if (s.stopping.load()) return false;
+            if (s.stopping.load())
+              return false;
             if (version == *seen) {
               const std::string ping = ": ping\n\n";
               return sink.write(ping.data(), ping.size());
@@ -237,18 +246,20 @@ void routes(StudioServer::State& s) {
   });
 
   http.Get("/api/cn", api([&s](const httplib::Request& req, httplib::Response& res) {
-    if (!s.conceptNet) {
-      throw InputError("no ConceptNet store; start the Studio with --cn-db FILE");
-    }
-    auto query = commonsense::EdgeQuery::parse(param(req, "q"));
-    if (query.limit == 0) query.limit = 50;
-    json edges = json::array();
-    std::lock_guard lock(s.conceptNetMutex);
-    for (const auto& e : s.conceptNet->query(query)) {
-      edges.push_back({{"rel", e.rel}, {"start", e.start}, {"end", e.end}, {"weight", e.weight}});
-    }
-    reply(res, {{"edges", std::move(edges)}});
-  }));
+             if (!s.conceptNet) {
+               throw InputError("no ConceptNet store; start the Studio with --cn-db FILE");
+             }
+             auto query = commonsense::EdgeQuery::parse(param(req, "q"));
+             if (query.limit == 0)
+               query.limit = 50;
+             json edges = json::array();
+             std::lock_guard lock(s.conceptNetMutex);
+             for (const auto& e : s.conceptNet->query(query)) {
+               edges.push_back(
+                   {{"rel", e.rel}, {"start", e.start}, {"end", e.end}, {"weight", e.weight}});
+             }
+             reply(res, {{"edges", std::move(edges)}});
+           }));
 
   if (!s.options.web.empty() && fs::is_regular_file(s.options.web / "index.html")) {
     http.set_mount_point("/", s.options.web.string());
@@ -261,7 +272,9 @@ void routes(StudioServer::State& s) {
 
 }  // namespace
 
-std::filesystem::path defaultWebDir() { return KNOWTEAM_STUDIO_WEB; }
+std::filesystem::path defaultWebDir() {
+  return KNOWTEAM_STUDIO_WEB;
+}
 
 StudioServer::StudioServer(StudioOptions options, KbBackendFactory kb) {
   if (options.codegenOut.empty()) {
@@ -269,17 +282,21 @@ StudioServer::StudioServer(StudioOptions options, KbBackendFactory kb) {
   }
   state_ = std::make_unique<State>(std::move(options), std::move(kb));
   if (!state_->options.conceptNet.empty()) {
-    state_->conceptNet.emplace(state_->options.conceptNet, commonsense::ConceptStore::Mode::ReadOnly);
+    state_->conceptNet.emplace(state_->options.conceptNet,
+                               commonsense::ConceptStore::Mode::ReadOnly);
   }
   routes(*state_);
 }
 
-StudioServer::~StudioServer() { stop(); }
+StudioServer::~StudioServer() {
+  stop();
+}
 
 int StudioServer::bind() {
   auto& s = *state_;
   s.monitor.connect(s.options.connect);
-  if (!s.options.listen.empty()) s.monitorEndpoint = s.monitor.bind(s.options.listen);
+  if (!s.options.listen.empty())
+    s.monitorEndpoint = s.monitor.bind(s.options.listen);
   s.monitor.start();
   if (s.options.port == 0) {
     s.port = s.http.bind_to_any_port(s.options.host);
@@ -292,12 +309,17 @@ int StudioServer::bind() {
   return s.port;
 }
 
-const std::string& StudioServer::monitorEndpoint() const { return state_->monitorEndpoint; }
+const std::string& StudioServer::monitorEndpoint() const {
+  return state_->monitorEndpoint;
+}
 
-void StudioServer::run() { state_->http.listen_after_bind(); }
+void StudioServer::run() {
+  state_->http.listen_after_bind();
+}
 
 void StudioServer::stop() {
-  if (!state_) return;
+  if (!state_)
+    return;
   state_->stopping.store(true);
   state_->monitor.close();
   state_->http.stop();

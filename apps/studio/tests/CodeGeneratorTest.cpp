@@ -1,11 +1,10 @@
-#include "knowteam/studio/CodeGenerator.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
 #include "knowteam/engine/io/PlanLoader.hpp"
+#include "knowteam/studio/CodeGenerator.hpp"
 
 namespace knowteam::studio {
 namespace {
@@ -21,7 +20,8 @@ std::string read(const fs::path& f) {
 
 std::unique_ptr<engine::model::Model> model(const std::string& behaviourName, bool withSecond) {
   std::vector<engine::io::PlanText> texts = {
-      {"tasks.tsk", R"({"id": 1, "name": "tasks", "tasks": [{"id": 2, "name": "Go", "taskRepository": 1}]})"},
+      {"tasks.tsk",
+       R"({"id": 1, "name": "tasks", "tasks": [{"id": 2, "name": "Go", "taskRepository": 1}]})"},
       {"Move.beh", R"({"id": 20, "name": ")" + behaviourName + R"(", "frequency": 10})"},
       {"Main.pml", R"({"id": 100, "name": "Main", "masterPlan": true,
         "entryPoints": [{"id": 101, "task": 2, "state": 110, "plan": 100}],
@@ -34,7 +34,8 @@ std::unique_ptr<engine::model::Model> model(const std::string& behaviourName, bo
   }
   auto loaded = engine::io::PlanLoader().loadTexts(texts);
   EXPECT_TRUE(loaded.ok());
-  for (const auto& d : loaded.diagnostics) ADD_FAILURE() << d.toString();
+  for (const auto& d : loaded.diagnostics)
+    ADD_FAILURE() << d.toString();
   return std::move(loaded.model);
 }
 
@@ -42,7 +43,8 @@ class CodeGeneratorTest : public ::testing::Test {
  protected:
   void SetUp() override {
     out_ = fs::temp_directory_path() /
-           ("studio-codegen-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("studio-codegen-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(out_);
   }
   void TearDown() override { fs::remove_all(out_); }

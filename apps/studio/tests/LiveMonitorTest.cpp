@@ -1,12 +1,10 @@
-#include "knowteam/studio/LiveMonitor.hpp"
-
-#include <gtest/gtest.h>
-
 #include <capnp/message.h>
+#include <gtest/gtest.h>
 
 #include "knowteam/net/Context.hpp"
 #include "knowteam/net/Publisher.hpp"
 #include "knowteam/net/schemas/EngineMessages.capnp.h"
+#include "knowteam/studio/LiveMonitor.hpp"
 
 namespace knowteam::studio {
 namespace {

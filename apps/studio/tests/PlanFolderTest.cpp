@@ -1,5 +1,3 @@
-#include "knowteam/studio/PlanFolder.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <sstream>
 
 #include "knowteam/core/Error.hpp"
+#include "knowteam/studio/PlanFolder.hpp"
 
 namespace knowteam::studio {
 namespace {
@@ -18,9 +17,11 @@ class PlanFolderTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("studio-folder-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("studio-folder-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
-    fs::copy(fs::path(KNOWTEAM_SOURCE_DIR) / "examples/plans/coffee", dir_, fs::copy_options::recursive);
+    fs::copy(fs::path(KNOWTEAM_SOURCE_DIR) / "examples/plans/coffee", dir_,
+             fs::copy_options::recursive);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -63,7 +64,8 @@ TEST_F(PlanFolderTest, DeletingAUsedFileIsRefusedWithThePlaces) {
 }
 
 TEST_F(PlanFolderTest, DeletingAnUnusedFileRemovesItAndItsLayout) {
-  std::ofstream(dir_ / "Spare.pml") << R"({"id": 900, "name": "Spare", "entryPoints": [], "states": [], "transitions": []})";
+  std::ofstream(dir_ / "Spare.pml")
+      << R"({"id": 900, "name": "Spare", "entryPoints": [], "states": [], "transitions": []})";
   std::ofstream(dir_ / "Spare.pmlex") << "{}";
   EXPECT_TRUE(PlanFolder(dir_).remove("Spare.pml").empty());
   EXPECT_FALSE(fs::exists(dir_ / "Spare.pml"));
@@ -77,14 +79,26 @@ TEST_F(PlanFolderTest, SavingAValidPlanWritesTheCanonicalShapeAndItsLayout) {
       {"name", "Wait"},
       {"entryPoints", {{{"id", 301}, {"task", 2}, {"state", 310}, {"plan", 300}}}},
       {"states",
-       {{{"id", 310}, {"name", "Waiting"}, {"type", "State"}, {"parentPlan", 300}, {"entryPoint", 301},
-         {"inTransitions", json::array()}, {"outTransitions", {320}}},
-        {{"id", 311}, {"name", "Done"}, {"type", "TerminalState"}, {"success", true},
-         {"parentPlan", 300}, {"inTransitions", {320}}, {"outTransitions", json::array()}}}},
+       {{{"id", 310},
+         {"name", "Waiting"},
+         {"type", "State"},
+         {"parentPlan", 300},
+         {"entryPoint", 301},
+         {"inTransitions", json::array()},
+         {"outTransitions", {320}}},
+        {{"id", 311},
+         {"name", "Done"},
+         {"type", "TerminalState"},
+         {"success", true},
+         {"parentPlan", 300},
+         {"inTransitions", {320}},
+         {"outTransitions", json::array()}}}},
       {"transitions", {{{"id", 320}, {"inState", 310}, {"outState", 311}, {"condition", 11}}}}};
-  const auto outcome = folder.save("Wait.pml", plan, {{"positions", {{"310", {{"x", 10}, {"y", 20}}}}}});
+  const auto outcome =
+      folder.save("Wait.pml", plan, {{"positions", {{"310", {{"x", 10}, {"y", 20}}}}}});
   EXPECT_TRUE(outcome.canonical);
-  for (const auto& d : outcome.diagnostics) EXPECT_FALSE(d.isError()) << d.toString();
+  for (const auto& d : outcome.diagnostics)
+    EXPECT_FALSE(d.isError()) << d.toString();
   const json saved = json::parse(read(dir_ / "Wait.pml"));
   EXPECT_EQ(saved["states"][1]["success"], true);
   EXPECT_TRUE(saved.contains("masterPlan"));  // canonical: every field, defaults included
@@ -100,7 +114,8 @@ TEST_F(PlanFolderTest, ABrokenReferenceIsSavedAsGivenAndReported) {
   EXPECT_FALSE(outcome.canonical);
   bool found = false;
   for (const auto& d : outcome.diagnostics) {
-    if (d.isError() && d.element == 201 && d.reason.find("4242") != std::string::npos) found = true;
+    if (d.isError() && d.element == 201 && d.reason.find("4242") != std::string::npos)
+      found = true;
   }
   EXPECT_TRUE(found);
   EXPECT_EQ(json::parse(read(dir_ / "Deliver.pml"))["entryPoints"][0]["task"], 4242);
@@ -109,7 +124,8 @@ TEST_F(PlanFolderTest, ABrokenReferenceIsSavedAsGivenAndReported) {
 TEST_F(PlanFolderTest, ADraftIsValidatedWithoutBeingWritten) {
   PlanFolder folder(dir_);
   const std::string before = read(dir_ / "Deliver.pml");
-  const auto diagnostics = folder.validate(std::make_pair(std::string("Deliver.pml"), std::string("{ not json")));
+  const auto diagnostics =
+      folder.validate(std::make_pair(std::string("Deliver.pml"), std::string("{ not json")));
   const auto syntax = std::find_if(diagnostics.begin(), diagnostics.end(),
                                    [](const auto& d) { return d.file == "Deliver.pml"; });
   ASSERT_NE(syntax, diagnostics.end());

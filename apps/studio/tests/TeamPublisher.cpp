@@ -1,13 +1,13 @@
 // A stand-in team for the Studio's browser test: two agents' EngineInfo and PlanTreeInfo on the
 // middleware, as engines publish them. It publishes in rounds (ZeroMQ drops what is sent before
 // a subscriber has joined), at most `rounds` times, and stops when its standard input closes.
+#include <capnp/message.h>
+
 #include <atomic>
 #include <chrono>
 #include <iostream>
 #include <string>
 #include <thread>
-
-#include <capnp/message.h>
 
 #include "knowteam/net/Context.hpp"
 #include "knowteam/net/Publisher.hpp"

@@ -21,7 +21,8 @@ Cell cellOf(Clingo::Symbol s) {
 
 AspAgent::AspAgent(int worldSize, AspAgentOptions options)
     : size_(worldSize), options_(std::move(options)) {
-  if (size_ < 2 || size_ > 64) throw InputError("world size " + std::to_string(size_) + " is not between 2 and 64");
+  if (size_ < 2 || size_ > 64)
+    throw InputError("world size " + std::to_string(size_) + " is not between 2 and 64");
   kb::KnowledgeBaseOptions kbOptions;
   kbOptions.clingoArgs = options_.clingoArgs;
   kbOptions.log = options_.log.child("kb");
@@ -38,7 +39,8 @@ void AspAgent::set(Clingo::Symbol a, bool value, bool knowledge) {
   const bool now = it != current_.end() && it->second;
   const auto pend = pending_.find(a);
   const bool before = pend != pending_.end() ? pend->second : now;
-  if (knowledge && before != value) knowledgeChanged_ = true;
+  if (knowledge && before != value)
+    knowledgeChanged_ = true;
   if (now == value) {
     pending_.erase(a);
   } else {
@@ -46,13 +48,17 @@ void AspAgent::set(Clingo::Symbol a, bool value, bool knowledge) {
   }
 }
 
-void AspAgent::begin(const AgentState& spawned, const Perceptions& perceptions, std::uint64_t turn) {
+void AspAgent::begin(const AgentState& spawned, const Perceptions& perceptions,
+                     std::uint64_t turn) {
   for (const auto& [a, v] : current_) {
-    if (v) pending_[a] = false;
+    if (v)
+      pending_[a] = false;
   }
   for (auto it = pending_.begin(); it != pending_.end();) {
-    if (it->second) it = pending_.erase(it);
-    else ++it;
+    if (it->second)
+      it = pending_.erase(it);
+    else
+      ++it;
   }
   perceivedAt_.clear();
   news_.clear();
@@ -71,18 +77,25 @@ void AspAgent::record(const Observation& o, bool own) {
   switch (o.kind) {
     case Observation::Kind::Perceived: {
       auto it = perceivedAt_.find(o.cell);
-      if (it != perceivedAt_.end() && it->second > o.turn) return;  // we know a later one
+      if (it != perceivedAt_.end() && it->second > o.turn)
+        return;  // we know a later one
       perceivedAt_[o.cell] = o.turn;
       set(atom("visited", o.cell), true);
       set(atom("stench", o.cell), o.stench);
       set(atom("breeze", o.cell), o.breeze);
-      if (o.glitter) set(atom("glitter", o.cell), true);
+      if (o.glitter)
+        set(atom("glitter", o.cell), true);
       break;
     }
-    case Observation::Kind::ArrowPassed: set(atom("nowumpus", o.cell), true); break;
-    case Observation::Kind::Died: set(atom("deadly", o.cell), true); break;
+    case Observation::Kind::ArrowPassed:
+      set(atom("nowumpus", o.cell), true);
+      break;
+    case Observation::Kind::Died:
+      set(atom("deadly", o.cell), true);
+      break;
   }
-  if (own) news_.push_back(o);
+  if (own)
+    news_.push_back(o);
 }
 
 void AspAgent::perceiveHere(const Perceptions& p, std::uint64_t turn, bool own) {
@@ -116,7 +129,8 @@ namespace {
 
 // The primitive actions that turn an agent facing `from` towards `to`.
 void turnTowards(Heading from, Heading to, std::vector<Action>& out) {
-  if (from == to) return;
+  if (from == to)
+    return;
   if (turnedLeft(from) == to) {
     out.push_back(Action::TurnLeft);
   } else if (turnedRight(from) == to) {
@@ -129,7 +143,8 @@ void turnTowards(Heading from, Heading to, std::vector<Action>& out) {
 
 std::optional<Heading> headingBetween(Cell a, Cell b) {
   for (Heading h : kHeadings) {
-    if (step(a, h) == b) return h;
+    if (step(a, h) == b)
+      return h;
   }
   return std::nullopt;
 }
@@ -157,7 +172,8 @@ void AspAgent::solveForPlan() {
       values.emplace_back(a, v ? Clingo::TruthValue::True : Clingo::TruthValue::False);
     }
     kb_->assignExternals(values);
-    for (const auto& [a, v] : pending_) current_[a] = v;
+    for (const auto& [a, v] : pending_)
+      current_[a] = v;
     pending_.clear();
   }
   knowledgeChanged_ = false;
@@ -169,7 +185,8 @@ void AspAgent::solveForPlan() {
   const auto result = kb_->solve(solve);
   ++solves_;
   if (result.models.empty())
-    throw StateError("the agent's knowledge base has no answer set (agent " + std::to_string(state_.id) + ")");
+    throw StateError("the agent's knowledge base has no answer set (agent " +
+                     std::to_string(state_.id) + ")");
   decision_ = {};
   decision_.solved = true;
   std::optional<Action> action;
@@ -181,8 +198,12 @@ void AspAgent::solveForPlan() {
     const std::string name = s.name();
     if (name == "do") {
       auto a = parseAction(s.arguments()[0].name());
-      if (!a) throw StateError(std::string("the knowledge base chose an unknown action: ") + s.to_string());
-      if (action) throw StateError("the knowledge base chose two actions (agent " + std::to_string(state_.id) + ")");
+      if (!a)
+        throw StateError(std::string("the knowledge base chose an unknown action: ") +
+                         s.to_string());
+      if (action)
+        throw StateError("the knowledge base chose two actions (agent " +
+                         std::to_string(state_.id) + ")");
       action = a;
     } else if (name == "mode") {
       decision_.mode = s.arguments()[0].name();
@@ -200,14 +221,17 @@ void AspAgent::solveForPlan() {
       facing = s.arguments()[3].name();
     }
   }
-  if (!action) throw StateError("the knowledge base chose no action (agent " + std::to_string(state_.id) + ")");
+  if (!action)
+    throw StateError("the knowledge base chose no action (agent " + std::to_string(state_.id) +
+                     ")");
   // The way, expanded into the primitive actions that walk it.
   std::vector<Action> plan;
   Cell at = state_.cell;
   Heading h = state_.heading;
   for (const auto& [k, c] : way) {
     auto dir = headingBetween(at, c);
-    if (!dir) throw StateError("the planned way is not connected at step " + std::to_string(k));
+    if (!dir)
+      throw StateError("the planned way is not connected at step " + std::to_string(k));
     turnTowards(h, *dir, plan);
     plan.push_back(Action::Move);
     at = c;
@@ -215,10 +239,12 @@ void AspAgent::solveForPlan() {
   }
   if (targetCell) {
     if (facing != "any") {
-      if (auto d = parseHeading(facing)) turnTowards(h, *d, plan);
+      if (auto d = parseHeading(facing))
+        turnTowards(h, *d, plan);
     }
     if (final != "none") {
-      if (auto f = parseAction(final)) plan.push_back(*f);
+      if (auto f = parseAction(final))
+        plan.push_back(*f);
     }
   }
   decision_.action = *action;
@@ -250,7 +276,8 @@ void AspAgent::observe(const ActionOutcome& outcome) {
   set(Clingo::Function("has_gold", {}), state_.hasGold, false);
   set(Clingo::Function("has_arrow", {}), state_.hasArrow, false);
   // The simulator did something else than the plan said (a bump, a refused action): ask again.
-  if (outcome.perceptions.bump) knowledgeChanged_ = true;
+  if (outcome.perceptions.bump)
+    knowledgeChanged_ = true;
   if (outcome.action == Action::Shoot && before.hasArrow) {
     for (Cell c : lineOfFire(before.cell, before.heading, size_)) {
       Observation o;

@@ -8,7 +8,8 @@ namespace knowteam::wumpus {
 
 namespace {
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
+  if (a.size() != b.size())
+    return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (std::tolower(static_cast<unsigned char>(a[i])) !=
         std::tolower(static_cast<unsigned char>(b[i])))
@@ -20,27 +21,36 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b) {
 
 const char* toString(Heading heading) {
   switch (heading) {
-    case Heading::Up: return "UP";
-    case Heading::Right: return "RIGHT";
-    case Heading::Down: return "DOWN";
-    case Heading::Left: return "LEFT";
+    case Heading::Up:
+      return "UP";
+    case Heading::Right:
+      return "RIGHT";
+    case Heading::Down:
+      return "DOWN";
+    case Heading::Left:
+      return "LEFT";
   }
   return "?";
 }
 
 const char* aspName(Heading heading) {
   switch (heading) {
-    case Heading::Up: return "up";
-    case Heading::Right: return "right";
-    case Heading::Down: return "down";
-    case Heading::Left: return "left";
+    case Heading::Up:
+      return "up";
+    case Heading::Right:
+      return "right";
+    case Heading::Down:
+      return "down";
+    case Heading::Left:
+      return "left";
   }
   return "?";
 }
 
 std::optional<Heading> parseHeading(std::string_view text) {
   for (Heading h : kHeadings) {
-    if (equalsIgnoringCase(text, toString(h))) return h;
+    if (equalsIgnoringCase(text, toString(h)))
+      return h;
   }
   return std::nullopt;
 }
@@ -49,39 +59,55 @@ std::vector<Cell> neighbours(Cell c, int size) {
   std::vector<Cell> out;
   for (Heading h : kHeadings) {
     Cell n = step(c, h);
-    if (inside(n, size)) out.push_back(n);
+    if (inside(n, size))
+      out.push_back(n);
   }
   return out;
 }
 
 std::vector<Cell> lineOfFire(Cell from, Heading h, int size) {
   std::vector<Cell> out;
-  for (Cell c = step(from, h); inside(c, size); c = step(c, h)) out.push_back(c);
+  for (Cell c = step(from, h); inside(c, size); c = step(c, h))
+    out.push_back(c);
   return out;
 }
 
-std::string toString(Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; }
+std::string toString(Cell c) {
+  return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")";
+}
 
 const char* toString(Action action) {
   switch (action) {
-    case Action::TurnLeft: return "turnLeft";
-    case Action::TurnRight: return "turnRight";
-    case Action::Move: return "move";
-    case Action::Shoot: return "shoot";
-    case Action::Grab: return "grab";
-    case Action::Climb: return "climb";
+    case Action::TurnLeft:
+      return "turnLeft";
+    case Action::TurnRight:
+      return "turnRight";
+    case Action::Move:
+      return "move";
+    case Action::Shoot:
+      return "shoot";
+    case Action::Grab:
+      return "grab";
+    case Action::Climb:
+      return "climb";
   }
   return "?";
 }
 
 const char* aspName(Action action) {
   switch (action) {
-    case Action::TurnLeft: return "turn_left";
-    case Action::TurnRight: return "turn_right";
-    case Action::Move: return "move";
-    case Action::Shoot: return "shoot";
-    case Action::Grab: return "grab";
-    case Action::Climb: return "climb";
+    case Action::TurnLeft:
+      return "turn_left";
+    case Action::TurnRight:
+      return "turn_right";
+    case Action::Move:
+      return "move";
+    case Action::Shoot:
+      return "shoot";
+    case Action::Grab:
+      return "grab";
+    case Action::Climb:
+      return "climb";
   }
   return "?";
 }
@@ -89,7 +115,8 @@ const char* aspName(Action action) {
 std::optional<Action> parseAction(std::string_view text) {
   for (Action a : {Action::TurnLeft, Action::TurnRight, Action::Move, Action::Shoot, Action::Grab,
                    Action::Climb}) {
-    if (equalsIgnoringCase(text, toString(a)) || equalsIgnoringCase(text, aspName(a))) return a;
+    if (equalsIgnoringCase(text, toString(a)) || equalsIgnoringCase(text, aspName(a)))
+      return a;
   }
   return std::nullopt;
 }
@@ -97,8 +124,10 @@ std::optional<Action> parseAction(std::string_view text) {
 std::string toString(const Perceptions& p) {
   std::string out;
   auto add = [&](bool on, const char* name) {
-    if (!on) return;
-    if (!out.empty()) out += ' ';
+    if (!on)
+      return;
+    if (!out.empty())
+      out += ' ';
     out += name;
   };
   add(p.breeze, "breeze");

@@ -12,11 +12,16 @@ std::string toFacts(const std::vector<Observation>& observations) {
     const std::string xy = std::to_string(o.cell.x) + "," + std::to_string(o.cell.y);
     switch (o.kind) {
       case Observation::Kind::Perceived:
-        out += "perceived(" + xy + "," + std::to_string(int(o.stench)) + "," + std::to_string(int(o.breeze)) +
-               "," + std::to_string(int(o.glitter)) + "," + std::to_string(o.turn) + ").\n";
+        out += "perceived(" + xy + "," + std::to_string(int(o.stench)) + "," +
+               std::to_string(int(o.breeze)) + "," + std::to_string(int(o.glitter)) + "," +
+               std::to_string(o.turn) + ").\n";
         break;
-      case Observation::Kind::ArrowPassed: out += "arrow_passed(" + xy + ").\n"; break;
-      case Observation::Kind::Died: out += "died(" + xy + ").\n"; break;
+      case Observation::Kind::ArrowPassed:
+        out += "arrow_passed(" + xy + ").\n";
+        break;
+      case Observation::Kind::Died:
+        out += "died(" + xy + ").\n";
+        break;
     }
   }
   return out;
@@ -28,16 +33,20 @@ std::vector<Observation> parseFacts(std::string_view text) {
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
+    if (end == std::string_view::npos)
+      end = text.size();
     std::string fact(text.substr(start, end - start));
     start = end + 1;
     ++line;
-    while (!fact.empty() && (fact.back() == ' ' || fact.back() == '\r')) fact.pop_back();
-    if (fact.empty()) continue;
+    while (!fact.empty() && (fact.back() == ' ' || fact.back() == '\r'))
+      fact.pop_back();
+    if (fact.empty())
+      continue;
     auto fail = [&](const std::string& why) {
       throw InputError(why + ": '" + fact + "'", Location("<inform>", line));
     };
-    if (fact.back() != '.') fail("a fact must end with '.'");
+    if (fact.back() != '.')
+      fail("a fact must end with '.'");
     fact.pop_back();
     Clingo::Symbol s;
     try {
@@ -45,11 +54,13 @@ std::vector<Observation> parseFacts(std::string_view text) {
     } catch (const std::exception& e) {
       fail(std::string("not a term (") + e.what() + ")");
     }
-    if (s.type() != Clingo::SymbolType::Function) fail("not an observation");
+    if (s.type() != Clingo::SymbolType::Function)
+      fail("not an observation");
     auto args = s.arguments();
     std::vector<int> n;
     for (auto a : args) {
-      if (a.type() != Clingo::SymbolType::Number) fail("arguments must be numbers");
+      if (a.type() != Clingo::SymbolType::Number)
+        fail("arguments must be numbers");
       n.push_back(a.number());
     }
     const std::string name = s.name();
@@ -59,7 +70,8 @@ std::vector<Observation> parseFacts(std::string_view text) {
       o.stench = n[2] != 0;
       o.breeze = n[3] != 0;
       o.glitter = n[4] != 0;
-      if (n[5] < 0) fail("the turn must not be negative");
+      if (n[5] < 0)
+        fail("the turn must not be negative");
       o.turn = static_cast<std::uint64_t>(n[5]);
     } else if (name == "arrow_passed" && n.size() == 2) {
       o.kind = Observation::Kind::ArrowPassed;

@@ -6,12 +6,19 @@
 
 namespace knowteam::wumpus::protocol {
 
-inline schema::Heading toWire(Heading h) { return static_cast<schema::Heading>(static_cast<int>(h)); }
-inline Heading fromWire(schema::Heading h) { return static_cast<Heading>(static_cast<int>(h) & 3); }
-inline schema::Action toWire(Action a) { return static_cast<schema::Action>(static_cast<int>(a)); }
+inline schema::Heading toWire(Heading h) {
+  return static_cast<schema::Heading>(static_cast<int>(h));
+}
+inline Heading fromWire(schema::Heading h) {
+  return static_cast<Heading>(static_cast<int>(h) & 3);
+}
+inline schema::Action toWire(Action a) {
+  return static_cast<schema::Action>(static_cast<int>(a));
+}
 inline std::optional<Action> fromWire(schema::Action a) {
   const int v = static_cast<int>(a);
-  if (v < 0 || v > static_cast<int>(Action::Climb)) return std::nullopt;
+  if (v < 0 || v > static_cast<int>(Action::Climb))
+    return std::nullopt;
   return static_cast<Action>(v);
 }
 
@@ -51,7 +58,9 @@ inline AgentState fromWire(int id, schema::AgentStatus::Reader r) {
   return a;
 }
 
-inline std::string agentTopic(int id) { return "wumpus/agent/" + std::to_string(id); }
+inline std::string agentTopic(int id) {
+  return "wumpus/agent/" + std::to_string(id);
+}
 constexpr const char* kServerTopic = "wumpus/server";
 constexpr const char* kAllTopic = "wumpus/all";
 

@@ -1,7 +1,8 @@
 #include "knowteam/wumpus/Replay.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
+
+#include <fstream>
 
 #include "knowteam/core/Error.hpp"
 #include "knowteam/wumpus/WorldFile.hpp"
@@ -16,7 +17,8 @@ std::string replayJson(const World& world, const GameResult& result) {
   json turns = json::array();
   for (const auto& t : result.history) {
     json killed = json::array();
-    for (Cell c : t.killed) killed.push_back({c.x, c.y});
+    for (Cell c : t.killed)
+      killed.push_back({c.x, c.y});
     turns.push_back({{"turn", t.turn},
                      {"agent", t.agentId},
                      {"action", toString(t.action)},
@@ -33,7 +35,8 @@ std::string replayJson(const World& world, const GameResult& result) {
   doc["turns"] = turns;
   json agents = json::array();
   for (const auto& a : result.agents) {
-    agents.push_back({{"id", a.id}, {"leftWithGold", a.leftWithGold}, {"died", a.died}, {"actions", a.actions}});
+    agents.push_back(
+        {{"id", a.id}, {"leftWithGold", a.leftWithGold}, {"died", a.died}, {"actions", a.actions}});
   }
   doc["agents"] = agents;
   doc["informs"] = result.informs;
@@ -42,7 +45,8 @@ std::string replayJson(const World& world, const GameResult& result) {
 
 void writeReplay(const World& world, const GameResult& result, const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::trunc);
-  if (!out) throw SystemError("cannot write the replay", Location(path.string()));
+  if (!out)
+    throw SystemError("cannot write the replay", Location(path.string()));
   out << replayJson(world, result);
 }
 

@@ -15,13 +15,17 @@ Simulator::Simulator(World world, int maxActionsPerAgent)
 
 std::optional<AgentState> Simulator::spawn(int agentId, std::string* error) {
   auto refuse = [&](std::string why) -> std::optional<AgentState> {
-    if (error) *error = std::move(why);
+    if (error)
+      *error = std::move(why);
     return std::nullopt;
   };
   const Spawn* s = world_.spawnOf(agentId);
-  if (!s) return refuse("agent " + std::to_string(agentId) + " has no ladder in this world");
-  if (started_) return refuse("agent " + std::to_string(agentId) + ": the game has started");
-  if (find(agentId)) return refuse("agent " + std::to_string(agentId) + " has already spawned");
+  if (!s)
+    return refuse("agent " + std::to_string(agentId) + " has no ladder in this world");
+  if (started_)
+    return refuse("agent " + std::to_string(agentId) + ": the game has started");
+  if (find(agentId))
+    return refuse("agent " + std::to_string(agentId) + " has already spawned");
   AgentState a;
   a.id = agentId;
   a.cell = s->cell;
@@ -32,9 +36,12 @@ std::optional<AgentState> Simulator::spawn(int agentId, std::string* error) {
 }
 
 void Simulator::start() {
-  if (started_) return;
-  if (agents_.empty()) throw StateError("no agent has spawned, so the game cannot start");
-  for (const auto& a : agents_) order_.push_back(a.id);
+  if (started_)
+    return;
+  if (agents_.empty())
+    throw StateError("no agent has spawned, so the game cannot start");
+  for (const auto& a : agents_)
+    order_.push_back(a.id);
   std::sort(order_.begin(), order_.end());
   started_ = true;
   current_ = 0;
@@ -42,25 +49,30 @@ void Simulator::start() {
 }
 
 bool Simulator::finished() const {
-  if (!started_) return false;
-  return std::none_of(agents_.begin(), agents_.end(), [](const AgentState& a) { return a.active(); });
+  if (!started_)
+    return false;
+  return std::none_of(agents_.begin(), agents_.end(),
+                      [](const AgentState& a) { return a.active(); });
 }
 
 std::optional<int> Simulator::whoseTurn() const {
-  if (!started_ || finished()) return std::nullopt;
+  if (!started_ || finished())
+    return std::nullopt;
   return order_[current_];
 }
 
 AgentState* Simulator::find(int agentId) {
   for (auto& a : agents_) {
-    if (a.id == agentId) return &a;
+    if (a.id == agentId)
+      return &a;
   }
   return nullptr;
 }
 
 const AgentState* Simulator::agent(int agentId) const {
   for (const auto& a : agents_) {
-    if (a.id == agentId) return &a;
+    if (a.id == agentId)
+      return &a;
   }
   return nullptr;
 }
@@ -68,8 +80,10 @@ const AgentState* Simulator::agent(int agentId) const {
 Perceptions Simulator::senses(Cell c) const {
   Perceptions p;
   for (Cell n : neighbours(c, world_.size)) {
-    if (world_.traps.count(n)) p.breeze = true;
-    if (wumpi_.count(n)) p.stench = true;
+    if (world_.traps.count(n))
+      p.breeze = true;
+    if (wumpi_.count(n))
+      p.stench = true;
   }
   p.glitter = (c == world_.gold);
   return p;
@@ -82,10 +96,12 @@ Perceptions Simulator::perceive(int agentId) const {
 
 void Simulator::advanceTurn() {
   ++turn_;
-  if (finished()) return;
+  if (finished())
+    return;
   for (std::size_t i = 0; i < order_.size(); ++i) {
     current_ = (current_ + 1) % order_.size();
-    if (find(order_[current_])->active()) return;
+    if (find(order_[current_])->active())
+      return;
   }
 }
 
@@ -97,12 +113,16 @@ ActionOutcome Simulator::act(int agentId, std::uint64_t turn, Action action) {
   auto refuse = [&](std::string why) {
     ++refused_;
     out.error = std::move(why);
-    if (const AgentState* a = agent(agentId)) out.agent = *a;
+    if (const AgentState* a = agent(agentId))
+      out.agent = *a;
     return out;
   };
   auto who = whoseTurn();
-  if (!started_) return refuse("the game has not started; action of agent " + std::to_string(agentId) + " ignored");
-  if (!who) return refuse("the game is over; action of agent " + std::to_string(agentId) + " ignored");
+  if (!started_)
+    return refuse("the game has not started; action of agent " + std::to_string(agentId) +
+                  " ignored");
+  if (!who)
+    return refuse("the game is over; action of agent " + std::to_string(agentId) + " ignored");
   if (*who != agentId)
     return refuse("not the turn of agent " + std::to_string(agentId) + " but of agent " +
                   std::to_string(*who) + "; action ignored");
@@ -114,15 +134,20 @@ ActionOutcome Simulator::act(int agentId, std::uint64_t turn, Action action) {
   ++a.actions;
   Perceptions extra;
   switch (action) {
-    case Action::TurnLeft: a.heading = turnedLeft(a.heading); break;
-    case Action::TurnRight: a.heading = turnedRight(a.heading); break;
+    case Action::TurnLeft:
+      a.heading = turnedLeft(a.heading);
+      break;
+    case Action::TurnRight:
+      a.heading = turnedRight(a.heading);
+      break;
     case Action::Move: {
       Cell next = step(a.cell, a.heading);
       if (!inside(next, world_.size)) {
         extra.bump = true;
       } else {
         a.cell = next;
-        if (world_.traps.count(next) || wumpi_.count(next)) a.alive = false;
+        if (world_.traps.count(next) || wumpi_.count(next))
+          a.alive = false;
       }
       break;
     }
@@ -130,19 +155,23 @@ ActionOutcome Simulator::act(int agentId, std::uint64_t turn, Action action) {
       if (a.hasArrow) {
         a.hasArrow = false;
         for (Cell c : lineOfFire(a.cell, a.heading, world_.size)) {
-          if (wumpi_.erase(c)) out.killed.push_back(c);
+          if (wumpi_.erase(c))
+            out.killed.push_back(c);
         }
         extra.scream = !out.killed.empty();
       }
       break;
     case Action::Grab:
-      if (a.cell == world_.gold) a.hasGold = true;
+      if (a.cell == world_.gold)
+        a.hasGold = true;
       break;
     case Action::Climb:
-      if (a.cell == world_.spawnOf(a.id)->cell) a.exited = true;
+      if (a.cell == world_.spawnOf(a.id)->cell)
+        a.exited = true;
       break;
   }
-  if (a.alive && !a.exited && a.actions >= maxActions_) a.exhausted = true;
+  if (a.alive && !a.exited && a.actions >= maxActions_)
+    a.exhausted = true;
   out.accepted = true;
   out.perceptions = a.alive ? senses(a.cell) : Perceptions{};
   out.perceptions.bump = extra.bump;

@@ -9,20 +9,28 @@ namespace knowteam::wumpus {
 
 const char* toString(SpawnKind kind) {
   switch (kind) {
-    case SpawnKind::Solvable: return "solvable";
-    case SpawnKind::Brave: return "brave";
-    case SpawnKind::Unsolvable: return "unsolvable";
+    case SpawnKind::Solvable:
+      return "solvable";
+    case SpawnKind::Brave:
+      return "brave";
+    case SpawnKind::Unsolvable:
+      return "unsolvable";
   }
   return "?";
 }
 
 const char* toString(WorldKind kind) {
   switch (kind) {
-    case WorldKind::CompletelySolvable: return "completely solvable";
-    case WorldKind::CompletelySolvableBrave: return "completely solvable (brave)";
-    case WorldKind::PartiallySolvable: return "partially solvable";
-    case WorldKind::PartiallySolvableBrave: return "partially solvable (brave)";
-    case WorldKind::Unsolvable: return "unsolvable";
+    case WorldKind::CompletelySolvable:
+      return "completely solvable";
+    case WorldKind::CompletelySolvableBrave:
+      return "completely solvable (brave)";
+    case WorldKind::PartiallySolvable:
+      return "partially solvable";
+    case WorldKind::PartiallySolvableBrave:
+      return "partially solvable (brave)";
+    case WorldKind::Unsolvable:
+      return "unsolvable";
   }
   return "?";
 }
@@ -59,22 +67,28 @@ SpawnKind classifySpawn(const World& w, const Spawn& spawn) {
         stench = stench || w.wumpi.count(n) > 0;
       }
       for (Cell n : neighbours(v, w.size)) {
-        if (!breeze) noTrap.insert(n);
-        if (!stench) noWumpus.insert(n);
+        if (!breeze)
+          noTrap.insert(n);
+        if (!stench)
+          noWumpus.insert(n);
       }
     }
     auto safe = [&](Cell c) { return noTrap.count(c) && noWumpus.count(c); };
-    for (Cell c : reachable(w, spawn.cell, safe)) grew = visited.insert(c).second || grew;
+    for (Cell c : reachable(w, spawn.cell, safe))
+      grew = visited.insert(c).second || grew;
   }
-  if (visited.count(w.gold)) return SpawnKind::Solvable;
+  if (visited.count(w.gold))
+    return SpawnKind::Solvable;
   auto noTrapCell = [&](Cell c) { return w.traps.count(c) == 0; };
-  if (reachable(w, spawn.cell, noTrapCell).count(w.gold)) return SpawnKind::Brave;
+  if (reachable(w, spawn.cell, noTrapCell).count(w.gold))
+    return SpawnKind::Brave;
   return SpawnKind::Unsolvable;
 }
 
 Classification classify(const World& w) {
   Classification out;
-  for (const auto& s : w.spawns) out.spawns.push_back(classifySpawn(w, s));
+  for (const auto& s : w.spawns)
+    out.spawns.push_back(classifySpawn(w, s));
   auto count = [&](SpawnKind k) { return std::count(out.spawns.begin(), out.spawns.end(), k); };
   const auto unsolvable = count(SpawnKind::Unsolvable);
   const bool brave = count(SpawnKind::Brave) > 0;

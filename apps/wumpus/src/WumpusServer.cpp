@@ -30,7 +30,8 @@ WumpusServer::WumpusServer(net::Context& context, World world, ServerOptions opt
       sim_(world_, options_.maxActionsPerAgent),
       publisher_(context, publisherOptions()),
       subscriber_(context, subscriberOptions(options_.log)) {
-  if (options_.expectedAgents == 0) options_.expectedAgents = world_.spawns.size();
+  if (options_.expectedAgents == 0)
+    options_.expectedAgents = world_.spawns.size();
   if (options_.expectedAgents > world_.spawns.size())
     throw InputError("the world has " + std::to_string(world_.spawns.size()) + " ladders, not " +
                      std::to_string(options_.expectedAgents));
@@ -39,20 +40,22 @@ WumpusServer::WumpusServer(net::Context& context, World world, ServerOptions opt
   subscriber_.subscribe(kServerTopic);
   subscriber_.on<schema::SpawnRequest>(
       [this](const net::MessageInfo&, schema::SpawnRequest::Reader r) { onSpawn(r.getAgentId()); });
-  subscriber_.on<schema::ActionRequest>([this](const net::MessageInfo&, schema::ActionRequest::Reader r) {
-    auto action = fromWire(r.getAction());
-    if (!action) {
-      ++refused_;
-      options_.log.warn("agent {} sent an unknown action; ignored", r.getAgentId());
-      return;
-    }
-    onAction(r.getAgentId(), r.getTurn(), *action);
-  });
+  subscriber_.on<schema::ActionRequest>(
+      [this](const net::MessageInfo&, schema::ActionRequest::Reader r) {
+        auto action = fromWire(r.getAction());
+        if (!action) {
+          ++refused_;
+          options_.log.warn("agent {} sent an unknown action; ignored", r.getAgentId());
+          return;
+        }
+        onAction(r.getAgentId(), r.getTurn(), *action);
+      });
   subscriber_.on<schema::Debrief>([this](const net::MessageInfo&, schema::Debrief::Reader r) {
     std::vector<std::byte> inform;
     if (r.hasInform()) {
       auto d = r.getInform();
-      inform.assign(reinterpret_cast<const std::byte*>(d.begin()), reinterpret_cast<const std::byte*>(d.end()));
+      inform.assign(reinterpret_cast<const std::byte*>(d.begin()),
+                    reinterpret_cast<const std::byte*>(d.end()));
     }
     onDebrief(r.getAgentId(), r.getTurn(), std::move(inform));
   });
@@ -60,7 +63,8 @@ WumpusServer::WumpusServer(net::Context& context, World world, ServerOptions opt
 
 WumpusServer::~WumpusServer() = default;
 
-void WumpusServer::sendSpawnResponse(std::uint32_t agentId, bool accepted, const std::string& error) {
+void WumpusServer::sendSpawnResponse(std::uint32_t agentId, bool accepted,
+                                     const std::string& error) {
   capnp::MallocMessageBuilder message;
   auto r = message.initRoot<schema::SpawnResponse>();
   r.setAgentId(agentId);
@@ -77,11 +81,13 @@ void WumpusServer::sendSpawnResponse(std::uint32_t agentId, bool accepted, const
 void WumpusServer::onSpawn(std::uint32_t agentId) {
   const int id = static_cast<int>(agentId);
   if (sim_.agent(id)) {
-    if (awaitingDebrief_) return;
+    if (awaitingDebrief_)
+      return;
     // A repeated request (the answer may have been lost before the agent's subscription
     // arrived): the same answer again, and the turn if it is the agent's.
     sendSpawnResponse(agentId, true, "");
-    if (sim_.whoseTurn() == id) notifyTurn();
+    if (sim_.whoseTurn() == id)
+      notifyTurn();
     return;
   }
   std::string error;
@@ -111,7 +117,8 @@ void WumpusServer::notifyTurn() {
   auto& box = mailboxes_[*who];
   auto list = t.initInforms(static_cast<unsigned>(box.size()));
   for (unsigned i = 0; i < box.size(); ++i) {
-    list.set(i, capnp::Data::Reader(reinterpret_cast<const kj::byte*>(box[i].data()), box[i].size()));
+    list.set(i,
+             capnp::Data::Reader(reinterpret_cast<const kj::byte*>(box[i].data()), box[i].size()));
   }
   publisher_.publish<schema::YourTurn>(agentTopic(*who), message);
 }
@@ -120,8 +127,9 @@ void WumpusServer::onAction(std::uint32_t agentId, std::uint64_t turn, Action ac
   const int id = static_cast<int>(agentId);
   if (awaitingDebrief_) {
     ++refused_;
-    options_.log.warn("agent {} acted while the simulator waits for the debrief of agent {}; ignored", id,
-                      awaitingDebrief_->first);
+    options_.log.warn(
+        "agent {} acted while the simulator waits for the debrief of agent {}; ignored", id,
+        awaitingDebrief_->first);
     capnp::MallocMessageBuilder refusal;
     auto r = refusal.initRoot<schema::ActionResponse>();
     r.setAgentId(agentId);
@@ -153,7 +161,8 @@ void WumpusServer::onAction(std::uint32_t agentId, std::uint64_t turn, Action ac
   publisher_.publish<schema::ActionResponse>(agentTopic(id), message);
 }
 
-void WumpusServer::onDebrief(std::uint32_t agentId, std::uint64_t turn, std::vector<std::byte> inform) {
+void WumpusServer::onDebrief(std::uint32_t agentId, std::uint64_t turn,
+                             std::vector<std::byte> inform) {
   const int id = static_cast<int>(agentId);
   if (!awaitingDebrief_ || awaitingDebrief_->first != id || awaitingDebrief_->second != turn) {
     ++refused_;
@@ -169,24 +178,28 @@ void WumpusServer::onDebrief(std::uint32_t agentId, std::uint64_t turn, std::vec
       }
       ++informs_;
     } catch (const Error& e) {
-      options_.log.warn("agent {} sent an Inform that is no speech act ({}); not relayed", id, e.what());
+      options_.log.warn("agent {} sent an Inform that is no speech act ({}); not relayed", id,
+                        e.what());
     }
   }
   notifyTurn();
 }
 
 void WumpusServer::announceOver() {
-  if (overAnnounced_) return;
+  if (overAnnounced_)
+    return;
   overAnnounced_ = true;
   capnp::MallocMessageBuilder message;
   auto o = message.initRoot<schema::GameOver>();
   int gold = 0;
-  for (const auto& a : sim_.agents()) gold += a.leftWithGold();
+  for (const auto& a : sim_.agents())
+    gold += a.leftWithGold();
   o.setSolved(gold > 0);
   o.setTurns(sim_.history().size());
   o.setLeftWithGold(static_cast<std::uint32_t>(gold));
   publisher_.publish<schema::GameOver>(kAllTopic, message);
-  options_.log.info("game over after {} turns, {} agents left with gold", sim_.history().size(), gold);
+  options_.log.info("game over after {} turns, {} agents left with gold", sim_.history().size(),
+                    gold);
 }
 
 bool WumpusServer::poll(std::chrono::milliseconds timeout) {
@@ -196,7 +209,8 @@ bool WumpusServer::poll(std::chrono::milliseconds timeout) {
 
 bool WumpusServer::runUntilOver(std::chrono::steady_clock::time_point deadline) {
   while (std::chrono::steady_clock::now() < deadline) {
-    if (!poll(std::chrono::milliseconds(50))) return true;
+    if (!poll(std::chrono::milliseconds(50)))
+      return true;
   }
   return sim_.finished();
 }

@@ -32,7 +32,8 @@ TEST(AspAgent, ShootsAKnownWumpusInItsWay) {
   auto r = playGame(w, {});
   EXPECT_TRUE(r.agents[0].leftWithGold);
   bool shot = false;
-  for (const auto& t : r.history) shot = shot || (t.action == Action::Shoot && !t.killed.empty());
+  for (const auto& t : r.history)
+    shot = shot || (t.action == Action::Shoot && !t.killed.empty());
   EXPECT_TRUE(shot);
 }
 
@@ -52,7 +53,8 @@ TEST(AspAgent, NeverMovesIntoACaveItKnowsToBeUnsafe) {
       AspAgent& a = *agents[static_cast<std::size_t>(*who - 1)];
       const Action act = a.decide();
       const auto& d = a.lastDecision();
-      if (d.solved) modes[*who] = d.mode;
+      if (d.solved)
+        modes[*who] = d.mode;
       const std::string lastMode = modes[*who];
       if (act == Action::Move) {
         const Cell ahead = step(a.state().cell, a.state().heading);

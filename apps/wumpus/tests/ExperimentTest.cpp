@@ -41,7 +41,11 @@ TEST(Experiment, ASmallRunIsDeterministicAndWritesCsvAndPlots) {
   std::ifstream csv(dir / "runs.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("world,seed,size,agents,sharing,wumpi,traps,kind,solved,left_with_gold,deaths,actions", 0), 0u);
+  EXPECT_EQ(
+      header.rfind(
+          "world,seed,size,agents,sharing,wumpi,traps,kind,solved,left_with_gold,deaths,actions",
+          0),
+      0u);
   const auto summary = summarise(a);
   EXPECT_EQ(summary.size(), 3u);
   EXPECT_NE(summaryTable(summary).find("| 4x4 | 2 | on |"), std::string::npos);

@@ -15,7 +15,8 @@ TEST(WorldGenerator, KeepsTheConstraintsOnManySeeds) {
       o.traps = 1 + static_cast<int>(seed % 5);
       o.wumpi = 2 + static_cast<int>(seed % 6);
       o.agents = 1 + static_cast<int>(seed % 5);
-      if (o.traps + o.wumpi + 1 + o.agents > size * size) continue;
+      if (o.traps + o.wumpi + 1 + o.agents > size * size)
+        continue;
       World w = generateWorld(o, seed);
       ASSERT_TRUE(violations(w).empty()) << violations(w).front();
       EXPECT_EQ(w.size, size);
@@ -78,7 +79,8 @@ TEST(Solvability, ClassifiesSpawnsAndWorlds) {
   auto c = classify(w);
   EXPECT_EQ(c.spawns[0], SpawnKind::Unsolvable);
   EXPECT_NE(c.spawns[1], SpawnKind::Unsolvable);
-  EXPECT_TRUE(c.world == WorldKind::PartiallySolvable || c.world == WorldKind::PartiallySolvableBrave);
+  EXPECT_TRUE(c.world == WorldKind::PartiallySolvable ||
+              c.world == WorldKind::PartiallySolvableBrave);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // The simulator and its agents over real ZeroMQ sockets (loopback TCP), strictly turn-based.
-#include <gtest/gtest.h>
-
 #include <capnp/message.h>
+#include <gtest/gtest.h>
 
 #include <future>
 #include <thread>
@@ -33,12 +32,15 @@ TEST(Protocol, ARunOverTheMiddlewareIsTheRunInProcess) {
     o.serverRequest = server.requestEndpoint();
     o.agentId = s.agentId;
     o.sharing = true;
-    for (const auto& t : world.spawns) o.teammates.push_back(t.agentId);
+    for (const auto& t : world.spawns)
+      o.teammates.push_back(t.agentId);
     o.timeout = 30s;
-    agents.push_back(std::async(std::launch::async, [&context, o] { return WumpusClient(context, o).play(); }));
+    agents.push_back(
+        std::async(std::launch::async, [&context, o] { return WumpusClient(context, o).play(); }));
   }
   ASSERT_TRUE(server.runUntilOver(std::chrono::steady_clock::now() + 60s));
-  for (auto& a : agents) a.get();
+  for (auto& a : agents)
+    a.get();
   const auto& got = server.simulator().history();
   ASSERT_EQ(got.size(), expected.history.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
@@ -60,12 +62,14 @@ struct RawAgent {
       error = r.getError().cStr();
       answered = true;
     });
-    sub.on<schema::YourTurn>([this](const net::MessageInfo&, schema::YourTurn::Reader t) { turn = t.getTurn(); });
-    sub.on<schema::ActionResponse>([this](const net::MessageInfo&, schema::ActionResponse::Reader r) {
-      accepted = r.getAccepted();
-      error = r.getError().cStr();
-      responses++;
-    });
+    sub.on<schema::YourTurn>(
+        [this](const net::MessageInfo&, schema::YourTurn::Reader t) { turn = t.getTurn(); });
+    sub.on<schema::ActionResponse>(
+        [this](const net::MessageInfo&, schema::ActionResponse::Reader r) {
+          accepted = r.getAccepted();
+          error = r.getError().cStr();
+          responses++;
+        });
   }
   void spawn() {
     capnp::MallocMessageBuilder m;
@@ -96,16 +100,21 @@ TEST(Protocol, ActionsOutOfTurnAreAnsweredAndIgnored) {
   RawAgent one(context, server, 1), two(context, server, 2), stranger(context, server, 9);
   // Spawn, asking again until answered (bounded): PUB/SUB loses what is sent before it connects.
   for (int i = 0; i < 200 && !(one.answered && two.answered && stranger.answered); ++i) {
-    if (!one.answered) one.spawn();
-    if (!two.answered) two.spawn();
-    if (!stranger.answered) stranger.spawn();
+    if (!one.answered)
+      one.spawn();
+    if (!two.answered)
+      two.spawn();
+    if (!stranger.answered)
+      stranger.spawn();
     server.poll(10ms);
-    for (RawAgent* a : {&one, &two, &stranger}) a->sub.poll(10ms);
+    for (RawAgent* a : {&one, &two, &stranger})
+      a->sub.poll(10ms);
   }
   ASSERT_TRUE(one.spawned && two.spawned);
   EXPECT_FALSE(stranger.spawned);
   EXPECT_NE(stranger.error.find("no ladder"), std::string::npos);
-  for (int i = 0; i < 100 && one.turn == 0; ++i) one.sub.poll(10ms);
+  for (int i = 0; i < 100 && one.turn == 0; ++i)
+    one.sub.poll(10ms);
   ASSERT_EQ(one.turn, 1u);
 
   two.act(1, schema::Action::MOVE);  // agent 1's turn

@@ -21,7 +21,8 @@ World twoAgents() {
 
 Simulator started(const World& w) {
   Simulator sim(w);
-  for (const auto& s : w.spawns) EXPECT_TRUE(sim.spawn(s.agentId));
+  for (const auto& s : w.spawns)
+    EXPECT_TRUE(sim.spawn(s.agentId));
   sim.start();
   return sim;
 }
@@ -177,7 +178,8 @@ TEST(Simulator, AgentsRunOutOfActions) {
   Simulator sim(w, 3);
   sim.spawn(1);
   sim.start();
-  for (std::uint64_t t = 1; t <= 3; ++t) EXPECT_TRUE(sim.act(1, t, Action::TurnLeft).accepted);
+  for (std::uint64_t t = 1; t <= 3; ++t)
+    EXPECT_TRUE(sim.act(1, t, Action::TurnLeft).accepted);
   EXPECT_TRUE(sim.agent(1)->exhausted);
   EXPECT_TRUE(sim.finished());
 }

@@ -29,9 +29,10 @@ TEST(WorldFile, RoundTripsGeneratedWorlds) {
 TEST(WorldFile, WritesTheOriginalSimulatorsFields) {
   World w = generateWorld({4, 1, 1, 1, true}, 3);
   auto text = worldFileText(w);
-  for (const char* field : {"playGroundSize", "wumpusCount", "trapCount", "agentHasArrow", "playground",
-                            "hasTrap", "hasGold", "hasStench", "hasBreeze", "isStartpoint", "startAgentID",
-                            "movableType", "agentHeading", "agentId"}) {
+  for (const char* field :
+       {"playGroundSize", "wumpusCount", "trapCount", "agentHasArrow", "playground", "hasTrap",
+        "hasGold", "hasStench", "hasBreeze", "isStartpoint", "startAgentID", "movableType",
+        "agentHeading", "agentId"}) {
     EXPECT_NE(text.find(std::string("\"") + field + "\""), std::string::npos) << field;
   }
 }
@@ -47,32 +48,41 @@ TEST(WorldFile, BrokenFilesGiveClearErrors) {
   EXPECT_NE(errorOf("{\n  \"playGroundSize\": 4,\n  oops\n}").find("w.wwf:3:"), std::string::npos)
       << errorOf("{\n  \"playGroundSize\": 4,\n  oops\n}");
   EXPECT_NE(errorOf("[]").find("JSON object"), std::string::npos);
-  EXPECT_NE(errorOf("{\"playground\": []}").find("missing field 'playGroundSize'"), std::string::npos);
-  EXPECT_NE(errorOf("{\"playGroundSize\": \"four\", \"playground\": []}").find("must be an integer"),
+  EXPECT_NE(errorOf("{\"playground\": []}").find("missing field 'playGroundSize'"),
             std::string::npos);
+  EXPECT_NE(
+      errorOf("{\"playGroundSize\": \"four\", \"playground\": []}").find("must be an integer"),
+      std::string::npos);
   const std::string gold = R"({"x":0,"y":0,"hasGold":true})";
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":9,"y":0}]})").find("playground[0] (9,0)]: tile is outside"),
+  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":9,"y":0}]})")
+                .find("playground[0] (9,0)]: tile is outside"),
             std::string::npos)
       << errorOf(R"({"playGroundSize":4,"playground":[{"x":9,"y":0}]})");
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[)" + gold + "," + gold + "]}").find("second tile"),
+  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[)" + gold + "," + gold + "]}")
+                .find("second tile"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":0,"y":0,"hasTrap":"yes"}]})").find("true or false"),
+  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":0,"y":0,"hasTrap":"yes"}]})")
+                .find("true or false"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":1,"y":0}]})").find("exactly one tile with hasGold"),
+  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":1,"y":0}]})")
+                .find("exactly one tile with hasGold"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"wumpusCount":2,"playground":[)" + gold + "]}").find("wumpusCount is 2"),
+  EXPECT_NE(errorOf(R"({"playGroundSize":4,"wumpusCount":2,"playground":[)" + gold + "]}")
+                .find("wumpusCount is 2"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[{"x":0,"y":0,"hasGold":true,"hasTrap":true}]})")
-                .find("gold (0,0) is on a trap"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"playGroundSize":4,"playground":[{"x":0,"y":0,"hasGold":true,"hasTrap":true}]})")
+          .find("gold (0,0) is on a trap"),
+      std::string::npos);
   EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[)" + gold +
                     R"(,{"x":1,"y":0,"movableType":"DRAGON"}]})")
                 .find("movableType 'DRAGON'"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"playGroundSize":4,"playground":[)" + gold +
-                    R"(,{"x":1,"y":0,"isStartpoint":true,"startAgentID":1,"agentHeading":"NORTH"}]})")
-                .find("agentHeading 'NORTH'"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"playGroundSize":4,"playground":[)" + gold +
+              R"(,{"x":1,"y":0,"isStartpoint":true,"startAgentID":1,"agentHeading":"NORTH"}]})")
+          .find("agentHeading 'NORTH'"),
+      std::string::npos);
   EXPECT_THROW(loadWorldFile("/nonexistent/w.wwf"), InputError);
 }
 

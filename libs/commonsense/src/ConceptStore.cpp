@@ -83,7 +83,8 @@ constexpr const char* kInsertEdge =
 constexpr const char* kDropIndexes =
     "DROP INDEX edges_key; DROP INDEX edges_start_rel; DROP INDEX edges_end_rel; "
     "DROP INDEX concepts_uri; DROP INDEX concepts_term; DROP INDEX concepts_norm";
-constexpr const char* kCreateKey = "CREATE UNIQUE INDEX edges_key ON edges(start_id, rel_id, end_id)";
+constexpr const char* kCreateKey =
+    "CREATE UNIQUE INDEX edges_key ON edges(start_id, rel_id, end_id)";
 constexpr const char* kDeleteLaterCopies =
     "CREATE INDEX edges_key ON edges(start_id, rel_id, end_id); "
     "DELETE FROM edges WHERE EXISTS (SELECT 1 FROM edges d WHERE d.start_id = edges.start_id "
@@ -185,10 +186,9 @@ struct ConceptStore::Impl {
                        Location(file.string()));
     }
     if (version != kSchemaVersion) {
-      throw InputError(
-          "store schema version " + version + " is not the supported version " + kSchemaVersion +
-              "; import the dumps again into a new store",
-          Location(file.string()));
+      throw InputError("store schema version " + version + " is not the supported version " +
+                           kSchemaVersion + "; import the dumps again into a new store",
+                       Location(file.string()));
     }
   }
 
@@ -282,8 +282,8 @@ struct ConceptStore::Impl {
     for (const auto& b : binds) {
       s.bind(index++, b);
     }
-    s.bind(index++, q.limit == EdgeQuery::kNoLimit ? std::int64_t{-1}
-                                                   : static_cast<std::int64_t>(q.limit));
+    s.bind(index++,
+           q.limit == EdgeQuery::kNoLimit ? std::int64_t{-1} : static_cast<std::int64_t>(q.limit));
     s.bind(index, static_cast<std::int64_t>(q.offset));
     std::vector<Edge> edges;
     if (q.limit != EdgeQuery::kNoLimit) {
@@ -492,8 +492,8 @@ ConceptStore::Writer ConceptStore::writer() {
   }
   impl_->db.exec("BEGIN IMMEDIATE");
   impl_->writerOpen = true;
-  auto& any = impl_->statement(
-      "SELECT EXISTS (SELECT 1 FROM edges) OR EXISTS (SELECT 1 FROM concepts)");
+  auto& any =
+      impl_->statement("SELECT EXISTS (SELECT 1 FROM edges) OR EXISTS (SELECT 1 FROM concepts)");
   any.step();
   impl_->bulk = any.integer(0) == 0;
   any.reset();

@@ -243,7 +243,8 @@ class BatchQueue {
  private:
   std::unique_ptr<Batch> take(std::deque<std::unique_ptr<Batch>>& from) {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return !from.empty() || cancelled_ || (closed_ && &from == &full_); });
+    changed_.wait(lock,
+                  [&] { return !from.empty() || cancelled_ || (closed_ && &from == &full_); });
     if (cancelled_ || from.empty()) {
       return nullptr;
     }

@@ -85,8 +85,8 @@ class Scanner {
 
  private:
   [[noreturn]] void fail(const char* what) const {
-    throw std::invalid_argument(std::string("the json column is not JSON: ") + what +
-                                " at byte " + std::to_string(pos_ + 1));
+    throw std::invalid_argument(std::string("the json column is not JSON: ") + what + " at byte " +
+                                std::to_string(pos_ + 1));
   }
 
   char peek() const { return pos_ < t_.size() ? t_[pos_] : '\0'; }
@@ -219,14 +219,30 @@ class Scanner {
       ++pos_;
       char plain = 0;
       switch (e) {
-        case '"': plain = '"'; break;
-        case '\\': plain = '\\'; break;
-        case '/': plain = '/'; break;
-        case 'b': plain = '\b'; break;
-        case 'f': plain = '\f'; break;
-        case 'n': plain = '\n'; break;
-        case 'r': plain = '\r'; break;
-        case 't': plain = '\t'; break;
+        case '"':
+          plain = '"';
+          break;
+        case '\\':
+          plain = '\\';
+          break;
+        case '/':
+          plain = '/';
+          break;
+        case 'b':
+          plain = '\b';
+          break;
+        case 'f':
+          plain = '\f';
+          break;
+        case 'n':
+          plain = '\n';
+          break;
+        case 'r':
+          plain = '\r';
+          break;
+        case 't':
+          plain = '\t';
+          break;
         case 'u': {
           unsigned cp = hex4();
           if (cp >= 0xDC00 && cp <= 0xDFFF) {

@@ -174,13 +174,13 @@ TEST(DumpImport, TheJsonColumnIsReadAsJsonWithoutADocument) {
                "\"[[a \\\"mug\\\"]] is a caf\\u00e9 \\ud83d\\ude00 cup\\n\", \"surfaceStart\": "
                "\"caf\xc3\xa9\", \"weight\": 2.5E0, \"sources\": [{\"contributor\": \"/s/x\"}], "
                "\"dataset\": \"/d/x\", \"license\": 7 }") +
-      dumpLine("/c/en/a", "/c/en/b", "{\"weight\": 1} x") +                 // 2: text after it
-      dumpLine("/c/en/a", "/c/en/c", "{\"surfaceText\": \"\xc3(\"}") +     // 3: bad UTF-8
-      dumpLine("/c/en/a", "/c/en/d", "{\"surfaceText\": \"\\udc00\"}") +   // 4: lone surrogate
-      dumpLine("/c/en/a", "/c/en/e", "{\"weight\": 1e400}") +              // 5: not finite
+      dumpLine("/c/en/a", "/c/en/b", "{\"weight\": 1} x") +               // 2: text after it
+      dumpLine("/c/en/a", "/c/en/c", "{\"surfaceText\": \"\xc3(\"}") +    // 3: bad UTF-8
+      dumpLine("/c/en/a", "/c/en/d", "{\"surfaceText\": \"\\udc00\"}") +  // 4: lone surrogate
+      dumpLine("/c/en/a", "/c/en/e", "{\"weight\": 1e400}") +             // 5: not finite
       dumpLine("/c/en/a", "/c/en/f", "[1, 2]") +                          // 6: not an object
-      dumpLine("/c/en/a", "/c/en/g", "{\"weight\": 01}") +                 // 7: bad number
-      dumpLine("/c/en/a", "/c/en/h", "{\"weight\": 1,}") +                 // 8: trailing comma
+      dumpLine("/c/en/a", "/c/en/g", "{\"weight\": 01}") +                // 7: bad number
+      dumpLine("/c/en/a", "/c/en/h", "{\"weight\": 1,}") +                // 8: trailing comma
       dumpLine("/c/en/a", "/c/en/i", "{\"dataset\": \"a\x01z\"}") +       // 9: control char
       dumpLine("/c/en/a", "/c/en/j", "{}");                               // 10: all defaults
   test::writeFile(dir / "dump.csv", text);
@@ -190,9 +190,14 @@ TEST(DumpImport, TheJsonColumnIsReadAsJsonWithoutADocument) {
   ASSERT_EQ(report.malformed, 8u);
   ASSERT_EQ(report.problems.size(), 8u);
   const std::vector<std::pair<std::uint64_t, std::string>> expected = {
-      {2, "text after the JSON value"}, {3, "invalid UTF-8"},   {4, "lone low surrogate"},
-      {5, "weight is not finite"},      {6, "not a JSON object"}, {7, "expected ','"},
-      {8, "expected a key"},            {9, "control character"}};
+      {2, "text after the JSON value"},
+      {3, "invalid UTF-8"},
+      {4, "lone low surrogate"},
+      {5, "weight is not finite"},
+      {6, "not a JSON object"},
+      {7, "expected ','"},
+      {8, "expected a key"},
+      {9, "control character"}};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(report.problems[i].line, expected[i].first) << report.problems[i].message;
     EXPECT_NE(report.problems[i].message.find(expected[i].second), std::string::npos)
@@ -218,7 +223,7 @@ TEST(DumpImport, DuplicatesCountOnceIntoEmptyAndFilledStores) {
   const auto a = dumpLine("/c/en/mug", "/c/en/cup", "{\"weight\": 2}");
   const auto b = dumpLine("/c/en/cup", "/c/en/container", "{\"weight\": 1}");
   const auto c = dumpLine("/c/en/glass", "/c/en/container", "{\"weight\": 3}");
-  test::writeFile(dir / "first.csv", a + b + a);  // an empty store: indexes built at commit
+  test::writeFile(dir / "first.csv", a + b + a);   // an empty store: indexes built at commit
   test::writeFile(dir / "second.csv", b + c + c);  // a filled store: indexes kept up to date
   ConceptStore store(dir / "cn.db");
   const auto first = importDump(store, dir / "first.csv");
@@ -380,8 +385,9 @@ TEST_F(HouseholdStore, RelBetweenConcepts) {
 TEST_F(HouseholdStore, RelAnyIsTheUnionOfBothDirections) {
   const auto all = EdgeQuery::kNoLimit;
   const auto any = store_.query(EdgeQuery::relAny("AtLocation", "cup").withLimit(all));
-  EXPECT_EQ(any.size(), store_.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(all)).size() +
-                            store_.query(EdgeQuery::relTo("AtLocation", "cup").withLimit(all)).size());
+  EXPECT_EQ(any.size(),
+            store_.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(all)).size() +
+                store_.query(EdgeQuery::relTo("AtLocation", "cup").withLimit(all)).size());
 }
 
 TEST_F(HouseholdStore, SensesAndPaging) {

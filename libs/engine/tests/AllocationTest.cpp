@@ -230,8 +230,7 @@ TEST_P(BestFirstAllocationModes, IsOptimalAgainstBruteForceOnRandomNestedInstanc
   EXPECT_LT(solvable, 300);
 }
 
-INSTANTIATE_TEST_SUITE_P(RelaxationFirstOrSearchOnly, BestFirstAllocationModes,
-                         ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(RelaxationFirstOrSearchOnly, BestFirstAllocationModes, ::testing::Bool());
 
 TEST(BestFirstAllocation, EveryAgentOfTheContextComputesTheSameAssignment) {
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {

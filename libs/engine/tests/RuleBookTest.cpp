@@ -164,7 +164,8 @@ TEST_F(FailingSubPlan, PRedoOnAFailureStateBeforePAbort) {
   start(options);
   steps(12);
   ASSERT_TRUE(find(Rule::Trans, "A -> F")) << log();
-  const auto redo = find(Rule::PRedo, "reached failure state F: restart task T in A (fail count 1)");
+  const auto redo =
+      find(Rule::PRedo, "reached failure state F: restart task T in A (fail count 1)");
   ASSERT_TRUE(redo) << log();
   const auto abort = find(Rule::PAbort, "reached failure state F");
   ASSERT_TRUE(abort) << log();

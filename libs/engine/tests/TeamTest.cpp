@@ -244,16 +244,15 @@ TEST_F(Team, AnAgentWithAnotherPlanSetIsIgnoredWithALogLine) {
 
 // Two roles: Carrier needs an arm and prefers A; Scout needs nothing and prefers B.
 TEST_F(Team, RolesComeFromCapabilitiesAndChangeWithThem) {
-  plans.roles(json::array({{{"id", 91},
-                            {"name", "Carrier"},
-                            {"taskPriorities",
-                             {{std::to_string(kTaskA), 1.0}, {std::to_string(kTaskB), 0.1}}},
-                            {"characteristics", {"arm"}}},
-                           {{"id", 92},
-                            {"name", "Scout"},
-                            {"taskPriorities",
-                             {{std::to_string(kTaskA), 0.1}, {std::to_string(kTaskB), 1.0}}},
-                            {"characteristics", json::array()}}}));
+  plans.roles(json::array(
+      {{{"id", 91},
+        {"name", "Carrier"},
+        {"taskPriorities", {{std::to_string(kTaskA), 1.0}, {std::to_string(kTaskB), 0.1}}},
+        {"characteristics", {"arm"}}},
+       {{"id", 92},
+        {"name", "Scout"},
+        {"taskPriorities", {{std::to_string(kTaskA), 0.1}, {std::to_string(kTaskB), 1.0}}},
+        {"characteristics", json::array()}}}));
   start();
   harness->add(AgentId(1), options());
   auto withArm = options();

@@ -24,8 +24,8 @@ std::vector<Clingo::Symbol> sortedDifference(const std::vector<Clingo::Symbol>& 
 // for 37,000 atoms): one call into a buffer of ample size halves the cost of reading a model.
 // clingo writes the symbols from the start and leaves the rest of the buffer alone, so the
 // buffer is filled with a sentinel that program text cannot contain (a name clingo's parser
-// refuses; only a script could make it) and the symbols end where the sentinels begin. `capacity` learns the models' size; a model
-// that does not fit is read the two-call way.
+// refuses; only a script could make it) and the symbols end where the sentinels begin. `capacity`
+// learns the models' size; a model that does not fit is read the two-call way.
 std::vector<Clingo::Symbol> shownSymbols(const Clingo::Model& model, std::size_t& capacity) {
   static const Clingo::Symbol kUnused = Clingo::Function("<knowteam: not written>", {});
   std::vector<Clingo::Symbol> out(capacity, kUnused);

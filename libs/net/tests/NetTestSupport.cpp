@@ -71,26 +71,39 @@ ThreeHosts::~ThreeHosts() {
   }
 }
 
-std::string ThreeHosts::host(int i) const { return prefix_ + "h" + std::to_string(i); }
+std::string ThreeHosts::host(int i) const {
+  return prefix_ + "h" + std::to_string(i);
+}
 
-std::string ThreeHosts::ip(int i) { return "10.231.0." + std::to_string(i + 1); }
+std::string ThreeHosts::ip(int i) {
+  return "10.231.0." + std::to_string(i + 1);
+}
 
 std::optional<std::string> ThreeHosts::create() {
   const std::string sw = prefix_ + "sw";
-  if (auto e = make(sw)) return e;
-  if (auto e = sh("ip -n " + sw + " link add br0 type bridge")) return e;
-  if (auto e = sh("ip -n " + sw + " link set br0 up")) return e;
+  if (auto e = make(sw))
+    return e;
+  if (auto e = sh("ip -n " + sw + " link add br0 type bridge"))
+    return e;
+  if (auto e = sh("ip -n " + sw + " link set br0 up"))
+    return e;
   for (int i = 0; i < 3; ++i) {
     const std::string h = host(i);
     const std::string port = "p" + std::to_string(i);
-    if (auto e = make(h)) return e;
+    if (auto e = make(h))
+      return e;
     if (auto e = sh("ip -n " + sw + " link add " + port + " type veth peer name eth0 netns " + h))
       return e;
-    if (auto e = sh("ip -n " + sw + " link set " + port + " master br0 up")) return e;
-    if (auto e = sh("ip -n " + h + " addr add " + ip(i) + "/24 dev eth0")) return e;
-    if (auto e = sh("ip -n " + h + " link set eth0 up")) return e;
-    if (auto e = sh("ip -n " + h + " link set lo up")) return e;
-    if (auto e = sh("ip -n " + h + " route add 224.0.0.0/4 dev eth0")) return e;
+    if (auto e = sh("ip -n " + sw + " link set " + port + " master br0 up"))
+      return e;
+    if (auto e = sh("ip -n " + h + " addr add " + ip(i) + "/24 dev eth0"))
+      return e;
+    if (auto e = sh("ip -n " + h + " link set eth0 up"))
+      return e;
+    if (auto e = sh("ip -n " + h + " link set lo up"))
+      return e;
+    if (auto e = sh("ip -n " + h + " route add 224.0.0.0/4 dev eth0"))
+      return e;
   }
   return std::nullopt;
 }
@@ -101,7 +114,8 @@ std::optional<std::string> ThreeHosts::setLink(int i, bool up) {
 
 std::optional<std::string> ThreeHosts::make(const std::string& ns) {
   run("ip netns del " + ns);  // a leftover of a killed run
-  if (auto e = sh("ip netns add " + ns)) return e;
+  if (auto e = sh("ip netns add " + ns))
+    return e;
   created_.push_back(ns);
   return std::nullopt;
 }

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
       ++made;
     }
   }
-  if (missing > 0) return 1;
+  if (missing > 0)
+    return 1;
   std::cout << "ok: " << made << " implementations registered\n";
   return 0;
 }

@@ -85,7 +85,6 @@ class Search {
     }
   };
 
-
   Search(const AllocationRequest& r, const model::Plan& plan) : r_(r), plan_(plan) {
     n_ = r.agents.size();
     m_ = plan.entryPoints.size();
@@ -94,8 +93,8 @@ class Search {
     for (std::size_t i = 0; i < n_; ++i) {
       for (std::size_t e = 0; e < m_; ++e) {
         if (mayTake(r.agents[i], plan.entryPoints[e])) {
-          byAgent[i].push_back({static_cast<int>(e),
-                                contribution(r, plan, plan.entryPoints[e], r.agents[i])});
+          byAgent[i].push_back(
+              {static_cast<int>(e), contribution(r, plan, plan.entryPoints[e], r.agents[i])});
         }
       }
       // Better first; ties in model order. Idle (-1, 0.0) comes last, and only for an agent
@@ -116,7 +115,8 @@ class Search {
         const auto& a = r.agents[i];
         const auto& b = r.agents[g.front()];
         if (a.role == b.role && a.mayWork == b.mayWork && a.currentPlan == b.currentPlan &&
-            a.currentEntryPoint == b.currentEntryPoint && sameOptions(byAgent[i], byAgent[g.front()])) {
+            a.currentEntryPoint == b.currentEntryPoint &&
+            sameOptions(byAgent[i], byAgent[g.front()])) {
           g.push_back(i);
           placed = true;
           break;
@@ -437,10 +437,10 @@ class Search {
   std::size_t m_ = 0;
   std::vector<int> successes_;
   std::vector<std::vector<Option>> options_;
-  std::vector<std::vector<Option>> byAgent_;       // by index into the request's agents
+  std::vector<std::vector<Option>> byAgent_;      // by index into the request's agents
   std::vector<std::vector<std::size_t>> groups_;  // identical agents, in id order
   std::vector<std::size_t> order_;  // search position -> index into the request's agents
-  std::vector<bool> twinBefore_;     // the agent before in the search is identical
+  std::vector<bool> twinBefore_;    // the agent before in the search is identical
 
   std::vector<Node> nodes_;
   std::priority_queue<QueueEntry> queue_;

@@ -131,7 +131,8 @@ TransportSolution solveTransport(const TransportProblem& p) {
       s.feasible = false;
     }
   }
-  s.count.assign(static_cast<std::size_t>(classes), std::vector<int>(static_cast<std::size_t>(eps), 0));
+  s.count.assign(static_cast<std::size_t>(classes),
+                 std::vector<int>(static_cast<std::size_t>(eps), 0));
   for (int k = 0; k < classes; ++k) {
     for (int e = 0; e < eps; ++e) {
       const int edge = assign[static_cast<std::size_t>(k)][static_cast<std::size_t>(e)];

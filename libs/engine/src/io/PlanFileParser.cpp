@@ -76,13 +76,23 @@ void PlanFileParser::parseFile(const std::string& file, const std::string& text)
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     const auto [line, column] = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-    diagnostics_.push_back({Diagnostic::Severity::Error, file, std::nullopt, {},
-                            "invalid JSON: " + withoutExceptionPrefix(e.what()), line, column});
+    diagnostics_.push_back({Diagnostic::Severity::Error,
+                            file,
+                            std::nullopt,
+                            {},
+                            "invalid JSON: " + withoutExceptionPrefix(e.what()),
+                            line,
+                            column});
     return;
   } catch (const json::exception& e) {
     // e.g. out_of_range for a number too large for any JSON number type ("1402e89580756")
-    diagnostics_.push_back({Diagnostic::Severity::Error, file, std::nullopt, {},
-                            "invalid JSON: " + withoutExceptionPrefix(e.what()), 0, 0});
+    diagnostics_.push_back({Diagnostic::Severity::Error,
+                            file,
+                            std::nullopt,
+                            {},
+                            "invalid JSON: " + withoutExceptionPrefix(e.what()),
+                            0,
+                            0});
     return;
   }
   parseDocument(doc, extensionOf(file));

@@ -327,8 +327,8 @@ bool RuleBook::transitions(RunningPlan& p, bool synchronised) {
       if (decision == SyncDecision::TimedOut) {
         fail(p);
         log(Rule::STrans, p,
-            "synchronisation " + nameOf(t->synchronisation) + " timed out; the plan fails (fail count " +
-                std::to_string(p.failCount_) + ")");
+            "synchronisation " + nameOf(t->synchronisation) +
+                " timed out; the plan fails (fail count " + std::to_string(p.failCount_) + ")");
         return true;
       }
       if (decision != SyncDecision::Pass) {
@@ -660,8 +660,8 @@ void RuleBook::updatePlanStatus(RunningPlan& p) {
     return;
   }
   bool success = true;
-  const auto team = observer_ ? observer_->succeededIn(*p.plan_)
-                              : std::vector<const model::EntryPoint*>{};
+  const auto team =
+      observer_ ? observer_->succeededIn(*p.plan_) : std::vector<const model::EntryPoint*>{};
   for (const auto& ep : p.plan_->entryPoints) {
     if (ep.successRequired) {
       const int successes = (p.succeeded_.count(&ep) > 0 ? 1 : 0) +

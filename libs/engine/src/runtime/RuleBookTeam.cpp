@@ -78,8 +78,8 @@ void RuleBook::handleMessages() {
     const auto* before = observer_->find(from);
     const model::ElementId roleBefore = before != nullptr ? before->roleId : 0;
     changed = observer_->receive(m, now_) || changed;
-    if (const auto* after = observer_->find(from); after != nullptr && before != nullptr &&
-                                                   after->roleId != roleBefore) {
+    if (const auto* after = observer_->find(from);
+        after != nullptr && before != nullptr && after->roleId != roleBefore) {
       changed = true;  // a teammate's role changed
     }
     engine_.seams_.syncModule->receive(m, now_);
@@ -110,8 +110,8 @@ void RuleBook::announce() {
   announced_ = true;
   announceNow_ = false;
   lastAnnounce_ = now_;
-  channel->send(AgentAnnouncement{o.agent, o.agentName, planHash_, role_ ? role_->id : 0,
-                                  o.capabilities});
+  channel->send(
+      AgentAnnouncement{o.agent, o.agentName, planHash_, role_ ? role_->id : 0, o.capabilities});
   // What monitors show: the deepest plan the agent works in.
   EngineInfo info{o.agent, nameOf(master_), {}, {}, role_ ? role_->name : "", {}, {}};
   const RunningPlan* n = root_.get();
@@ -353,8 +353,8 @@ bool RuleBook::reconsider(RunningPlan& node, RunningPlan* parent, bool forced) {
   const auto request = makeRequest(parent, candidates, &node);
   std::vector<const model::EntryPoint*> observed;
   for (const auto& a : request.agents) {
-    observed.push_back(a.id == self ? mine
-                                    : (a.currentPlan == node.plan_ ? a.currentEntryPoint : nullptr));
+    observed.push_back(
+        a.id == self ? mine : (a.currentPlan == node.plan_ ? a.currentEntryPoint : nullptr));
   }
   const bool valid = isValidAssignment(request, *node.plan_, observed);
   if (!forced && valid && !node.disagreeing_) {
@@ -383,7 +383,8 @@ bool RuleBook::reconsider(RunningPlan& node, RunningPlan* parent, bool forced) {
 
 void RuleBook::switchTo(RunningPlan& node, RunningPlan* parent, const model::Plan& plan,
                         const model::EntryPoint* ep, const std::string& why) {
-  const std::string from = nameOf(node.plan_) + "[" + taskOf(node.idle_ ? nullptr : node.entryPoint_) + "]";
+  const std::string from =
+      nameOf(node.plan_) + "[" + taskOf(node.idle_ ? nullptr : node.entryPoint_) + "]";
   const std::string to = nameOf(&plan) + "[" + taskOf(ep) + "]";
   if (parent == nullptr) {
     // The master plan: the agent takes another of its tasks.
@@ -447,8 +448,8 @@ void RuleBook::detectConflict(RunningPlan& node, const RunningPlan* parent,
     node.disagreeSince_ = now_ - o.conflictTimeout;
   }
   if (engine_.seams_.teamChannel == nullptr || now_ - node.disagreeSince_ < o.conflictTimeout ||
-      request.agents.empty() ||
-      request.agents.front().id != o.agent || now_ - node.authoritySent_ < o.conflictTimeout) {
+      request.agents.empty() || request.agents.front().id != o.agent ||
+      now_ - node.authoritySent_ < o.conflictTimeout) {
     return;
   }
   // The lowest id in the context has the authority (thesis §3.4.3).
@@ -472,8 +473,9 @@ void RuleBook::detectConflict(RunningPlan& node, const RunningPlan* parent,
   engine_.seams_.teamChannel->send(info);
   log(Rule::Adapt, node,
       "conflict: the team's allocation of " + nameOf(mine.plan) + " disagrees with ours for " +
-          std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now_ - node.disagreeSince_)
-                             .count()) +
+          std::to_string(
+              std::chrono::duration_cast<std::chrono::milliseconds>(now_ - node.disagreeSince_)
+                  .count()) +
           " ms; deciding as authority");
 }
 

@@ -9,8 +9,9 @@ AgentId senderOf(const TeamMessage& message) {
 }
 
 const char* typeName(const TeamMessage& message) {
-  static const char* const kNames[] = {"PlanTreeInfo", "AllocationAuthorityInfo", "SyncTalk",
-                                       "SyncReady",    "RoleSwitch",              "EngineInfo",
+  static const char* const kNames[] = {"PlanTreeInfo", "AllocationAuthorityInfo",
+                                       "SyncTalk",     "SyncReady",
+                                       "RoleSwitch",   "EngineInfo",
                                        "AgentQuery",   "AgentAnnouncement"};
   return kNames[message.index()];
 }
@@ -32,8 +33,9 @@ bool TeamObserver::receive(const TeamMessage& message, TimePoint now) {
   if (const auto* a = std::get_if<AgentAnnouncement>(&message)) {
     if (a->planHash != planHash_) {
       if (incompatible_.insert(from).second) {
-        logger_.warn("ignoring agent {} ('{}'): it runs another plan set (plan hash {:x}, ours {:x})",
-                     from.toString(), a->name, a->planHash, planHash_);
+        logger_.warn(
+            "ignoring agent {} ('{}'): it runs another plan set (plan hash {:x}, ours {:x})",
+            from.toString(), a->name, a->planHash, planHash_);
       }
       return false;
     }

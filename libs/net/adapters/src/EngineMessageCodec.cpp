@@ -134,7 +134,9 @@ const std::vector<std::string_view>& engineTopics() {
   return kTopics;
 }
 
-std::string_view topicOf(const TeamMessage& message) { return engineTopics()[message.index()]; }
+std::string_view topicOf(const TeamMessage& message) {
+  return engineTopics()[message.index()];
+}
 
 const std::vector<std::uint64_t>& engineSchemaIds() {
   static const std::vector<std::uint64_t> kIds = {
@@ -191,8 +193,12 @@ std::optional<TeamMessage> decode(std::uint64_t id, capnp::MessageReader& reader
   }
   if (is<s::EngineInfo>(id)) {
     const auto r = reader.getRoot<s::EngineInfo>();
-    EngineInfo m{AgentId(r.getSenderId()), r.getMasterPlan(),  r.getCurrentPlan(),
-                 r.getCurrentState(),      r.getCurrentRole(), r.getCurrentTask(),
+    EngineInfo m{AgentId(r.getSenderId()),
+                 r.getMasterPlan(),
+                 r.getCurrentPlan(),
+                 r.getCurrentState(),
+                 r.getCurrentRole(),
+                 r.getCurrentTask(),
                  {}};
     for (const auto a : r.getAgentIdsWithMe()) {
       m.agentsWithMe.push_back(AgentId(a));
@@ -205,8 +211,8 @@ std::optional<TeamMessage> decode(std::uint64_t id, capnp::MessageReader& reader
   }
   if (is<s::AgentAnnouncement>(id)) {
     const auto r = reader.getRoot<s::AgentAnnouncement>();
-    AgentAnnouncement m{AgentId(r.getSenderId()), r.getSenderName(), r.getPlanHash(),
-                        r.getRoleId(), {}};
+    AgentAnnouncement m{
+        AgentId(r.getSenderId()), r.getSenderName(), r.getPlanHash(), r.getRoleId(), {}};
     for (const auto c : r.getCapabilities()) {
       m.capabilities[c.getKey()] = c.getValue();
     }

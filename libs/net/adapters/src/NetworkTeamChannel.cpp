@@ -49,9 +49,13 @@ NetworkTeamChannel::NetworkTeamChannel(Context& context, NetworkTeamChannelOptio
   subscriber_.start();
 }
 
-NetworkTeamChannel::~NetworkTeamChannel() { subscriber_.stop(); }
+NetworkTeamChannel::~NetworkTeamChannel() {
+  subscriber_.stop();
+}
 
-void NetworkTeamChannel::addPeer(const std::string& address) { subscriber_.connect(address); }
+void NetworkTeamChannel::addPeer(const std::string& address) {
+  subscriber_.connect(address);
+}
 
 void NetworkTeamChannel::send(const engine::TeamMessage& message) {
   capnp::MallocMessageBuilder builder;

@@ -2,13 +2,13 @@
 // message, and three engines (each its own channel, ipc sockets) forming a team and splitting
 // the tasks, on real time with bounded waits on conditions.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <condition_variable>
-#include <thread>
 #include <filesystem>
 #include <set>
+#include <thread>
+#include <unistd.h>
 
 #include "NetTestSupport.hpp"
 #include "knowteam/core/SystemClock.hpp"
@@ -33,7 +33,8 @@ TeamMessage roundTrip(const TeamMessage& m) {
 }
 
 TEST(EngineMessageCodec, EveryMessageSurvivesTheWire) {
-  const auto tree = std::get<PlanTreeInfo>(roundTrip(PlanTreeInfo{AgentId(7), {1, 2}, {3, 4}, {5}}));
+  const auto tree =
+      std::get<PlanTreeInfo>(roundTrip(PlanTreeInfo{AgentId(7), {1, 2}, {3, 4}, {5}}));
   EXPECT_EQ(tree.sender, AgentId(7));
   EXPECT_EQ(tree.stateIds, (std::vector<model::ElementId>{1, 2}));
   EXPECT_EQ(tree.entryPointIds, (std::vector<model::ElementId>{3, 4}));
@@ -47,8 +48,8 @@ TEST(EngineMessageCodec, EveryMessageSurvivesTheWire) {
   ASSERT_EQ(a2.entryPointAgents.size(), 1u);
   EXPECT_EQ(a2.entryPointAgents[0].agents, (std::vector<AgentId>{AgentId(2), AgentId(3)}));
 
-  const auto talk = std::get<SyncTalk>(
-      roundTrip(SyncTalk{AgentId(2), 70, {{AgentId(2), 40, true, false}, {AgentId(3), 41, false, true}}}));
+  const auto talk = std::get<SyncTalk>(roundTrip(
+      SyncTalk{AgentId(2), 70, {{AgentId(2), 40, true, false}, {AgentId(3), 41, false, true}}}));
   EXPECT_EQ(talk.synchronisationId, 70);
   ASSERT_EQ(talk.syncData.size(), 2u);
   EXPECT_TRUE(talk.syncData[0].conditionHolds);
@@ -228,7 +229,8 @@ TEST(NetworkTeamChannel, AHostCutOffIsDroppedAndRejoinsWhenItsLinkIsBack) {
       finished = true;
       lock.unlock();
       changed.notify_all();
-      for (auto& t : threads) t.join();
+      for (auto& t : threads)
+        t.join();
       FAIL() << *e;
     }
   }

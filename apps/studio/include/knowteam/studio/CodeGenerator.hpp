@@ -9,11 +9,11 @@
 namespace knowteam::studio {
 
 struct CodegenReport {
-  std::vector<std::string> written;   // generated files (rewritten every run), relative to out
-  std::vector<std::string> created;   // user files created because they were missing
-  std::vector<std::string> renamed;   // "old -> new" user files that followed a rename
-  std::vector<std::string> retired;   // user files of deleted elements, moved to user/retired/
-  std::vector<std::string> removed;   // stale generated files deleted
+  std::vector<std::string> written;  // generated files (rewritten every run), relative to out
+  std::vector<std::string> created;  // user files created because they were missing
+  std::vector<std::string> renamed;  // "old -> new" user files that followed a rename
+  std::vector<std::string> retired;  // user files of deleted elements, moved to user/retired/
+  std::vector<std::string> removed;  // stale generated files deleted
   std::size_t behaviours = 0, conditions = 0, utilities = 0;
 };
 

@@ -29,8 +29,8 @@ struct AspAgentOptions {
 // What the knowledge base decided in the last turn, for tests and the view.
 struct Decision {
   Action action = Action::Climb;
-  std::string mode;          // gold, home, explore, shoot, brave, leave; empty: grab/climb here
-  std::set<Cell> safe;       // caves the agent knows to be safe
+  std::string mode;     // gold, home, explore, shoot, brave, leave; empty: grab/climb here
+  std::set<Cell> safe;  // caves the agent knows to be safe
   std::set<Cell> knownWumpi;
   std::set<Cell> knownTraps;
   std::vector<Action> plan;  // the rest of the way the knowledge base planned, after `action`
@@ -41,8 +41,8 @@ struct Decision {
 // grounded once for the world size; each turn only externals change: perceptions, its own
 // position, gold and arrow, and what teammates told it. The knowledge base plans the whole way
 // to its target; the agent follows it step by step, and asks again as soon as anything it knows
-// changes (a new perception, a teammate's news) or the plan is done. One agent can play many games of the
-// same size one after another (begin() forgets the last one), which saves grounding.
+// changes (a new perception, a teammate's news) or the plan is done. One agent can play many games
+// of the same size one after another (begin() forgets the last one), which saves grounding.
 class AspAgent {
  public:
   AspAgent(int worldSize, AspAgentOptions options = {});

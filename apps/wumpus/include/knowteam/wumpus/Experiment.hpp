@@ -32,19 +32,19 @@ struct HazardRange {
 HazardRange hazardsFor(int size);
 
 struct RunRow {
-  int world = 0;               // index within (size, agents)
+  int world = 0;  // index within (size, agents)
   std::uint64_t worldSeed = 0;
   int size = 0;
   int agents = 0;
   bool sharing = false;
   int wumpi = 0;
   int traps = 0;
-  std::string kind;            // classification of the world (thesis §11.1.2)
+  std::string kind;  // classification of the world (thesis §11.1.2)
   bool solved = false;
   int leftWithGold = 0;
   int deaths = 0;
-  std::vector<int> actions;    // per agent, by id
-  std::vector<bool> gold;      // per agent: left with gold
+  std::vector<int> actions;  // per agent, by id
+  std::vector<bool> gold;    // per agent: left with gold
   std::uint64_t informs = 0;
   double seconds = 0;
 };
@@ -59,8 +59,8 @@ struct SummaryRow {
   int agents = 0;
   bool sharing = false;
   int runs = 0;
-  double solvedPercent = 0;     // Fig. 12.1
-  double agentsWithGoldPercent = 0;  // Fig. 12.2
+  double solvedPercent = 0;               // Fig. 12.1
+  double agentsWithGoldPercent = 0;       // Fig. 12.2
   double actionsMean = 0, actionsSd = 0;  // Fig. 12.3: actions of agents that left with gold
   int actionsCount = 0;
   double secondsMean = 0, secondsSd = 0;  // Fig. 12.4: runtime per world

@@ -11,8 +11,8 @@
 namespace knowteam::wumpus {
 
 struct GameOptions {
-  bool sharing = false;         // agents Inform each other of what they perceive and of deaths
-  int maxActionsPerAgent = 0;   // 0: the simulator's default (10 * size * size)
+  bool sharing = false;        // agents Inform each other of what they perceive and of deaths
+  int maxActionsPerAgent = 0;  // 0: the simulator's default (10 * size * size)
   AspAgentOptions agent;
 };
 
@@ -28,9 +28,9 @@ struct GameResult {
   std::vector<AgentResult> agents;  // by id
   bool solved = false;              // at least one agent left with gold (thesis Fig. 12.1)
   std::uint64_t turns = 0;
-  std::uint64_t informs = 0;        // Inform speech acts sent
-  std::uint64_t solves = 0;         // knowledge base solves, all agents together
-  double seconds = 0;               // wall time of the run (metric only, never asserted)
+  std::uint64_t informs = 0;  // Inform speech acts sent
+  std::uint64_t solves = 0;   // knowledge base solves, all agents together
+  double seconds = 0;         // wall time of the run (metric only, never asserted)
   std::vector<TurnRecord> history;
   int leftWithGold() const;
   int deaths() const;

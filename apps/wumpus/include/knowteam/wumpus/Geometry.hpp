@@ -36,14 +36,20 @@ constexpr Heading turnedRight(Heading h) {
 }
 constexpr Cell step(Cell c, Heading h) {
   switch (h) {
-    case Heading::Up: return {c.x, c.y + 1};
-    case Heading::Right: return {c.x + 1, c.y};
-    case Heading::Down: return {c.x, c.y - 1};
-    case Heading::Left: return {c.x - 1, c.y};
+    case Heading::Up:
+      return {c.x, c.y + 1};
+    case Heading::Right:
+      return {c.x + 1, c.y};
+    case Heading::Down:
+      return {c.x, c.y - 1};
+    case Heading::Left:
+      return {c.x - 1, c.y};
   }
   return c;
 }
-constexpr bool inside(Cell c, int size) { return c.x >= 0 && c.y >= 0 && c.x < size && c.y < size; }
+constexpr bool inside(Cell c, int size) {
+  return c.x >= 0 && c.y >= 0 && c.x < size && c.y < size;
+}
 
 // The caves next to `c` (up to four), inside the world.
 std::vector<Cell> neighbours(Cell c, int size);

@@ -34,8 +34,8 @@ struct ActionOutcome {
   int agentId = 0;
   Action action = Action::Move;
   Perceptions perceptions;
-  AgentState agent;           // after the action
-  std::vector<Cell> killed;   // wumpi this shot killed
+  AgentState agent;          // after the action
+  std::vector<Cell> killed;  // wumpi this shot killed
 };
 
 // One accepted action, for replaying and viewing a run.

@@ -15,9 +15,9 @@ struct ClientOptions {
   std::string serverPublish;  // the simulator's publishEndpoint()
   std::string serverRequest;  // the simulator's requestEndpoint()
   int agentId = 1;
-  bool sharing = false;       // send Informs to teammates and use theirs
-  std::vector<int> teammates; // ids of the other agents (receivers of its Informs)
-  std::chrono::milliseconds resend{100};    // spawn requests until answered
+  bool sharing = false;                      // send Informs to teammates and use theirs
+  std::vector<int> teammates;                // ids of the other agents (receivers of its Informs)
+  std::chrono::milliseconds resend{100};     // spawn requests until answered
   std::chrono::milliseconds timeout{60000};  // give up when the simulator is silent this long
   AspAgentOptions agent;
 };

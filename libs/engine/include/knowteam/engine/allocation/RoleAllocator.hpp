@@ -46,8 +46,8 @@ class StaticRoleAllocator final : public RoleAllocator {
 // Roles from capabilities: a role's characteristics are requirements, "key" (the agent has the
 // capability) or "key=value" (with that value). Roles of the default role set are filled in model
 // order, each first by the qualified agent with the lowest id; then every agent left gets the
-// role it qualifies for that has the fewest agents (ties: model order). An agent that qualifies for no role gets none and takes no task. Deterministic, so
-// agents with the same view agree.
+// role it qualifies for that has the fewest agents (ties: model order). An agent that qualifies for
+// no role gets none and takes no task. Deterministic, so agents with the same view agree.
 class CapabilityRoleAllocator final : public RoleAllocator {
  public:
   std::map<AgentId, const model::Role*> allocate(const model::Model& model,

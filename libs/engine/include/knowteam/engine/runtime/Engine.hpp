@@ -2,11 +2,11 @@
 
 #include <map>
 #include <memory>
-#include <string>
-#include <vector>
 #include <mutex>
 #include <stop_token>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "knowteam/core/Clock.hpp"
 #include "knowteam/core/Error.hpp"

@@ -46,9 +46,9 @@ struct EngineOptions {
   bool requireUtilityFunctions = false;
 
   // The team (used when EngineSeams::teamChannel is set; thesis §3.4.1).
-  std::string agentName;                               // for logs and monitors
-  std::map<std::string, std::string> capabilities;     // what role allocation matches roles with
-  Duration agentTimeout = std::chrono::seconds(1);     // a teammate silent this long is dropped
+  std::string agentName;                            // for logs and monitors
+  std::map<std::string, std::string> capabilities;  // what role allocation matches roles with
+  Duration agentTimeout = std::chrono::seconds(1);  // a teammate silent this long is dropped
   Duration announcePeriod = std::chrono::milliseconds(250);  // AgentAnnouncement heartbeat
   // Plan-tree broadcasts: when the tree changes, but at most once per minimum interval and at
   // least once per maximum interval.

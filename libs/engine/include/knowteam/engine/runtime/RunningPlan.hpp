@@ -90,7 +90,7 @@ class RunningPlan {
 
   // The team.
   bool idle_ = false;
-  std::uint64_t teamEpoch_ = 0;  // the team composition this node's allocation was made for
+  std::uint64_t teamEpoch_ = 0;     // the team composition this node's allocation was made for
   std::uint64_t observed_ = ~0ULL;  // the TeamObserver version its allocation was last checked at
   // Teammates assumed to have followed the agent into its current state (the optimistic Trans
   // assumption), until their own plan trees say otherwise.

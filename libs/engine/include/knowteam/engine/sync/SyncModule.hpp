@@ -20,9 +20,9 @@ class SyncModule {
  public:
   virtual ~SyncModule() = default;
   // `involved`: the agents at a state with a transition of `sync` (self included, id order).
-  virtual SyncDecision ready(const model::Synchronisation& sync, const model::Transition& transition,
-                             bool conditionHolds, const std::vector<AgentId>& involved,
-                             TimePoint now) = 0;
+  virtual SyncDecision ready(const model::Synchronisation& sync,
+                             const model::Transition& transition, bool conditionHolds,
+                             const std::vector<AgentId>& involved, TimePoint now) = 0;
   // The agent passed a transition of `sync`.
   virtual void passed(const model::Synchronisation& sync, TimePoint now) = 0;
   // A message of the team (SyncTalk, SyncReady); others are ignored.

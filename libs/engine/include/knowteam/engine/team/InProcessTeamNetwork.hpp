@@ -15,21 +15,21 @@ namespace knowteam::engine {
 
 // What the in-process network does to each message on each link (sender -> one receiver).
 struct LinkFaults {
-  Duration delay{0};          // every message takes at least this long
-  Duration jitter{0};         // plus a uniform random extra in [0, jitter]
-  double loss = 0.0;          // probability that a copy is dropped
-  double duplication = 0.0;   // probability that a copy arrives twice
-  double reordering = 0.0;    // probability that a copy is held back by up to reorderWindow
+  Duration delay{0};         // every message takes at least this long
+  Duration jitter{0};        // plus a uniform random extra in [0, jitter]
+  double loss = 0.0;         // probability that a copy is dropped
+  double duplication = 0.0;  // probability that a copy arrives twice
+  double reordering = 0.0;   // probability that a copy is held back by up to reorderWindow
   Duration reorderWindow{std::chrono::milliseconds(200)};
 };
 
 struct NetworkStats {
-  std::uint64_t sent = 0;        // send() calls
-  std::uint64_t copies = 0;      // one per reachable receiver
+  std::uint64_t sent = 0;    // send() calls
+  std::uint64_t copies = 0;  // one per reachable receiver
   std::uint64_t delivered = 0;
   std::uint64_t lost = 0;
   std::uint64_t duplicated = 0;
-  std::uint64_t blocked = 0;     // dropped by a partition
+  std::uint64_t blocked = 0;  // dropped by a partition
 };
 
 // Many engines in one process: each join()s with its agent id and gets a TeamChannel endpoint;

@@ -18,8 +18,8 @@ namespace knowteam::engine {
 // scenario replays exactly (tests, benchmarks, experiments).
 class TeamHarness {
  public:
-  TeamHarness(const model::Model& model, const ImplementationRegistry& registry,
-              std::uint64_t seed, LinkFaults faults = {}, double frequency = 30.0);
+  TeamHarness(const model::Model& model, const ImplementationRegistry& registry, std::uint64_t seed,
+              LinkFaults faults = {}, double frequency = 30.0);
   ~TeamHarness();
   TeamHarness(const TeamHarness&) = delete;
   TeamHarness& operator=(const TeamHarness&) = delete;

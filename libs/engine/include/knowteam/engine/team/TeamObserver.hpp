@@ -18,10 +18,10 @@ struct Teammate {
   AgentId id;
   std::string name;
   std::map<std::string, std::string> capabilities;
-  model::ElementId roleId = 0;   // from its RoleSwitch or announcement; 0: unknown
+  model::ElementId roleId = 0;  // from its RoleSwitch or announcement; 0: unknown
   TimePoint lastHeard{};
   bool hasTree = false;
-  PlanTreeInfo tree;             // its last plan-tree broadcast
+  PlanTreeInfo tree;  // its last plan-tree broadcast
   TimePoint treeHeard{};
 };
 

@@ -17,9 +17,9 @@ namespace knowteam::net {
 
 struct NetworkTeamChannelOptions {
   std::string name = "team";
-  std::vector<std::string> bind;     // where this agent's publisher listens (tcp://, ipc://)
-  std::vector<std::string> peers;    // teammates' publishers to subscribe to
-  std::vector<std::string> groups;   // multicast groups (epgm://, norm://): send and receive
+  std::vector<std::string> bind;    // where this agent's publisher listens (tcp://, ipc://)
+  std::vector<std::string> peers;   // teammates' publishers to subscribe to
+  std::vector<std::string> groups;  // multicast groups (epgm://, norm://): send and receive
   std::optional<CurveKeyPair> curveTeamKey;
   Logger logger;
 };
