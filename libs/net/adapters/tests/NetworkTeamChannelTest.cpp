@@ -3,6 +3,7 @@
 // the tasks, on real time with bounded waits on conditions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <condition_variable>
 #include <filesystem>
@@ -129,7 +130,12 @@ TEST(NetworkTeamChannel, ThreeEnginesOverZeroMqFormATeamAndSplitTheTasks) {
   bool settled = false;
   {
     std::unique_lock lock(mutex);
-    settled = changed.wait_for(lock, 20s, [&] { return tasks() == wanted; });
+    // Settled: the tasks split, and every engine knows all three (an agent may take Patrol, which
+    // needs nobody else, before it has heard of everyone).
+    settled = changed.wait_for(lock, 20s, [&] {
+      return tasks() == wanted && std::all_of(engines.begin(), engines.end(),
+                                              [](const auto& e) { return e->team().size() == 3; });
+    });
   }
   for (auto& e : engines) {
     e->stop();
@@ -235,7 +241,9 @@ TEST(NetworkTeamChannel, AHostCutOffIsDroppedAndRejoinsWhenItsLinkIsBack) {
     }
   }
   const std::multiset<std::string> all{"Fetch", "Guard", "Patrol"};
-  const bool formed = changed.wait_for(lock, 20s, [&] { return duties({0, 1, 2}) == all; });
+  const bool formed = changed.wait_for(lock, 20s, [&] {
+    return teamSize(0) == 3 && teamSize(1) == 3 && teamSize(2) == 3 && duties({0, 1, 2}) == all;
+  });
   std::optional<std::string> cut = formed ? hosts.setLink(2, false) : std::nullopt;
   const std::multiset<std::string> two{"Fetch", "Guard"};
   const bool dropped = formed && !cut && changed.wait_for(lock, 20s, [&] {
