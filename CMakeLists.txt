@@ -38,6 +38,8 @@ find_package(cppzmq REQUIRED)
 find_package(CapnProto REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)
+# OpenPGM, which ZeroMQ's epgm:// transport runs on: libs/net starts it once (PgmEnvironment.hpp).
+pkg_check_modules(openpgm REQUIRED IMPORTED_TARGET openpgm-5.3)
 
 if(KNOWTEAM_BUILD_TESTS)
   enable_testing()

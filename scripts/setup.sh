@@ -19,7 +19,7 @@ packages=(
   # build tools
   build-essential cmake ninja-build ccache pkg-config dpkg-dev git
   # libraries (DESIGN.md §4)
-  gringo libzmq3-dev cppzmq-dev capnproto libcapnp-dev libsqlite3-dev sqlite3
+  gringo libzmq3-dev libpgm-dev cppzmq-dev capnproto libcapnp-dev libsqlite3-dev sqlite3
   nlohmann-json3-dev libcpp-httplib-dev libfmt-dev libcli11-dev zlib1g-dev
   # kb: line editing and history in the `knowteam kb` shell
   libedit-dev

@@ -18,6 +18,7 @@ knowteam_add_library(net
     src/DropReason.cpp
     src/Envelope.cpp
     src/FramePool.cpp
+    src/PgmEnvironment.cpp
     src/Publisher.cpp
     src/SchemaNames.cpp
     src/Sockets.cpp
@@ -27,7 +28,7 @@ knowteam_add_library(net
     src/TrafficMonitor.cpp
     src/ZapAuthenticator.cpp
     ${net_schema_srcs}
-  DEPS knowteam::core cppzmq CapnProto::capnp)
+  DEPS knowteam::core cppzmq CapnProto::capnp PkgConfig::openpgm)
 target_include_directories(knowteam_net PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The decoder's fuzz body, shared by the libFuzzer target and the test that replays the corpus.

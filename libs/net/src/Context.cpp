@@ -2,13 +2,24 @@
 
 #include <array>
 
+#include "PgmEnvironment.hpp"
 #include "ZapAuthenticator.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/net/CurveKeyPair.hpp"
 
 namespace knowteam::net {
+namespace {
 
-Context::Context(Logger logger, int ioThreads) : logger_(std::move(logger)), context_(ioThreads) {}
+// OpenPGM must be running before zmq_ctx_new() touches it (PgmEnvironment.hpp).
+int withPgmStarted(int ioThreads) {
+  detail::startPgmOnce();
+  return ioThreads;
+}
+
+}  // namespace
+
+Context::Context(Logger logger, int ioThreads)
+    : logger_(std::move(logger)), context_(withPgmStarted(ioThreads)) {}
 
 Context::~Context() {
   // Ends the authenticator's blocking recv(); sockets still open elsewhere would make close()

@@ -4,6 +4,7 @@
 #include <ifaddrs.h>
 #include <netinet/in.h>
 
+#include "PgmEnvironment.hpp"
 #include "knowteam/core/Error.hpp"
 
 namespace knowteam::net::detail {
@@ -41,6 +42,7 @@ Address checked(std::string_view address, bool curve) {
                             "' here (give its name or IPv4 address; 'ip -br addr' lists them)",
                         Location::ofElement(text));
     }
+    requirePgm();
   }
   if (curve && parsed.isMulticast()) {
     throw StateError(

@@ -1,7 +1,14 @@
 #include <capnp/message.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <thread>
+#include <vector>
+
+// OpenPGM's headers are C99: `restrict` is no C++ keyword (GCC takes it anyway, Clang does not).
+#define restrict __restrict
+#include <pgm/pgm.h>
+#undef restrict
 
 #include "NetTestSupport.hpp"
 #include "knowteam/net/Publisher.hpp"
@@ -85,6 +92,51 @@ TEST(Multicast, PgmInANamespace) {
 
 TEST(Multicast, NormInANamespace) {
   inFreshNamespace([] { multicastRoundTrip("norm://lo;239.192.7.2:5602"); });
+}
+
+// OpenPGM is started once per process and stays up when contexts end (PgmEnvironment.hpp):
+// ZeroMQ's own pgm_shutdown() at a context's end no longer tears it down, so a context started
+// later on another thread never meets it half set up.
+TEST(Multicast, OpenPgmStaysStartedWhenEveryContextHasEnded) {
+  { Context first; }
+  EXPECT_TRUE(pgm_supported());
+  { Context second; }
+  EXPECT_TRUE(pgm_supported());
+}
+
+// Contexts created at the same moment on several threads, each opening a PGM socket at once: the
+// way a process with several agents starts. OpenPGM's start-up is not safe against that by itself
+// (PgmEnvironment.hpp); the rounds also end every context, which used to tear OpenPGM down and
+// start it again underneath the next round. Crashed (a null clock in pgm_bind3) before the fix.
+TEST(Multicast, ContextsStartedTogetherOpenPgmSocketsSafely) {
+  inFreshNamespace([] {
+    constexpr int kThreads = 4;
+    constexpr int kRounds = 12;
+    for (int round = 0; round < kRounds; ++round) {
+      std::atomic<int> waiting{kThreads};
+      std::atomic<int> opened{0};
+      std::vector<std::thread> agents;
+      for (int i = 0; i < kThreads; ++i) {
+        agents.emplace_back([&, i] {
+          waiting.fetch_sub(1);
+          while (waiting.load() > 0) {
+            std::this_thread::yield();
+          }
+          Context context;
+          Publisher pub(context);
+          pub.connect("epgm://127.0.0.1;239.192.7.9:" + std::to_string(5610 + i));
+          capnp::MallocMessageBuilder message;
+          message.initRoot<net::test::Greeting>().setCount(static_cast<std::uint32_t>(i));
+          pub.publish<net::test::Greeting>("mc", message);
+          opened.fetch_add(1);
+        });
+      }
+      for (auto& a : agents) {
+        a.join();
+      }
+      ASSERT_EQ(opened.load(), kThreads) << "round " << round;
+    }
+  });
 }
 
 TEST(Multicast, TcpStillWorksInsideTheNamespace) {
