@@ -21,3 +21,4 @@ knowteam_add_test(solvers_tests LABEL constraints
 knowteam_add_fuzzer(fuzz_csp_expression LABEL constraints RUNS 200000 SECONDS 30
   SOURCES fuzz/ExpressionFuzzer.cpp
   DEPS knowteam::solvers)
+add_subdirectory(asp)
