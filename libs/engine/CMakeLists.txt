@@ -14,6 +14,8 @@ knowteam_add_library(engine
     src/allocation/CapabilityRoleAllocator.cpp
     src/allocation/StaticRoleAllocator.cpp
     src/allocation/TransportRelaxation.cpp
+    src/constraints/Query.cpp
+    src/constraints/SolverValue.cpp
     src/runtime/BehaviourPool.cpp
     src/runtime/BehaviourRun.cpp
     src/runtime/Blackboard.cpp
