@@ -74,8 +74,11 @@ std::vector<std::uint8_t> SolverValue::encode() const {
     putWord(out, static_cast<std::uint64_t>(*i));
   } else {
     const auto& s = std::get<std::string>(value_);
-    out.push_back(kSymbol);
-    out.insert(out.end(), s.begin(), s.end());
+    out.resize(1 + s.size());
+    out[0] = kSymbol;
+    if (!s.empty()) {
+      std::memcpy(out.data() + 1, s.data(), s.size());
+    }
   }
   return out;
 }
