@@ -21,6 +21,8 @@ packages=(
   # libraries (DESIGN.md §4)
   gringo libzmq3-dev libpgm-dev cppzmq-dev capnproto libcapnp-dev libsqlite3-dev sqlite3
   nlohmann-json3-dev libcpp-httplib-dev libfmt-dev libcli11-dev zlib1g-dev
+  # servicerobots: Tiled (TMX) maps are XML
+  libtinyxml2-dev
   # kb: line editing and history in the `knowteam kb` shell
   libedit-dev
   # tests and benchmarks

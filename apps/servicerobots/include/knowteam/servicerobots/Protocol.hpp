@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "knowteam/servicerobots/Event.hpp"
+#include "knowteam/servicerobots/Perception.hpp"
+#include "knowteam/servicerobots/Simulator.hpp"
+#include "knowteam/servicerobots/schemas/ServiceRobots.capnp.h"
+
+namespace knowteam::servicerobots {
+
+// The topics of schemas/ServiceRobots.capnp.
+inline constexpr std::string_view kCommandTopic = "srsim/commands";
+inline constexpr std::string_view kEventTopic = "srsim/events";
+std::string agentTopic(int agentId);  // "srsim/agent/<id>"
+
+// Between the C++ values and their Cap'n Proto messages. fromWire throws InputError for a
+// message it cannot represent (an unknown enum value from a newer schema).
+void toWire(const Command& command, schema::Command::Builder out);
+Command fromWire(schema::Command::Reader in);
+
+void toWire(const Perception& perception, std::uint64_t tick, schema::Perception::Builder out);
+Perception fromWire(schema::Perception::Reader in);
+
+void toWire(const CommandDone& done, std::uint64_t tick, schema::CommandResult::Builder out);
+CommandDone fromWire(schema::CommandResult::Reader in);
+
+// Every event but CommandDone (which goes to its agent as a CommandResult).
+void toWire(const Event& event, schema::WorldEvent::Builder out);
+Event fromWire(schema::WorldEvent::Reader in);
+
+}  // namespace knowteam::servicerobots
