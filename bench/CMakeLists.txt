@@ -13,6 +13,9 @@ knowteam_add_bench(bench_core bench_core.cpp)
 
 knowteam_add_bench(csp_suite csp_suite.cpp)
 target_link_libraries(csp_suite PRIVATE knowteam::solvers Ceres::ceres)
+# The CSP solver through the engine's solver interface against CspSolver directly.
+knowteam_add_bench(csp_engine csp_engine.cpp)
+target_link_libraries(csp_engine PRIVATE knowteam::solvers_engine)
 
 # kb: externals scalability, wrapper overhead, filter latency, extension-query cycles (issue 3).
 foreach(_kb_bench kb_externals kb_wrapper kb_filter kb_extension)
@@ -64,3 +67,8 @@ knowteam_add_bench(team_alloc team_alloc.cpp)
 target_link_libraries(team_alloc PRIVATE knowteam::engine)
 knowteam_add_bench(team_run team_run.cpp)
 target_link_libraries(team_run PRIVATE knowteam::engine)
+
+# servicerobots: simulator ticks on the department map (issue 11).
+knowteam_add_bench(srsim_tick srsim_tick.cpp)
+target_link_libraries(srsim_tick PRIVATE knowteam::servicerobots)
+target_compile_definitions(srsim_tick PRIVATE KNOWTEAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
