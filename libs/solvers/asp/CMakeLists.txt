@@ -1,1 +1,25 @@
-# The ASP knowledge base as a solver (thesis ch. 7): knowteam::solvers_asp, built up in the next commits.
+# The ASP knowledge base as a solver (thesis ch. 7): AspSolver behind the engine's solver
+# interface, AspCondition for conditions written as ASP queries.
+knowteam_add_library(solvers_asp
+  SOURCES
+    src/AspCondition.cpp
+    src/AspConstraint.cpp
+    src/AspQueryProgram.cpp
+    src/AspSolver.cpp
+    src/AspText.cpp
+    src/AspValue.cpp
+    src/AspVariables.cpp
+  DEPS knowteam::engine knowteam::kb)
+target_precompile_headers(knowteam_solvers_asp PRIVATE <clingo.hh>)
+
+knowteam_add_test(solvers_asp_tests LABEL constraints
+  SOURCES
+    tests/AspConditionTest.cpp
+    tests/AspQueryProgramTest.cpp
+    tests/AspSolverTest.cpp
+    tests/AspVariablesTest.cpp
+  DEPS knowteam::solvers_asp)
+if(TARGET solvers_asp_tests)
+  target_include_directories(solvers_asp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_precompile_headers(solvers_asp_tests PRIVATE <clingo.hh>)
+endif()

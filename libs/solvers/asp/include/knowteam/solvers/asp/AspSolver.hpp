@@ -1,0 +1,40 @@
+#pragma once
+
+#include <mutex>
+
+#include "knowteam/engine/constraints/Solver.hpp"
+#include "knowteam/kb/KnowledgeBase.hpp"
+
+namespace knowteam::solvers::asp {
+
+// The ASP knowledge base as a solver (thesis ch. 7, §6.2). Constraints are ASP rule bodies on
+// conditions with pluginName "ASP" (or an AspConstraint as the part's code); a query becomes ONE
+// extension query on the agent's knowledge base:
+//   knowteam_sol(KT_0,..,KT_n) :- body_1, .., body_k.
+//   1 { knowteam_chosen(KT_0,..,KT_n) : knowteam_sol(KT_0,..,KT_n) } 1 :- knowteam_sol(_,..,_).
+//   #minimize { .. : .., knowteam_chosen(KT_0,..,KT_n) }.   (each optimisation statement)
+// solved once for one (optimal) model and unregistered again, so the knowledge base's program is
+// as before (its guard released; the latest snapshot is that solve's). existsSolution: a tuple is
+// chosen in the model found; getSolution: the (optimal) model's tuple, clingo numbers as
+// SolverValue::integer, every other symbol (strings too) as SolverValue::symbol.
+// A part it cannot read throws InputError naming the part's origin, before the knowledge base is
+// touched. Thread-safe: queries on one solver run one after the other.
+class AspSolver : public engine::Solver {
+ public:
+  // The knowledge base must outlive the solver.
+  explicit AspSolver(kb::KnowledgeBase& kb) : kb_(kb) {}
+
+  bool existsSolution(const engine::ConstraintProblem& problem) override;
+  engine::Solution getSolution(const engine::ConstraintProblem& problem) override;
+
+  // The extension query's rules for a problem, as they are handed to the knowledge base.
+  static std::string queryProgram(const engine::ConstraintProblem& problem);
+
+ private:
+  engine::Solution solve(const engine::ConstraintProblem& problem, bool optimise);
+
+  kb::KnowledgeBase& kb_;
+  std::mutex mutex_;
+};
+
+}  // namespace knowteam::solvers::asp

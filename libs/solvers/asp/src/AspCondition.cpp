@@ -1,0 +1,86 @@
+#include "knowteam/solvers/asp/AspCondition.hpp"
+
+#include <algorithm>
+
+#include "knowteam/core/Error.hpp"
+#include "knowteam/kb/ClingoText.hpp"
+#include "knowteam/solvers/asp/AspText.hpp"
+
+namespace knowteam::solvers::asp {
+
+namespace {
+
+constexpr const char* kHoldsAtom = "knowteam_holds";
+
+std::string holdsRule(const std::string& body) {
+  return std::string(kHoldsAtom) + " :- " + body + ".";
+}
+
+std::string originOf(const engine::model::Condition& condition) {
+  return "condition '" + condition.name + "' (" + std::to_string(condition.id) + ")" +
+         (condition.file.empty() ? "" : " of " + condition.file);
+}
+
+}  // namespace
+
+AspCondition::AspCondition(kb::KnowledgeBase& kb, std::string body, std::string origin) : kb_(kb) {
+  if (AspText::parse(body).body.empty()) {
+    throw InputError("ASP condition " + origin + " has no body", Location::ofElement(origin));
+  }
+  query_ = kb_.extend(holdsRule(AspText::parse(body).body), {}, kb::Lifetime::untilUnregistered(),
+                      {}, origin);
+}
+
+AspCondition::~AspCondition() {
+  try {
+    kb_.unregister(query_);
+  } catch (const std::exception&) {
+    // the knowledge base no longer has it; nothing left to release
+  }
+}
+
+bool AspCondition::evaluate(const engine::ConditionContext&) {
+  return holds();
+}
+
+bool AspCondition::holds() const {
+  const auto answer = kb_.extensionAnswer(query_);
+  const auto holds = Clingo::Id(kHoldsAtom);
+  return !answer.perModel.empty() &&
+         std::binary_search(answer.inAll.begin(), answer.inAll.end(), holds);
+}
+
+void registerAspConditions(engine::ImplementationRegistry& registry,
+                           const engine::model::Model& model, kb::KnowledgeBase& kb) {
+  std::vector<const engine::model::Condition*> asp;
+  for (const auto* condition : model.conditions()) {
+    if (condition->pluginName != "ASP") {
+      continue;
+    }
+    const auto origin = originOf(*condition);
+    const auto body = AspText::parse(condition->conditionString).body;
+    Location where(condition->file, 0, 0, std::to_string(condition->id));
+    if (body.empty()) {
+      throw InputError("ASP " + origin + " has no body", where);
+    }
+    kb::MessageLog log;
+    try {
+      Clingo::parse_program(
+          holdsRule(body).c_str(), [](const Clingo::AST::Statement&) {}, log.logger());
+    } catch (const std::exception& e) {
+      throw InputError("ASP " + origin + ": clingo cannot parse '" + body +
+                           "': " + kb::renameOrigin(log.joined(e.what()), origin),
+                       where);
+    }
+    asp.push_back(condition);
+  }
+  for (const auto* condition : asp) {
+    const auto body = condition->conditionString;
+    const auto origin = originOf(*condition);
+    registry.addCondition(std::to_string(condition->id), [&kb, body, origin] {
+      return std::make_unique<AspCondition>(kb, body, origin);
+    });
+  }
+}
+
+}  // namespace knowteam::solvers::asp
