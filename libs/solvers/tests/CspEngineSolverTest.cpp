@@ -208,3 +208,18 @@ TEST(CspEngineSolver, ACspConstraintUsingAForeignVariableNamesItsOrigin) {
       },
       InputError);
 }
+
+TEST(CspEngineSolver, ReadsTheSimpleSolversFiniteDomainsOfNumbers) {
+  CspEngineSolver solver;
+  ProblemBuilder b(solver);
+  auto* x = b.variable("x");
+  b.textPart("Simple", "x in {1, 2.5, 4}", {x});
+  b.textPart("CSP", "x >= 2", {x});
+  const auto s = solver.getSolution(b.problem);
+  ASSERT_TRUE(s.found) << s.message;
+  const double v = valueOf(s, x);
+  EXPECT_TRUE(std::abs(v - 2.5) < 1e-5 || std::abs(v - 4.0) < 1e-5) << v;
+
+  b.textPart("Simple", "x in {1, cup}", {x}, {}, "origin Symbols");
+  EXPECT_THROW(solver.getSolution(b.problem), InputError);
+}

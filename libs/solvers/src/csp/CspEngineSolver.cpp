@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 
+#include "../simple/SimpleText.hpp"
 #include "../text/PartVariables.hpp"
 #include "../text/Statements.hpp"
 #include "CspText.hpp"
@@ -13,6 +14,34 @@
 namespace knowteam::solvers::csp {
 
 namespace {
+
+// The simple solver's finite domains `x in {1, 2.5}`, when they are numbers: x within their range
+// and equal to one of them. So a plan written for the simple solver can be answered by this one.
+void readFiniteDomains(const engine::ConstraintPart& part, CspBuilder& builder) {
+  for (const auto& statement : simple::readSimpleText(part)) {
+    std::vector<double> numbers;
+    for (const auto& value : statement.values) {
+      const auto number = value.number();
+      if (!number) {
+        throw InputError(
+            "the CSP solver takes only numbers, not the symbol '" + value.toString() + "'",
+            Location(part.origin));
+      }
+      numbers.push_back(*number);
+    }
+    for (const auto* variable : statement.variables) {
+      if (!numbers.empty()) {
+        builder.domain(variable, {*std::min_element(numbers.begin(), numbers.end()),
+                                  *std::max_element(numbers.begin(), numbers.end())});
+      }
+      std::vector<Formula> choices;
+      for (const double number : numbers) {
+        choices.push_back(equal(builder.term(variable), number));
+      }
+      builder.require(Formula::any(std::move(choices)));
+    }
+  }
+}
 
 void readPart(const engine::ConstraintPart& part, CspBuilder& builder) {
   builder.setOrigin(part.origin);
@@ -30,9 +59,13 @@ void readPart(const engine::ConstraintPart& part, CspBuilder& builder) {
   if (text::trim(text::constraintText(part)).empty()) {
     return;  // a condition without constraints contributes nothing
   }
+  if (text::hasPlugin(part, "Simple")) {
+    readFiniteDomains(part, builder);
+    return;
+  }
   if (!text::hasPlugin(part, "CSP")) {
     throw InputError("the constraint is written for plugin '" + part.condition->pluginName +
-                         "', the CSP solver reads plugin 'CSP'",
+                         "', the CSP solver reads plugins 'CSP' and 'Simple' (numbers)",
                      Location(part.origin));
   }
   readCspText(part, builder);

@@ -20,7 +20,9 @@ struct CspEngineOptions {
 //   x in [lo, hi]       a domain (lo and hi constant terms; a quantifier's sort: every agent's
 //   copy) maximise <term>     a utility; the utilities of all parts are summed <formula> anything
 //   else, in ExpressionParser's syntax
-// with names read through the part's names. Seeds: this agent's previous solution and teammates'
+// with names read through the part's names. Text of plugin "Simple" (`x in {1, 2.5}`, numbers
+// only) is read too, as x equal to one of the values, so that a plan written for the simple
+// solver can be answered by this one. Seeds: this agent's previous solution and teammates'
 // shared values, clustered (SeedClusters.hpp), biggest cluster first. Values come back as reals.
 // Stateless and thread-safe.
 class CspEngineSolver : public engine::Solver {
