@@ -14,8 +14,12 @@ knowteam_add_library(engine
     src/allocation/CapabilityRoleAllocator.cpp
     src/allocation/StaticRoleAllocator.cpp
     src/allocation/TransportRelaxation.cpp
+    src/constraints/ProblemComposer.cpp
     src/constraints/Query.cpp
+    src/constraints/QueryService.cpp
+    src/constraints/SolverResults.cpp
     src/constraints/SolverValue.cpp
+    src/runtime/BehaviourContext.cpp
     src/runtime/BehaviourPool.cpp
     src/runtime/BehaviourRun.cpp
     src/runtime/Blackboard.cpp
@@ -23,6 +27,7 @@ knowteam_add_library(engine
     src/runtime/ImplementationRegistry.cpp
     src/runtime/Rule.cpp
     src/runtime/RuleBook.cpp
+    src/runtime/RuleBookConstraints.cpp
     src/runtime/RuleBookTeam.cpp
     src/runtime/RunningPlan.cpp
     src/runtime/Snapshot.cpp
@@ -38,6 +43,7 @@ knowteam_add_test(engine_tests LABEL engine
   SOURCES
     tests/AllocationTest.cpp
     tests/BrokenFilesTest.cpp
+    tests/ConstraintTest.cpp
     tests/EngineTest.cpp
     tests/PlanLoaderTest.cpp
     tests/RuleBookTest.cpp

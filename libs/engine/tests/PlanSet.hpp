@@ -111,6 +111,19 @@ class PlanSet {
     }
     planTypes_[id] = {{"id", id}, {"name", name}, {"annotatedPlans", alternatives}};
   }
+  // The behaviour's or plantype's JSON, for fields the helpers above do not set (variables,
+  // variableBindings).
+  json& behaviourJson(long id) { return behaviours_.at(id); }
+  json& planTypeJson(long id) { return planTypes_.at(id); }
+  json& stateJson(long planId, long stateId) {
+    for (auto& st : plans_.at(planId)["states"]) {
+      if (st["id"] == stateId) {
+        return st;
+      }
+    }
+    throw std::out_of_range("no state " + std::to_string(stateId));
+  }
+
   // Role "R" with the given task priorities.
   void role(std::map<long, double> priorities) {
     json prios = json::object();

@@ -90,6 +90,7 @@ void BehaviourRun::stop() {
     return;
   }
   stopped_ = true;
+  context_->requestStop();
   if (thread_.joinable()) {
     thread_.request_stop();
     thread_.join();

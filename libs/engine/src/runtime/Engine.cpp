@@ -1,5 +1,6 @@
 #include "knowteam/engine/runtime/Engine.hpp"
 
+#include "../constraints/QueryService.hpp"
 #include "RuleBook.hpp"
 
 namespace knowteam::engine {
@@ -36,7 +37,11 @@ Engine::Engine(const model::Model& model, const ImplementationRegistry& registry
     }
     seams_.syncModule = ownSyncModule_.get();
   }
+  queries_ = std::make_unique<QueryService>(options_.agent, clock_);
   rules_ = std::make_unique<RuleBook>(*this);
+  queries_->setComposer([this](const RunningPlan& behaviour, const Query& query, Solver& solver) {
+    return rules_->compose(behaviour, query, solver);
+  });
   if (seams_.teamChannel != nullptr) {
     seams_.teamChannel->setReceiver([this](const TeamMessage& message) {
       std::lock_guard lock(inboxMutex_);
@@ -51,11 +56,27 @@ Engine::~Engine() {
   if (seams_.teamChannel != nullptr) {
     seams_.teamChannel->setReceiver({});
   }
+  // The tree goes as in an iteration: no query reads it meanwhile (queries waiting give up, as
+  // their behaviours are stopped).
+  queries_->beginIteration();
+  rules_.reset();
+  queries_->endIteration();
 }
 
 void Engine::step() {
   std::lock_guard lock(mutex_);
-  rules_->iterate();
+  queries_->beginIteration();
+  try {
+    rules_->iterate();
+  } catch (...) {
+    queries_->endIteration();
+    throw;
+  }
+  queries_->endIteration();
+}
+
+void Engine::registerSolver(std::string name, std::shared_ptr<Solver> solver) {
+  queries_->registerSolver(std::move(name), std::move(solver));
 }
 
 void Engine::start(double frequency) {

@@ -44,6 +44,9 @@ void ImplementationRegistry::addCondition(std::string key, ConditionFactory fact
 void ImplementationRegistry::addUtility(std::string key, UtilityFactory factory) {
   utilities_[std::move(key)] = std::move(factory);
 }
+void ImplementationRegistry::addConstraint(std::string key, ConstraintFactory factory) {
+  constraints_[std::move(key)] = std::move(factory);
+}
 
 const ImplementationRegistry::BehaviourFactory* ImplementationRegistry::findBehaviour(
     const std::vector<std::string>& keys) const {
@@ -52,6 +55,10 @@ const ImplementationRegistry::BehaviourFactory* ImplementationRegistry::findBeha
 const ImplementationRegistry::ConditionFactory* ImplementationRegistry::findCondition(
     const std::vector<std::string>& keys) const {
   return findFirst(conditions_, keys);
+}
+const ImplementationRegistry::ConstraintFactory* ImplementationRegistry::findConstraint(
+    const std::vector<std::string>& keys) const {
+  return findFirst(constraints_, keys);
 }
 const ImplementationRegistry::UtilityFactory* ImplementationRegistry::findUtility(
     const std::vector<std::string>& keys) const {

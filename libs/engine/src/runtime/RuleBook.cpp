@@ -115,6 +115,11 @@ void RuleBook::bind() {
     if (factory == nullptr && required && !options.defaultCondition.empty()) {
       factory = registry.findCondition({options.defaultCondition});
     }
+    if (const auto* code = registry.findConstraint(keysOf(*c))) {
+      if (auto constraint = (*code)()) {
+        constraints_[c] = std::move(constraint);
+      }
+    }
     if (factory != nullptr) {
       conditions_[c] = (*factory)();
     } else if (required) {
@@ -203,6 +208,7 @@ void RuleBook::iterate() {
   engine_.seams_.syncModule->tick(now_);
   publishTree();
   announce();
+  shareSolverResults();
 }
 
 void RuleBook::init() {
@@ -351,6 +357,12 @@ bool RuleBook::transitions(RunningPlan& p, bool synchronised) {
     }
     enterState(p, t->to);
     p.expected_ = std::move(followers);
+    for (const auto* c : {t->preCondition, t->condition}) {
+      if (c != nullptr &&
+          std::find(p.activated_.begin(), p.activated_.end(), c) == p.activated_.end()) {
+        p.activated_.push_back(c);
+      }
+    }
     log(synchronised ? Rule::STrans : Rule::Trans, p,
         nameOf(from) + " -> " + nameOf(t->to) + " (transition " + nameOf(t) + ")");
     return true;
@@ -684,6 +696,8 @@ void RuleBook::startBehaviour(RunningPlan& b) {
   const auto& factory = behaviours_.at(b.behaviour_);
   auto context = std::make_unique<BehaviourContext>(*b.behaviour_, b.parameters_, b.blackboard_,
                                                     engine_.world_, engine_.clock_);
+  context->queries_ = engine_.queries_.get();
+  context->node_ = &b;
   b.run_ = std::make_unique<BehaviourRun>(factory(), std::move(context), engine_.options_.threading,
                                           pool_.get());
   b.run_->start();

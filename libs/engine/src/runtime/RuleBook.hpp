@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "../constraints/ProblemComposer.hpp"
 #include "BehaviourPool.hpp"
 #include "knowteam/engine/runtime/Engine.hpp"
 #include "knowteam/engine/team/TeamObserver.hpp"
@@ -104,6 +105,16 @@ class RuleBook {
   void snapshotNode(const RunningPlan& node, NodeSnapshot& out) const;
   void publishTree();
 
+  // Constraints (RuleBookConstraints.cpp).
+ public:
+  // Composes a behaviour's query; called between iterations (QueryService).
+  std::variant<ComposedProblem, std::string> compose(const RunningPlan& behaviour,
+                                                     const Query& query, Solver& solver) const;
+
+ private:
+  std::vector<AgentId> agentsInScope(const RunningPlan& node, const model::Quantifier& q) const;
+  void shareSolverResults();
+
   // The team (RuleBookTeam.cpp).
   void handleMessages();
   void announce();
@@ -120,6 +131,8 @@ class RuleBook {
   std::uint64_t iteration_ = 0;
   TimePoint now_{};
   std::map<const model::Condition*, std::unique_ptr<Condition>> conditions_;
+  ConstraintCode constraints_;
+  TimePoint lastSolverResult_{};
   std::map<const model::Behaviour*, ImplementationRegistry::BehaviourFactory> behaviours_;
   std::map<const model::Plan*, std::unique_ptr<UtilityFunction>> utilities_;
   std::map<const model::Placeholder*, const model::AbstractPlan*> placeholders_;

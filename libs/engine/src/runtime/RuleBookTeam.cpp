@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "../constraints/QueryService.hpp"
 #include "BehaviourRun.hpp"
 #include "RuleBook.hpp"
 
@@ -85,6 +86,9 @@ void RuleBook::handleMessages() {
     engine_.seams_.syncModule->receive(m, now_);
     if (const auto* a = std::get_if<AllocationAuthorityInfo>(&m)) {
       storeDecision(*a);
+    }
+    if (const auto* r = std::get_if<SolverResult>(&m); r != nullptr && observer_->find(from)) {
+      engine_.queries_->results().storeShared(*r, now_);
     }
   }
   if (observer_->expire(now_)) {

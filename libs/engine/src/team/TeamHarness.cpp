@@ -31,6 +31,11 @@ Engine& TeamHarness::add(AgentId agent, EngineOptions options) {
 }
 
 Engine& TeamHarness::add(AgentId agent, EngineOptions options, const model::Model& model) {
+  return add(agent, std::move(options), model, registry_);
+}
+
+Engine& TeamHarness::add(AgentId agent, EngineOptions options, const model::Model& model,
+                         const ImplementationRegistry& registry) {
   if (members_.count(agent) > 0) {
     throw StateError("agent " + agent.toString() + " is in the team harness already");
   }
@@ -40,7 +45,7 @@ Engine& TeamHarness::add(AgentId agent, EngineOptions options, const model::Mode
   EngineSeams seams;
   seams.teamChannel = m.channel.get();
   Logger logger = sink_ ? Logger("agent-" + agent.toString(), sink_) : Logger{};
-  m.engine = std::make_unique<Engine>(model, registry_, clock_, std::move(options), logger, seams);
+  m.engine = std::make_unique<Engine>(model, registry, clock_, std::move(options), logger, seams);
   auto& engine = *m.engine;
   members_.emplace(agent, std::move(m));
   return engine;

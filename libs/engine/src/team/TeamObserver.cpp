@@ -12,7 +12,8 @@ const char* typeName(const TeamMessage& message) {
   static const char* const kNames[] = {"PlanTreeInfo", "AllocationAuthorityInfo",
                                        "SyncTalk",     "SyncReady",
                                        "RoleSwitch",   "EngineInfo",
-                                       "AgentQuery",   "AgentAnnouncement"};
+                                       "AgentQuery",   "AgentAnnouncement",
+                                       "SolverResult"};
   return kNames[message.index()];
 }
 

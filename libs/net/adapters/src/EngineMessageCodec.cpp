@@ -116,6 +116,19 @@ struct Encoder {
     }
     return capnp::typeId<s::AgentAnnouncement>();
   }
+  // The wire's value is the solver's own bytes: here the sort's index, then SolverValue's form.
+  std::uint64_t operator()(const SolverResult& m) const {
+    auto r = b.initRoot<s::SolverResult>();
+    r.setSenderId(m.sender.value());
+    auto vars = r.initVars(static_cast<unsigned>(m.vars.size()));
+    for (unsigned i = 0; i < m.vars.size(); ++i) {
+      std::vector<std::uint8_t> bytes{m.vars[i].sort};
+      bytes.insert(bytes.end(), m.vars[i].value.begin(), m.vars[i].value.end());
+      vars[i].setId(m.vars[i].id);
+      vars[i].setValue(kj::arrayPtr(bytes.data(), bytes.size()));
+    }
+    return capnp::typeId<s::SolverResult>();
+  }
 };
 
 template <typename T>
@@ -128,9 +141,9 @@ bool is(std::uint64_t id) {
 // In the order of the TeamMessage alternatives.
 const std::vector<std::string_view>& engineTopics() {
   static const std::vector<std::string_view> kTopics = {
-      "team/plantree", "team/authority", "team/sync",  "team/ready",
-      "team/role",     "team/info",      "team/query", "team/announce"};
-  static_assert(std::variant_size_v<TeamMessage> == 8);
+      "team/plantree", "team/authority", "team/sync",     "team/ready", "team/role",
+      "team/info",     "team/query",     "team/announce", "team/solver"};
+  static_assert(std::variant_size_v<TeamMessage> == 9);
   return kTopics;
 }
 
@@ -143,7 +156,8 @@ const std::vector<std::uint64_t>& engineSchemaIds() {
       capnp::typeId<s::PlanTreeInfo>(), capnp::typeId<s::AllocationAuthorityInfo>(),
       capnp::typeId<s::SyncTalk>(),     capnp::typeId<s::SyncReady>(),
       capnp::typeId<s::RoleSwitch>(),   capnp::typeId<s::EngineInfo>(),
-      capnp::typeId<s::AgentQuery>(),   capnp::typeId<s::AgentAnnouncement>()};
+      capnp::typeId<s::AgentQuery>(),   capnp::typeId<s::AgentAnnouncement>(),
+      capnp::typeId<s::SolverResult>()};
   return kIds;
 }
 
@@ -215,6 +229,18 @@ std::optional<TeamMessage> decode(std::uint64_t id, capnp::MessageReader& reader
         AgentId(r.getSenderId()), r.getSenderName(), r.getPlanHash(), r.getRoleId(), {}};
     for (const auto c : r.getCapabilities()) {
       m.capabilities[c.getKey()] = c.getValue();
+    }
+    return m;
+  }
+  if (is<s::SolverResult>(id)) {
+    const auto r = reader.getRoot<s::SolverResult>();
+    SolverResult m{AgentId(r.getSenderId()), {}};
+    for (const auto v : r.getVars()) {
+      const auto bytes = v.getValue();
+      if (bytes.size() == 0) {
+        return std::nullopt;  // no sort byte: not ours
+      }
+      m.vars.push_back(SolverVar{v.getId(), bytes[0], {bytes.begin() + 1, bytes.end()}});
     }
     return m;
   }

@@ -13,6 +13,7 @@
 
 #include "NetTestSupport.hpp"
 #include "knowteam/core/SystemClock.hpp"
+#include "knowteam/engine/constraints/SolverValue.hpp"
 #include "knowteam/engine/io/PlanLoader.hpp"
 #include "knowteam/engine/runtime/Engine.hpp"
 #include "knowteam/net/EngineMessageCodec.hpp"
@@ -66,7 +67,15 @@ TEST(EngineMessageCodec, EveryMessageSurvivesTheWire) {
       roundTrip(AgentAnnouncement{AgentId(9), "nine", 99, 91, {{"arm", "yes"}}}));
   EXPECT_EQ(ann.name, "nine");
   EXPECT_EQ(ann.capabilities.at("arm"), "yes");
-  for (const auto& m : std::vector<TeamMessage>{tree, a, talk, info, ann}) {
+  const auto solved = std::get<SolverResult>(roundTrip(SolverResult{
+      AgentId(10),
+      {{77, 0, SolverValue::real(2.5).encode()}, {78, 1, SolverValue::symbol("cup1").encode()}}}));
+  ASSERT_EQ(solved.vars.size(), 2u);
+  EXPECT_EQ(solved.vars[0].id, 77);
+  EXPECT_EQ(SolverValue::decode(solved.vars[0].value), SolverValue::real(2.5));
+  EXPECT_EQ(solved.vars[1].sort, 1);
+  EXPECT_EQ(SolverValue::decode(solved.vars[1].value), SolverValue::symbol("cup1"));
+  for (const auto& m : std::vector<TeamMessage>{tree, a, talk, info, ann, solved}) {
     EXPECT_EQ(topicOf(m).substr(0, 5), "team/");
   }
 }

@@ -8,10 +8,14 @@
 #include <string>
 
 #include "knowteam/core/Clock.hpp"
+#include "knowteam/engine/constraints/Query.hpp"
 #include "knowteam/engine/model/Behaviour.hpp"
 #include "knowteam/engine/runtime/Blackboard.hpp"
 
 namespace knowteam::engine {
+
+class QueryService;
+class RunningPlan;
 
 // What a running behaviour sees: its model element, its parameters (the behaviour configuration
 // of this occurrence, thesis §3.2.1), its blackboard, the world blackboard and the clock. It
@@ -37,6 +41,13 @@ class BehaviourContext {
   TimePoint startTime() const { return started_; }
   std::size_t runs() const { return runs_; }
 
+  // Values for variables from the solver registered under query.solver (Engine::registerSolver):
+  // the engine composes one problem from the active constraints of this behaviour and every plan
+  // above it (thesis §3.2.4) and the solver answers. Never throws: a failure is in the result.
+  QueryResult solve(const Query& query);
+  // Whether the same problem has a solution (no optimisation).
+  bool existsSolution(const Query& query);
+
   void succeed() { outcome_.store(1); }
   void fail() { outcome_.store(2); }
   // 0: still running, 1: succeeded, 2: failed.
@@ -44,6 +55,10 @@ class BehaviourContext {
 
  private:
   friend class BehaviourRun;
+  friend class RuleBook;
+  // The engine is stopping this behaviour: a query waiting for the engine gives up.
+  void requestStop();
+
   const model::Behaviour& behaviour_;
   std::map<std::string, nlohmann::json> parameters_;
   std::shared_ptr<Blackboard> blackboard_;
@@ -52,6 +67,9 @@ class BehaviourContext {
   TimePoint started_;
   std::size_t runs_ = 0;
   std::atomic<int> outcome_{0};
+  QueryService* queries_ = nullptr;  // set by the engine; null: no queries (e.g. in unit tests)
+  const RunningPlan* node_ = nullptr;
+  std::atomic<bool> stopping_{false};
 };
 
 // A domain-specific behaviour. initialise() when it starts, run() at its frequency while it

@@ -13,6 +13,7 @@
 #include "knowteam/core/Logger.hpp"
 #include "knowteam/engine/allocation/RoleAllocator.hpp"
 #include "knowteam/engine/allocation/TaskAllocator.hpp"
+#include "knowteam/engine/constraints/Solver.hpp"
 #include "knowteam/engine/model/Model.hpp"
 #include "knowteam/engine/runtime/EngineOptions.hpp"
 #include "knowteam/engine/runtime/ImplementationRegistry.hpp"
@@ -25,6 +26,7 @@
 namespace knowteam::engine {
 
 class RuleBook;
+class QueryService;
 
 // The seams an engine is built with; null members get the single-agent defaults. They are not
 // owned and must outlive the engine.
@@ -63,6 +65,11 @@ class Engine {
 
   // The team changed (agents joined or left, capabilities changed): RoleAlloc applies next.
   void notifyTeamChanged();
+  // Makes `solver` answer behaviours' queries for `name` (BehaviourContext::solve), replacing one
+  // registered before under that name; any thread, any time. The engine knows solvers only
+  // through the Solver interface.
+  void registerSolver(std::string name, std::shared_ptr<Solver> solver);
+
   // The local agent's capabilities changed (e.g. a broken arm): announced, and RoleAlloc
   // applies next in the whole team.
   void setCapabilities(std::map<std::string, std::string> capabilities);
@@ -94,6 +101,7 @@ class Engine {
   std::unique_ptr<RoleAllocator> ownRoleAllocator_;
   std::unique_ptr<SyncModule> ownSyncModule_;
   EngineSeams seams_;
+  std::unique_ptr<QueryService> queries_;  // outlives rules_ (behaviours hold it)
   std::unique_ptr<RuleBook> rules_;
 
   mutable std::mutex mutex_;

@@ -60,6 +60,10 @@ struct EngineOptions {
   Duration conflictTimeout = std::chrono::milliseconds(300);
   Duration authorityHold = std::chrono::seconds(2);
   SyncOptions sync;  // synchronised transitions (TeamSyncModule)
+  // Solver results (thesis §6.2): how often this agent shares what its queries found, and how long
+  // a result (its own or a teammate's) counts before it is forgotten.
+  Duration solverResultPeriod = std::chrono::milliseconds(100);
+  Duration solverResultLifetime = std::chrono::seconds(1);
 };
 
 }  // namespace knowteam::engine

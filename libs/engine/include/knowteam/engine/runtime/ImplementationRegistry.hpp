@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "knowteam/engine/constraints/Solver.hpp"
 #include "knowteam/engine/runtime/Behaviour.hpp"
 #include "knowteam/engine/runtime/Condition.hpp"
 #include "knowteam/engine/runtime/UtilityFunction.hpp"
@@ -20,6 +21,8 @@ class ImplementationRegistry {
   using BehaviourFactory = std::function<std::unique_ptr<Behaviour>()>;
   using ConditionFactory = std::function<std::unique_ptr<Condition>()>;
   using UtilityFactory = std::function<std::unique_ptr<UtilityFunction>()>;
+  // A condition's constraint written in C++ for one solver (the Default plugin's code).
+  using ConstraintFactory = std::function<std::shared_ptr<const Constraint>()>;
 
   // With the standard conditions and the generic behaviours already registered.
   static ImplementationRegistry withStandardLibrary();
@@ -27,11 +30,14 @@ class ImplementationRegistry {
   void addBehaviour(std::string key, BehaviourFactory factory);
   void addCondition(std::string key, ConditionFactory factory);
   void addUtility(std::string key, UtilityFactory factory);
+  // Keyed like conditions: the condition's name, then its id.
+  void addConstraint(std::string key, ConstraintFactory factory);
 
   // nullptr when nothing is registered under any of the keys.
   const BehaviourFactory* findBehaviour(const std::vector<std::string>& keys) const;
   const ConditionFactory* findCondition(const std::vector<std::string>& keys) const;
   const UtilityFactory* findUtility(const std::vector<std::string>& keys) const;
+  const ConstraintFactory* findConstraint(const std::vector<std::string>& keys) const;
 
   std::vector<std::string> behaviourNames() const;
   std::vector<std::string> conditionNames() const;
@@ -40,6 +46,7 @@ class ImplementationRegistry {
   std::map<std::string, BehaviourFactory> behaviours_;
   std::map<std::string, ConditionFactory> conditions_;
   std::map<std::string, UtilityFactory> utilities_;
+  std::map<std::string, ConstraintFactory> constraints_;
 };
 
 }  // namespace knowteam::engine

@@ -53,6 +53,10 @@ class RunningPlan {
   // The agent holds no task of this plan: every entry point it may take is full (it waits, and
   // Adapt gives it one when room frees up).
   bool idle() const { return idle_; }
+  // Preconditions of the transitions the agent passed in this plan: their constraints stay active
+  // while the plan runs, even when the agent goes back (thesis §3.2.4). The plan's own (and a
+  // behaviour's) pre- and runtime conditions are active implicitly.
+  const std::vector<const model::Condition*>& activatedConditions() const { return activated_; }
   // "ServeMaster/Operate/Serve"
   std::string path() const;
 
@@ -76,6 +80,7 @@ class RunningPlan {
   TimePoint stateEntered_{};
   TimePoint lastAdapt_{};
   std::set<const model::EntryPoint*> succeeded_;
+  std::vector<const model::Condition*> activated_;
   double utility_ = 0.0;
 
   bool allocationNeeded_ = false;

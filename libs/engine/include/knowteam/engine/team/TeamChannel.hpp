@@ -90,8 +90,22 @@ struct AgentAnnouncement {
   std::map<std::string, std::string> capabilities;
 };
 
-using TeamMessage = std::variant<PlanTreeInfo, AllocationAuthorityInfo, SyncTalk, SyncReady,
-                                 RoleSwitch, EngineInfo, AgentQuery, AgentAnnouncement>;
+// Values a solver found, shared with the team periodically (thesis §6.2): teammates seed their own
+// search with them and keep agreed values. `id` is the model variable of a free variable (sort 0),
+// or the quantifier of an agent variable with the index of its sort; the value is the sender's own.
+struct SolverVar {
+  model::ElementId id = 0;
+  std::uint8_t sort = 0;
+  std::vector<std::uint8_t> value;  // SolverValue::encode()
+};
+struct SolverResult {
+  AgentId sender;
+  std::vector<SolverVar> vars;
+};
+
+using TeamMessage =
+    std::variant<PlanTreeInfo, AllocationAuthorityInfo, SyncTalk, SyncReady, RoleSwitch, EngineInfo,
+                 AgentQuery, AgentAnnouncement, SolverResult>;
 
 AgentId senderOf(const TeamMessage& message);
 const char* typeName(const TeamMessage& message);

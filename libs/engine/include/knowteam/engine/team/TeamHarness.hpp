@@ -28,6 +28,9 @@ class TeamHarness {
   Engine& add(AgentId agent, EngineOptions options);
   // The same, on another model (an agent with another plan set).
   Engine& add(AgentId agent, EngineOptions options, const model::Model& model);
+  // The same with its own implementations (which must outlive the harness).
+  Engine& add(AgentId agent, EngineOptions options, const model::Model& model,
+              const ImplementationRegistry& registry);
   // Where engines added from now on log (each as "agent-<id>"); none by default.
   void setLogSink(std::shared_ptr<LogSink> sink) { sink_ = std::move(sink); }
   // The agent goes silent and leaves (switched off, crashed): no goodbye.
