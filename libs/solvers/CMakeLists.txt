@@ -40,6 +40,14 @@ knowteam_add_test(solvers_engine_tests LABEL constraints
     tests/SimpleSolverTest.cpp
   DEPS knowteam::solvers_engine)
 
+# With a real Engine (libs/engine/tests' fixture and plan builder).
+knowteam_add_test(solvers_engine_e2e_tests LABEL constraints
+  SOURCES tests/EngineSolversTest.cpp
+  DEPS knowteam::solvers_engine nlohmann_json::nlohmann_json)
+if(TARGET solvers_engine_e2e_tests)
+  target_include_directories(solvers_engine_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/engine/tests)
+endif()
+
 knowteam_add_fuzzer(fuzz_csp_expression LABEL constraints RUNS 200000 SECONDS 30
   SOURCES fuzz/ExpressionFuzzer.cpp
   DEPS knowteam::solvers)
