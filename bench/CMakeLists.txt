@@ -73,6 +73,7 @@ knowteam_add_bench(srsim_tick srsim_tick.cpp)
 target_link_libraries(srsim_tick PRIVATE knowteam::servicerobots)
 target_compile_definitions(srsim_tick PRIVATE KNOWTEAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 
-# solvers/asp: ASP query latency through the ASP solver against a direct extension query (issue 6).
+# solvers/asp: ASP query latency through the engine and the ASP solver against a direct extension
+# query (issue 6).
 knowteam_add_bench(asp_query asp_query.cpp)
 target_link_libraries(asp_query PRIVATE knowteam::solvers_asp)

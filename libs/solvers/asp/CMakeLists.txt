@@ -23,3 +23,12 @@ if(TARGET solvers_asp_tests)
   target_include_directories(solvers_asp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_precompile_headers(solvers_asp_tests PRIVATE <clingo.hh>)
 endif()
+
+# End to end through an engine; plans are written with the engine tests' PlanSet.
+knowteam_add_test(solvers_asp_engine_tests LABEL constraints
+  SOURCES tests/AspEngineTest.cpp
+  DEPS knowteam::solvers_asp nlohmann_json::nlohmann_json)
+if(TARGET solvers_asp_engine_tests)
+  target_include_directories(solvers_asp_engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/libs/engine/tests)
+  target_precompile_headers(solvers_asp_engine_tests PRIVATE <clingo.hh>)
+endif()
