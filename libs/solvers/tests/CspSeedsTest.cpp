@@ -85,3 +85,16 @@ TEST(CspEngineSolverSeeds, WithoutSeedsTheAnswerDependsOnlyOnTheOptionsSeed) {
   EXPECT_NE(seeded.solve(), a.solve());
   EXPECT_EQ(seeded.solve(), std::make_pair(8.0, 1.0));
 }
+
+TEST(SeedClusters, AmongEqualSizesTheLowestAgentIdComesFirst) {
+  const std::vector<SeedVote> votes{
+      {AgentId(3), {{0, 1.0}}},
+      {AgentId(2), {{0, 5.0}}},
+      {AgentId(4), {{0, 9.0}}},
+  };
+  const auto clusters = clusterSeeds(votes, 0.1);
+  ASSERT_EQ(clusters.size(), 3U);
+  EXPECT_EQ(clusters[0].agents, (std::vector<AgentId>{AgentId(2)}));
+  EXPECT_EQ(clusters[1].agents, (std::vector<AgentId>{AgentId(3)}));
+  EXPECT_EQ(clusters[2].agents, (std::vector<AgentId>{AgentId(4)}));
+}

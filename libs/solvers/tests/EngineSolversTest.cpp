@@ -206,5 +206,68 @@ TEST(CspThroughTheEngine, ThreeAgentsChoosePositionsAtLeastDApart) {
   }
 }
 
+// Consensus (thesis §6.2): three agents with differently seeded CSP solvers first find different
+// values for the free variable X; with every teammate's shared value as a seed (the biggest
+// cluster, the lowest agent id among equals) they settle on one value.
+TEST(CspThroughTheEngine, TeammatesSettleOnOneValueThroughSharedSeeds) {
+  PlanSet plans;
+  plans.behaviour(600, "Ask", 10);
+  auto& meet = plans.plan(100, "Meet", true, nullptr,
+                          constraint(150, "Where", "CSP", "X in [0, 10]; X * X >= 4", {1001}));
+  meet["variables"] = {{{"id", 1001}, {"name", "X"}, {"variableType", "double"}}};
+  plans.ep(100, 101, 110, kTaskT, 0, 10);
+  plans.state(100, 110, "S", "State", {600});
+  auto model = plans.load();
+  ASSERT_NE(model, nullptr);
+
+  std::map<AgentId, std::unique_ptr<Asker>> askers;
+  std::vector<std::unique_ptr<ImplementationRegistry>> registries;
+  std::map<AgentId, std::vector<double>> answers;  // every distinct answer of each agent
+  TeamHarness harness(*model, ImplementationRegistry::withStandardLibrary(), 11);
+  for (int i = 1; i <= 3; ++i) {
+    auto& asker = askers[AgentId(i)];
+    asker = std::make_unique<Asker>();
+    asker->solver = "csp";
+    asker->variables = {"X"};
+    auto registry =
+        std::make_unique<ImplementationRegistry>(ImplementationRegistry::withStandardLibrary());
+    registry->addBehaviour("Ask",
+                           [a = asker.get()] { return std::make_unique<AskingBehaviour>(*a); });
+    solvers::csp::CspEngineOptions options;
+    options.csp.seed = static_cast<std::uint64_t>(100 + i);
+    EngineOptions o;
+    o.agent = AgentId(i);
+    o.masterPlan = "Meet";
+    o.defaultCondition = "AlwaysTrue";
+    harness.add(AgentId(i), o, *model, *registry)
+        .registerSolver("csp", std::make_shared<CspEngineSolver>(options));
+    registries.push_back(std::move(registry));
+  }
+  const auto agreed = [&] {
+    std::optional<double> first;
+    for (auto& [id, a] : askers) {
+      const auto r = a->get();
+      if (!r.found) {
+        return false;
+      }
+      auto& seen = answers[id];
+      if (seen.empty() || seen.back() != *r.number("X")) {
+        seen.push_back(*r.number("X"));
+      }
+      if (first && std::abs(*first - *r.number("X")) > 1e-9) {
+        return false;
+      }
+      first = r.number("X");
+    }
+    return true;
+  };
+  ASSERT_TRUE(harness.runUntil(agreed, 10s));
+  // They did not start out agreeing: the agreed value is agent 1's first answer.
+  const double value = *askers.at(AgentId(1))->get().number("X");
+  EXPECT_GE(value, 2.0);
+  EXPECT_NE(answers.at(AgentId(2)).front(), answers.at(AgentId(1)).front());
+  EXPECT_NEAR(answers.at(AgentId(1)).front(), value, 1e-9);
+}
+
 }  // namespace
 }  // namespace knowteam::engine::testing

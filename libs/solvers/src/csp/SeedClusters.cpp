@@ -55,8 +55,16 @@ std::vector<SeedCluster> clusterSeeds(const std::vector<SeedVote>& votes, double
       building.emplace_back().add(vote);
     }
   }
-  std::stable_sort(building.begin(), building.end(), [](const Building& a, const Building& b) {
-    return a.agents.size() > b.agents.size();
+  // Biggest first; among equal sizes the one with the lowest agent id, so that agents whose
+  // proposals all differ still settle on one (that of the lowest id) in the next round.
+  const auto lowest = [](const Building& b) {
+    return *std::min_element(b.agents.begin(), b.agents.end());
+  };
+  std::stable_sort(building.begin(), building.end(), [&](const Building& a, const Building& b) {
+    if (a.agents.size() != b.agents.size()) {
+      return a.agents.size() > b.agents.size();
+    }
+    return lowest(a) < lowest(b);
   });
   std::vector<SeedCluster> out;
   out.reserve(building.size());

@@ -22,8 +22,8 @@ struct SeedCluster {
 
 // Clusters the votes for consensus in the team (as ALICA's result store does): a vote joins the
 // first cluster whose means it matches within `tolerance` on every variable both have (at least
-// one), else it starts one. Clusters come back biggest first; among equal sizes in the order
-// their first vote was given. Deterministic.
+// one), else it starts one. Clusters come back biggest first; among equal sizes the one with the
+// lowest agent id first, so that a team whose proposals all differ settles on one. Deterministic.
 std::vector<SeedCluster> clusterSeeds(const std::vector<SeedVote>& votes, double tolerance);
 
 }  // namespace knowteam::solvers::csp
