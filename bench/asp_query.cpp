@@ -1,10 +1,10 @@
 // ASP query latency (issue 6): the same query through a behaviour of a running engine
 // (BehaviourContext::solve: the engine composes the problem from CleanUp, the Transport plantype
 // and TransportHeavy, thesis Figure 3.10, and calls the registered AspSolver), through the ASP
-// solver alone (AspSolver::getSolution on the hand-composed problem) and as a direct extension
-// query on the knowledge base (extend the same rules, solve, read the answer, unregister),
-// interleaved run by run so that all see the same machine. Median and p95 over RUNS calls; the
-// ratios of the medians in the same run.
+// solver alone (AspSolver::getSolution on the hand-composed problem; with its query kept between
+// calls, the default, and without) and as a direct extension query on the knowledge base (extend
+// the same rules, solve, read the answer, unregister), interleaved run by run so that all see the
+// same machine. Median and p95 over RUNS calls; the ratios of the medians in the same run.
 //   build/bin/bench/asp_query [OUTDIR] [RUNS] [OBJECTS]
 #include <algorithm>
 #include <chrono>
@@ -28,12 +28,24 @@ using Steady = std::chrono::steady_clock;
 
 namespace {
 
+std::size_t weightOf(std::size_t object) {
+  return 1 + (object * 7) % 50;
+}
+
+std::size_t heaviestWithHandle(std::size_t objects) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < objects; i += 3) {
+    out = std::max(out, weightOf(i));
+  }
+  return out;
+}
+
 // OBJECTS objects with weights; every third has a handle.
 void loadWorld(kb::KnowledgeBase& kb, std::size_t objects) {
   std::string program;
   for (std::size_t i = 0; i < objects; ++i) {
     const auto o = "o" + std::to_string(i);
-    program += "object(" + o + "). weight(" + o + "," + std::to_string(1 + (i * 7) % 50) + "). ";
+    program += "object(" + o + "). weight(" + o + "," + std::to_string(weightOf(i)) + "). ";
     if (i % 3 == 0) {
       program += "#external hasHandle(" + o + "). ";
     }
@@ -186,7 +198,8 @@ int main(int argc, char** argv) {
   const std::size_t objects = argc > 3 ? std::stoul(argv[3]) : 300;
   kb::KnowledgeBase kb;
   loadWorld(kb, objects);
-  solvers::asp::AspSolver solver(kb);
+  solvers::asp::AspSolver solver(kb);  // keeps the composed query between calls (the default)
+  solvers::asp::AspSolver uncached(kb, solvers::asp::AspSolverOptions{.cachedQueries = 0});
 
   bench::Table table("asp_query");
   nlohmann::json out = {{"runs", runs}, {"objects", objects}, {"cases", nlohmann::json::array()}};
@@ -213,11 +226,16 @@ int main(int argc, char** argv) {
     options.models = 1;
     options.optimalOnly = optimise;
     std::string lastSolver;
+    std::string lastUncached;
     std::string lastDirect;
     std::string lastEngine;
     const auto viaSolver = [&] {
       const auto s = solver.getSolution(transport.problem);
       lastSolver = s.found ? s.values[0]->toString() : "-";
+    };
+    const auto viaUncached = [&] {
+      const auto s = uncached.getSolution(transport.problem);
+      lastUncached = s.found ? s.values[0]->toString() : "-";
     };
     const auto direct = [&] {
       const auto id = kb.extend(rules, templates);
@@ -255,29 +273,44 @@ int main(int argc, char** argv) {
 
     for (int i = 0; i < 20; ++i) {  // warm-up
       viaSolver();
+      viaUncached();
       direct();
       viaEngine();
     }
     engineNs.clear();
     std::vector<double> solverNs;
+    std::vector<double> uncachedNs;
     std::vector<double> directNs;
     for (std::size_t i = 0; i < runs; ++i) {
       solverNs.push_back(timeOne(viaSolver));
+      uncachedNs.push_back(timeOne(viaUncached));
       directNs.push_back(timeOne(direct));
       viaEngine();
     }
-    if (lastSolver != lastDirect || lastEngine != lastDirect) {
-      std::fprintf(stderr, "the paths disagree: solver %s, direct %s, engine %s\n",
-                   lastSolver.c_str(), lastDirect.c_str(), lastEngine.c_str());
+    // Every path must pick an object with a handle, with optimisation one of the heaviest (which
+    // tuple clingo picks among equals is its choice).
+    const auto valid = [&](const std::string& chosen) {
+      if (chosen.size() < 2 || chosen[0] != 'o') {
+        return false;
+      }
+      const auto i = std::stoul(chosen.substr(1));
+      return i % 3 == 0 && (!optimise || weightOf(i) == heaviestWithHandle(objects));
+    };
+    if (!valid(lastSolver) || !valid(lastUncached) || !valid(lastDirect) || !valid(lastEngine)) {
+      std::fprintf(stderr, "a path chose wrongly: solver %s, uncached %s, direct %s, engine %s\n",
+                   lastSolver.c_str(), lastUncached.c_str(), lastDirect.c_str(),
+                   lastEngine.c_str());
       return 1;
     }
     const auto s = latencyOf(solverNs);
+    const auto u = latencyOf(uncachedNs);
     const auto d = latencyOf(directNs);
     const auto e = latencyOf(engineNs);
     const std::string suffix = optimise ? ", #maximize" : "";
     const std::string peer = "kb extension query" + suffix;
     row("BehaviourContext::solve" + suffix, e, peer, d, lastEngine);
     row("AspSolver::getSolution" + suffix, s, peer, d, lastSolver);
+    row("AspSolver::getSolution, no cache" + suffix, u, peer, d, lastUncached);
     row("BehaviourContext::solve" + suffix, e, "AspSolver::getSolution" + suffix, s, lastEngine);
   }
   table.report(bench::outputDir(argc, argv));

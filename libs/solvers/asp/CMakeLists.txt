@@ -9,6 +9,7 @@ knowteam_add_library(solvers_asp
     src/AspText.cpp
     src/AspValue.cpp
     src/AspVariables.cpp
+    src/QueryCache.cpp
   DEPS knowteam::engine knowteam::kb)
 target_precompile_headers(knowteam_solvers_asp PRIVATE <clingo.hh>)
 

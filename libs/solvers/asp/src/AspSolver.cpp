@@ -1,49 +1,31 @@
 #include "knowteam/solvers/asp/AspSolver.hpp"
 
-#include <map>
+#include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "AspQueryProgram.hpp"
 #include "AspValue.hpp"
+#include "QueryCache.hpp"
 #include "knowteam/core/Error.hpp"
 
 namespace knowteam::solvers::asp {
 
 namespace {
 
-// What the query's subscription saw: its matches after each solve that changed them.
-struct Matches {
-  std::mutex mutex;
-  std::map<std::uint64_t, std::vector<Clingo::Symbol>> bySolve;
-
-  // The matches right after solve `number`: the last change at or before it.
-  std::vector<Clingo::Symbol> at(std::uint64_t number) {
-    std::lock_guard lock(mutex);
-    auto it = bySolve.upper_bound(number);
-    if (it == bySolve.begin()) {
-      return {};
-    }
-    return std::prev(it)->second;
-  }
-};
-
-// Unregisters the temporary query however the solve ends.
-class TemporaryQuery {
+// Turns the query off again however the solve ends.
+class ActiveQuery {
  public:
-  TemporaryQuery(kb::KnowledgeBase& kb, kb::QueryId id) : kb_(kb), id_(id) {}
-  ~TemporaryQuery() {
-    try {
-      kb_.unregister(id_);
-    } catch (const std::exception&) {
-      // already gone (the knowledge base removed it); nothing left to undo
-    }
-  }
-  TemporaryQuery(const TemporaryQuery&) = delete;
-  TemporaryQuery& operator=(const TemporaryQuery&) = delete;
+  ActiveQuery(QueryCache& cache, QueryCache::Lease lease)
+      : cache_(cache), lease_(std::move(lease)) {}
+  ~ActiveQuery() { cache_.deactivate(lease_); }
+  ActiveQuery(const ActiveQuery&) = delete;
+  ActiveQuery& operator=(const ActiveQuery&) = delete;
+  const QueryCache::Lease& lease() const { return lease_; }
 
  private:
-  kb::KnowledgeBase& kb_;
-  kb::QueryId id_;
+  QueryCache& cache_;
+  QueryCache::Lease lease_;
 };
 
 kb::FilterQuery chosenTemplate(std::size_t arity) {
@@ -52,6 +34,11 @@ kb::FilterQuery chosenTemplate(std::size_t arity) {
 }
 
 }  // namespace
+
+AspSolver::AspSolver(kb::KnowledgeBase& kb, AspSolverOptions options)
+    : queries_(std::make_unique<QueryCache>(kb, options.cachedQueries)) {}
+
+AspSolver::~AspSolver() = default;
 
 std::string AspSolver::queryProgram(const engine::ConstraintProblem& problem) {
   return composeQuery(problem).rules;
@@ -78,31 +65,24 @@ engine::Solution AspSolver::solve(const engine::ConstraintProblem& problem, bool
   }
 
   std::lock_guard lock(mutex_);
-  auto matches = std::make_shared<Matches>();
-  kb::QueryId id = 0;
+  std::optional<ActiveQuery> active;
   try {
-    id = kb_.extend(
-        program.rules, chosenTemplate(program.tuple.size()), kb::Lifetime::untilUnregistered(),
-        [matches](const kb::QueryUpdate& update) {
-          std::lock_guard l(matches->mutex);
-          matches->bySolve[update.solveNumber] = update.current;
-        },
-        "ASP query");
+    active.emplace(*queries_,
+                   queries_->activate(program.rules, chosenTemplate(program.tuple.size())));
   } catch (const InputError& e) {
     throw InputError("the ASP query composed of " + program.origins +
                          " is refused by the knowledge base: " + e.message(),
                      Location::ofElement(program.origins));
   }
-  TemporaryQuery temporary(kb_, id);
   kb::SolveOptions options;
   options.models = 1;
   options.optimalOnly = optimise && program.optimises;
-  const auto result = kb_.solve(options);
+  const auto result = queries_->knowledgeBase().solve(options);
   if (result.models.empty()) {
     solution.message = "the knowledge base has no model";
     return solution;
   }
-  const auto chosen = matches->at(result.solveNumber);
+  const auto chosen = active->lease().matches->at(result.solveNumber);
   if (chosen.empty()) {
     solution.message = "no tuple satisfies the ASP constraints of " + program.origins;
     return solution;

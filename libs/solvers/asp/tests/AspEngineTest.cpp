@@ -115,5 +115,6 @@ TEST_F(AspEngineTest, BehaviourGetsOnlyObjectsWithAHandle) {
   ASSERT_GT(answers.size(), before);
   ASSERT_TRUE(answers.back().found) << answers.back().error;
   EXPECT_EQ(answers.back().symbol("XHeavy"), "vase");
-  EXPECT_TRUE(kb.registeredQueries().size() == 2u);  // the two AspConditions, no query left over
+  // The two AspConditions and the solver's one query, kept off for the next run.
+  EXPECT_EQ(kb.registeredQueries().size(), 3u);
 }

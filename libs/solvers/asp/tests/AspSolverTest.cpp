@@ -116,14 +116,65 @@ TEST_F(AspSolverTest, LocalVariablesOfDifferentPartsAreIndependent) {
 
 TEST_F(AspSolverTest, LeavesTheKnowledgeBaseAsItWas) {
   const auto before = stateOf(kb);
+  {
+    AspSolver uncached(kb, AspSolverOptions{.cachedQueries = 0});
+    ASSERT_TRUE(uncached.getSolution(build.problem()).found);
+    EXPECT_TRUE(uncached.existsSolution(build.problem()));
+    EXPECT_TRUE(kb.registeredQueries().empty());  // registered and unregistered again
+  }
   ASSERT_TRUE(solver.getSolution(build.problem()).found);
   EXPECT_TRUE(solver.existsSolution(build.problem()));
-  EXPECT_TRUE(kb.registeredQueries().empty());
   const auto after = kb.statistics();
-  EXPECT_EQ(after.extensionQueries, 0u);
-  EXPECT_EQ(after.sections, before.sections);
-  EXPECT_EQ(after.externals, before.externals);
+  EXPECT_EQ(after.extensionQueries, 1u);             // kept for the next query, but off
+  EXPECT_EQ(after.externals, before.externals + 1);  // its guard, false
   EXPECT_EQ(modelsOf(kb.solve()), before.models);
+}
+
+// Which tuple clingo picks without optimisation may change from solve to solve (its heuristics
+// learn); with a unique optimum the answer is fixed, so that is what this checks.
+TEST_F(AspSolverTest, ARepeatedQueryReusesItsExtensionQuery) {
+  build.text("utility", "object(X)\n#maximize { W,X : weight(X,W) }.", {{"X", x}});
+  EXPECT_EQ(chosen(), "box");
+  const auto sections = kb.statistics().sections;
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(chosen(), "box");
+  }
+  EXPECT_EQ(kb.statistics().extensionQueries, 1u);
+  EXPECT_EQ(kb.statistics().sections, sections);
+  // A solve of someone else in between, with the query off, does not confuse the next answer.
+  kb.solve();
+  EXPECT_EQ(chosen(), "box");
+  setHandle(kb, "box", false);
+  EXPECT_EQ(chosen(), "vase");  // externals reach the kept query
+}
+
+TEST_F(AspSolverTest, FactsGroundedAfterAKeptQueryReachTheNextOne) {
+  ProblemBuilder heaviest(solver);
+  auto* y = heaviest.variable("X");
+  heaviest.text("heaviest", "hasHandle(X), weight(X,W)\n#maximize { W,X : weight(X,W) }.",
+                {{"X", y}});
+  heaviest.query(y);
+  const auto pick = [&] {
+    const auto solution = solver.getSolution(heaviest.problem());
+    return solution.found ? solution.values[0]->toString() : "-";
+  };
+  EXPECT_EQ(pick(), "box");
+  kb.add("learnt", {}, "hasHandle(jug). weight(jug,20).", "teach.lp");
+  kb.ground("learnt");
+  EXPECT_EQ(pick(), "jug");
+  EXPECT_EQ(kb.statistics().extensionQueries, 1u);  // the stale one was replaced
+}
+
+TEST_F(AspSolverTest, KeepsAtMostTheConfiguredNumberOfQueries) {
+  AspSolver small(kb, AspSolverOptions{.cachedQueries = 2});
+  for (const char* bound : {"W < 3", "W < 5", "W < 10"}) {
+    ProblemBuilder b(small);
+    auto* y = b.variable("X");
+    b.text("light", std::string("hasHandle(X), weight(X,W), ") + bound, {{"X", y}});
+    b.query(y);
+    EXPECT_TRUE(small.existsSolution(b.problem())) << bound;
+  }
+  EXPECT_EQ(kb.statistics().extensionQueries, 2u);
 }
 
 TEST_F(AspSolverTest, BadBodyNamesItsOriginAndChangesNothing) {

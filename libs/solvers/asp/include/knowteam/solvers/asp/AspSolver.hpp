@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <mutex>
 
 #include "knowteam/engine/constraints/Solver.hpp"
@@ -7,14 +9,25 @@
 
 namespace knowteam::solvers::asp {
 
+class QueryCache;
+
+struct AspSolverOptions {
+  // Composed queries kept registered but off between uses (their guard false, so they take no
+  // part in any model): a behaviour asking the same problem again skips registering and grounding
+  // it. A kept query is registered anew once the knowledge base has grounded anything since.
+  // 0: every query is registered and unregistered again.
+  std::size_t cachedQueries = 8;
+};
+
 // The ASP knowledge base as a solver (thesis ch. 7, §6.2). Constraints are ASP rule bodies on
 // conditions with pluginName "ASP" (or an AspConstraint as the part's code); a query becomes ONE
 // extension query on the agent's knowledge base:
 //   knowteam_sol(KT_0,..,KT_n) :- body_1, .., body_k.
 //   1 { knowteam_chosen(KT_0,..,KT_n) : knowteam_sol(KT_0,..,KT_n) } 1 :- knowteam_sol(_,..,_).
 //   #minimize { .. : .., knowteam_chosen(KT_0,..,KT_n) }.   (each optimisation statement)
-// solved once for one (optimal) model and unregistered again, so the knowledge base's program is
-// as before (its guard released; the latest snapshot is that solve's). existsSolution: a tuple is
+// solved once for one (optimal) model and turned off again (kept for the next identical query,
+// AspSolverOptions::cachedQueries) or unregistered, so the knowledge base's models are as before
+// (the latest snapshot is that solve's). existsSolution: a tuple is
 // chosen in the model found; getSolution: the (optimal) model's tuple, clingo numbers as
 // SolverValue::integer, every other symbol (strings too) as SolverValue::symbol.
 // A part it cannot read throws InputError naming the part's origin, before the knowledge base is
@@ -22,7 +35,10 @@ namespace knowteam::solvers::asp {
 class AspSolver : public engine::Solver {
  public:
   // The knowledge base must outlive the solver.
-  explicit AspSolver(kb::KnowledgeBase& kb) : kb_(kb) {}
+  explicit AspSolver(kb::KnowledgeBase& kb, AspSolverOptions options = {});
+  ~AspSolver() override;  // unregisters the queries it kept
+  AspSolver(const AspSolver&) = delete;
+  AspSolver& operator=(const AspSolver&) = delete;
 
   bool existsSolution(const engine::ConstraintProblem& problem) override;
   engine::Solution getSolution(const engine::ConstraintProblem& problem) override;
@@ -33,8 +49,8 @@ class AspSolver : public engine::Solver {
  private:
   engine::Solution solve(const engine::ConstraintProblem& problem, bool optimise);
 
-  kb::KnowledgeBase& kb_;
   std::mutex mutex_;
+  std::unique_ptr<QueryCache> queries_;
 };
 
 }  // namespace knowteam::solvers::asp
