@@ -27,9 +27,12 @@ struct AspSolverOptions {
 //   #minimize { .. : .., knowteam_chosen(KT_0,..,KT_n) }.   (each optimisation statement)
 // solved once for one (optimal) model and turned off again (kept for the next identical query,
 // AspSolverOptions::cachedQueries) or unregistered, so the knowledge base's models are as before
-// (the latest snapshot is that solve's). existsSolution: a tuple is
-// chosen in the model found; getSolution: the (optimal) model's tuple, clingo numbers as
-// SolverValue::integer, every other symbol (strings too) as SolverValue::symbol.
+// (the latest snapshot is that solve's). existsSolution: a tuple is chosen in the model found;
+// getSolution: the (optimal) model's tuple, clingo numbers as SolverValue::integer, every other
+// symbol (strings too) as SolverValue::symbol. Which of several equally good tuples is chosen is
+// clingo's choice and may differ from call to call (its heuristics learn across solves); an
+// optimisation statement with a unique optimum fixes it. The first model decides: for a
+// knowledge base with several answer sets, one without a tuple may come first.
 // A part it cannot read throws InputError naming the part's origin, before the knowledge base is
 // touched. Thread-safe: queries on one solver run one after the other.
 class AspSolver : public engine::Solver {
