@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "ProblemBuilder.hpp"
 #include "knowteam/core/Error.hpp"
@@ -222,4 +223,28 @@ TEST(CspEngineSolver, ReadsTheSimpleSolversFiniteDomainsOfNumbers) {
 
   b.textPart("Simple", "x in {1, cup}", {x}, {}, "origin Symbols");
   EXPECT_THROW(solver.getSolution(b.problem), InputError);
+}
+
+TEST(CspEngineSolver, BehaviourThreadsMayAskAtOnce) {
+  CspEngineSolver solver;
+  ProblemBuilder b(solver);
+  auto* x = b.variable("x");
+  auto* y = b.variable("y");
+  b.textPart("CSP", "x in [0, 10]; y in [0, 10]; (x - 3)^2 + (y - 4)^2 <= 1; maximise x", {x, y});
+  const auto expected = solver.getSolution(b.problem).values;
+  std::vector<std::vector<std::optional<engine::SolverValue>>> got(2);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < got.size(); ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 10; ++i) {
+        got[t] = solver.getSolution(b.problem).values;
+      }
+    });
+  }
+  for (auto& t : threads) {
+    t.join();
+  }
+  for (const auto& g : got) {
+    EXPECT_EQ(g, expected);
+  }
 }
