@@ -4,6 +4,7 @@
 // of the interface: what they see is what the engine composed.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <mutex>
 
 #include "EngineFixture.hpp"
@@ -78,7 +79,7 @@ struct Asker {
   std::vector<std::string> variables;
   std::mutex mutex;
   QueryResult last;
-  int answered = 0;
+  std::atomic<int> answered{0};
   QueryResult get() {
     std::lock_guard lock(mutex);
     return last;

@@ -52,6 +52,7 @@ class Team : public ::testing::Test {
   }
 
   void start(LinkFaults faults = {}, std::uint64_t seed = 1) {
+    harness.reset();  // a second start: the old team goes before the model it runs on
     model = plans.load();
     ASSERT_NE(model, nullptr);
     harness = std::make_unique<TeamHarness>(*model, registry, seed, faults);
