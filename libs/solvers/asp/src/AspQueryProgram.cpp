@@ -94,8 +94,13 @@ std::vector<Copy> copiesOf(const ConstraintPart& part, const std::vector<std::st
                                   "letter)");
       }
     }
+    // A sort the text uses stands for every agent's copy; the engine also names the agent's own
+    // copy by it (ConstraintPart::names), a free variable of that name shadows it.
     const bool usesIt = std::any_of(sorts.begin(), sorts.end(), [&](const std::string& s) {
-      return !part.names.contains(s) && std::find(used.begin(), used.end(), s) != used.end();
+      const auto named = part.names.find(s);
+      const bool free = named != part.names.end() && named->second != nullptr &&
+                        named->second->description().quantifier != q.quantifier;
+      return !free && std::find(used.begin(), used.end(), s) != used.end();
     });
     if (!usesIt) {
       continue;
@@ -214,10 +219,10 @@ AspQueryProgram composeQuery(const ConstraintProblem& problem) {
           return std::string(token);
         }
         const SolverVariable* variable = nullptr;
-        if (const auto it = part.names.find(token); it != part.names.end()) {
-          variable = it->second;
-        } else if (const auto s = copy.sorts.find(token); s != copy.sorts.end()) {
+        if (const auto s = copy.sorts.find(token); s != copy.sorts.end()) {
           variable = s->second;
+        } else if (const auto it = part.names.find(token); it != part.names.end()) {
+          variable = it->second;
         }
         if (variable != nullptr) {
           const auto index = indexOf(part, problem, variable, token);

@@ -60,6 +60,18 @@ TEST_F(AspQueryProgramTest, ExpandsAQuantifiedSortOncePerAgent) {
   EXPECT_EQ(program.tuple, (std::vector<std::size_t>{0, 1}));
 }
 
+// The engine names the agent's own copy by the sort too; the text still means every copy.
+TEST_F(AspQueryProgramTest, ASortNamedForTheOwnCopyStillStandsForEveryAgent) {
+  auto& q = build.quantifier({"X"});
+  auto* a = build.agentVariable(q, "X", AgentId(1));
+  auto* b = build.agentVariable(q, "X", AgentId(2));
+  auto& part = build.text("Transport", "hasHandle(X)", {{"X", a}});
+  part.quantified.push_back({&q, {{AgentId(1), {a}}, {AgentId(2), {b}}}});
+  const auto program = composeQuery(build.problem());
+  EXPECT_NE(program.rules.find("hasHandle(KT_0),\n  hasHandle(KT_1)"), std::string::npos)
+      << program.rules;
+}
+
 TEST_F(AspQueryProgramTest, RefusesWhatIsNoAspConstraint) {
   auto* x = build.variable("x");
   build.text("runtime condition 'Near' (7) of Approach", "near(x)", {{"x", x}});
