@@ -283,8 +283,15 @@ int main(int argc, char** argv) {
     std::vector<double> directNs;
     for (std::size_t i = 0; i < runs; ++i) {
       solverNs.push_back(timeOne(viaSolver));
-      uncachedNs.push_back(timeOne(viaUncached));
-      directNs.push_back(timeOne(direct));
+      // Alternately first: the knowledge base compacts after every 256 removed queries, inside
+      // one of the two unregister calls, and would otherwise always hit the same path.
+      if (i % 2 == 0) {
+        uncachedNs.push_back(timeOne(viaUncached));
+        directNs.push_back(timeOne(direct));
+      } else {
+        directNs.push_back(timeOne(direct));
+        uncachedNs.push_back(timeOne(viaUncached));
+      }
       viaEngine();
     }
     // Every path must pick an object with a handle, with optimisation one of the heaviest (which
