@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <thread>
 
 #include "KbState.hpp"
 #include "ProblemBuilder.hpp"
@@ -281,4 +282,28 @@ TEST_F(AspSolverTest, QuantifiedVariablesGiveOneValuePerAgent) {
   setHandle(kb, "cup", false);
   setHandle(kb, "box", false);
   EXPECT_FALSE(solver.existsSolution(b.problem()));
+}
+
+// Behaviours query from their own threads: one solver serialises them, every answer is valid.
+TEST_F(AspSolverTest, QueriesFromSeveralThreadsEachGetAValidAnswer) {
+  const std::set<std::string> withHandle{"cup", "box", "vase"};
+  std::vector<std::string> answers[3];
+  {
+    std::vector<std::jthread> threads;
+    for (auto& out : answers) {
+      threads.emplace_back([&] {
+        for (int i = 0; i < 10; ++i) {
+          const auto solution = solver.getSolution(build.problem());
+          out.push_back(solution.found ? *solution.values[0]->asSymbol() : "-");
+        }
+      });
+    }
+  }
+  for (const auto& out : answers) {
+    ASSERT_EQ(out.size(), 10u);
+    for (const auto& a : out) {
+      EXPECT_TRUE(withHandle.contains(a)) << a;
+    }
+  }
+  EXPECT_EQ(kb.statistics().extensionQueries, 1u);
 }
