@@ -12,6 +12,7 @@ void addKbCommands(CLI::App& app);
 void addKeysCommands(CLI::App& app);
 void addNetCommands(CLI::App& app);
 void addPlanCommands(CLI::App& app);
+void addSrsimCommands(CLI::App& app);
 void addWumpusCommands(CLI::App& app);
 void addStudioCommands(CLI::App& app);
 

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   knowteam::cli::addPlanCommands(app);
   knowteam::cli::addDialogueCommands(app);
   knowteam::cli::addWumpusCommands(app);
+  knowteam::cli::addSrsimCommands(app);
   knowteam::cli::addStudioCommands(app);
 
   try {

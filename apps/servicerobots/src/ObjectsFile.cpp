@@ -131,6 +131,10 @@ class Parser {
         fail(std::string(key) + " = '" + std::string(value) + "' is not an integer");
       return *v;
     };
+    const bool repeated = (key == "type" && b.haveType) || (key == "x" && b.haveX) ||
+                          (key == "y" && b.haveY) || (key == "open" && b.haveOpen);
+    if (repeated)
+      fail("'" + std::string(key) + "' is given twice");
     if (key == "type") {
       bool known = false;
       for (const auto& [t, n] : kTypes)

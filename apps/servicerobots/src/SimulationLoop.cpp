@@ -5,7 +5,8 @@
 namespace knowteam::servicerobots {
 
 SimulationLoop::SimulationLoop(Clock& clock, Duration period, std::function<void()> step)
-    : clock_(clock), period_(period), step_(std::move(step)) {
+    : clock_(clock), period_(period), state_(std::make_shared<State>()) {
+  state_->step = std::move(step);
   if (period_ <= Duration::zero())
     throw InputError("the simulation period must be positive");
 }
@@ -17,13 +18,22 @@ SimulationLoop::~SimulationLoop() {
 void SimulationLoop::start() {
   if (timer_.active())
     return;
-  timer_ = clock_.startPeriodic(period_, [this] {
-    step_();
-    ++steps_;
+  {
+    std::lock_guard lock(state_->mutex);
+    state_->stopped = false;
+  }
+  timer_ = clock_.startPeriodic(period_, [state = state_] {
+    std::lock_guard lock(state->mutex);
+    if (state->stopped)
+      return;
+    state->step();
+    ++state->steps;
   });
 }
 
 void SimulationLoop::stop() {
+  std::lock_guard lock(state_->mutex);  // waits for a step that is running
+  state_->stopped = true;
   timer_.cancel();
 }
 

@@ -67,6 +67,8 @@ void SimulatorServer::publish(const std::vector<Event>& events) {
       toWire(e, message.initRoot<schema::WorldEvent>());
       publisher_.publish<schema::WorldEvent>(kEventTopic, message);
     }
+    if (options_.onEvent)
+      options_.onEvent(e);
   }
 }
 

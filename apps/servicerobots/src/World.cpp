@@ -7,8 +7,9 @@
 namespace knowteam::servicerobots {
 
 namespace {
-template <typename T>
-T* findById(std::vector<T>& items, int id) {
+// T* or const T*, as the vector is.
+template <typename Items>
+auto findById(Items& items, int id) -> decltype(&items.front()) {
   for (auto& item : items)
     if (item.id == id)
       return &item;
@@ -84,13 +85,13 @@ World::World(GridMap map, const std::vector<ObjectSpec>& objects, const std::str
 }
 
 const Agent* World::agent(int id) const {
-  return const_cast<World*>(this)->agentMut(id);
+  return findById(agents_, id);
 }
 const Door* World::door(int id) const {
-  return const_cast<World*>(this)->doorMut(id);
+  return findById(doors_, id);
 }
 const Cup* World::cup(int id) const {
-  return const_cast<World*>(this)->cupMut(id);
+  return findById(cups_, id);
 }
 Agent* World::agentMut(int id) {
   return findById(agents_, id);

@@ -59,6 +59,8 @@ TEST(ObjectsFile, BrokenFilesSayWhereAndWhat) {
   expectError("[Objects]\n  [7]\n  type = cup_red\n  open = true\n  x = 1\n  y = 1\n  [!7]\n",
               "only doors have 'open'");
   expectError("[Objects]\n  [7]\n  type = door\n  open = maybe\n", "open = 'maybe' is neither");
+  expectError("[Objects]\n  [7]\n  type = door\n  x = 1\n  x = 2\n",
+              "o.conf:5 [object 7]: 'x' is given twice");
   expectError("[Objects]\n", "[Objects] is not closed with [!Objects]");
   expectError("# nothing\n", "no [Objects] section");
   expectError("[Objects]\n  [7\n", "o.conf:2: a section header must end with ']'");

@@ -185,8 +185,12 @@ TEST(SimulationLoop, ThirtyStepsPerSimulatedSecond) {
   clock.advance(10s);
   EXPECT_EQ(loop.steps(), 330u);
   loop.stop();
+  EXPECT_FALSE(loop.running());
   clock.advance(1s);
   EXPECT_EQ(sim.ticks(), 330u);
+  loop.start();
+  clock.advance(1s);
+  EXPECT_EQ(sim.ticks(), 360u);
 }
 
 // Three robots wandering (their moves from their own seeded draws) with beaming and tasks.

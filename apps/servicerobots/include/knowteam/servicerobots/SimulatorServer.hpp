@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "knowteam/core/Logger.hpp"
@@ -15,6 +16,7 @@ struct SimulatorServerOptions {
   std::string publishAddress = "tcp://127.0.0.1:*";  // where agents hear the simulator
   std::string commandAddress = "tcp://127.0.0.1:*";  // where agents send commands
   bool publishPerceptions = true;                    // every robot's Perception every tick
+  std::function<void(const Event&)> onEvent;         // sees every event after it is published
   Logger log;
 };
 
