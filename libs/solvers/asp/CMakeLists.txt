@@ -6,6 +6,7 @@ knowteam_add_library(solvers_asp
     src/AspConstraint.cpp
     src/AspQueryProgram.cpp
     src/AspSolver.cpp
+    src/AspSyntax.cpp
     src/AspText.cpp
     src/AspValue.cpp
     src/AspVariables.cpp

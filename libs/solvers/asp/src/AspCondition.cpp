@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "AspSyntax.hpp"
 #include "knowteam/core/Error.hpp"
-#include "knowteam/kb/ClingoText.hpp"
 #include "knowteam/solvers/asp/AspText.hpp"
 
 namespace knowteam::solvers::asp {
@@ -12,8 +12,11 @@ namespace {
 
 constexpr const char* kHoldsAtom = "knowteam_holds";
 
+// Appended, not joined with +: GCC 12 reports a false array-bounds error on the temporaries.
 std::string holdsRule(const std::string& body) {
-  return std::string(kHoldsAtom) + " :- " + body + ".";
+  std::string rule = kHoldsAtom;
+  rule.append(" :- ").append(body).append(".");
+  return rule;
 }
 
 std::string originOf(const engine::model::Condition& condition) {
@@ -24,11 +27,17 @@ std::string originOf(const engine::model::Condition& condition) {
 }  // namespace
 
 AspCondition::AspCondition(kb::KnowledgeBase& kb, std::string body, std::string origin) : kb_(kb) {
-  if (AspText::parse(body).body.empty()) {
-    throw InputError("ASP condition " + origin + " has no body", Location::ofElement(origin));
+  const auto text = AspText::parse(body).body;
+  const auto fail = [&](const std::string& what) {
+    std::string message = "ASP condition ";
+    message.append(origin).append(": ").append(what);
+    return InputError(std::move(message), Location::ofElement(origin));
+  };
+  if (text.empty()) {
+    throw fail("it has no body");
   }
-  query_ = kb_.extend(holdsRule(AspText::parse(body).body), {}, kb::Lifetime::untilUnregistered(),
-                      {}, origin);
+  checkRuleBody(text, origin, fail);
+  query_ = kb_.extend(holdsRule(text), {}, kb::Lifetime::untilUnregistered(), {}, origin);
 }
 
 AspCondition::~AspCondition() {
@@ -63,15 +72,11 @@ void registerAspConditions(engine::ImplementationRegistry& registry,
     if (body.empty()) {
       throw InputError("ASP " + origin + " has no body", where);
     }
-    kb::MessageLog log;
-    try {
-      Clingo::parse_program(
-          holdsRule(body).c_str(), [](const Clingo::AST::Statement&) {}, log.logger());
-    } catch (const std::exception& e) {
-      throw InputError("ASP " + origin + ": clingo cannot parse '" + body +
-                           "': " + kb::renameOrigin(log.joined(e.what()), origin),
-                       where);
-    }
+    checkRuleBody(body, origin, [&](const std::string& what) {
+      std::string message = "ASP ";
+      message.append(origin).append(": ").append(what);
+      return InputError(std::move(message), where);
+    });
     asp.push_back(condition);
   }
   for (const auto* condition : asp) {

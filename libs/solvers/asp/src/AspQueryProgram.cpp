@@ -1,13 +1,11 @@
 #include "AspQueryProgram.hpp"
 
-#include <clingo.hh>
-
 #include <algorithm>
 #include <set>
 
+#include "AspSyntax.hpp"
 #include "AspVariables.hpp"
 #include "knowteam/core/Error.hpp"
-#include "knowteam/kb/ClingoText.hpp"
 #include "knowteam/solvers/asp/AspConstraint.hpp"
 
 namespace knowteam::solvers::asp {
@@ -52,18 +50,10 @@ AspText partText(const ConstraintPart& part) {
 
 // Parses the text on its own so that a syntax error names this part, not the joined query.
 void checkSyntax(const ConstraintPart& part, const AspText& text) {
-  std::string program = std::string(kSolutionAtom) + " :- " + text.body + ".\n";
+  const auto fail = [&](const std::string& what) { return partError(part, what); };
+  checkRuleBody(text.body, part.origin, fail);
   for (const auto& statement : text.optimisation) {
-    program += statement + "\n";
-  }
-  kb::MessageLog log;
-  try {
-    Clingo::parse_program(
-        program.c_str(), [](const Clingo::AST::Statement&) {}, log.logger());
-  } catch (const std::exception& e) {
-    throw partError(part, "clingo cannot parse '" + text.body + "'" +
-                              (text.optimisation.empty() ? "" : " or its optimisation") + ": " +
-                              kb::renameOrigin(log.joined(e.what()), part.origin));
+    checkOptimisation(statement, part.origin, fail);
   }
 }
 

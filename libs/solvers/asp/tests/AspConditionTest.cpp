@@ -95,6 +95,7 @@ TEST_F(AspConditionTest, BadBodyNamesItsOriginAndChangesNothing) {
     EXPECT_NE(std::string(e.what()).find("condition 'Broken' (9)"), std::string::npos) << e.what();
   }
   EXPECT_THROW(AspCondition(kb, "not hasHandle(X)", "unsafe"), InputError);
+  EXPECT_THROW(AspCondition(kb, "hasHandle(cup). hasHandle(book)", "two rules"), InputError);
   EXPECT_EQ(stateOf(kb), before);
 }
 

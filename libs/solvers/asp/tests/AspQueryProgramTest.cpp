@@ -92,3 +92,19 @@ TEST_F(AspQueryProgramTest, RefusesAnOptimisationVariableNoBodyBinds) {
   build.text("A", "object(X)\n#minimize { W,Y : weight(Y,W) }.", {{"X", x}, {"Y", y}});
   EXPECT_THROW(composeQuery(build.problem()), InputError);
 }
+
+TEST_F(AspQueryProgramTest, RefusesABodyThatIsMoreThanOneConjunction) {
+  auto* x = build.variable("X");
+  build.text("runtime condition 'Two' (8) of Transport", "object(X). hasHandle(cup)", {{"X", x}});
+  try {
+    composeQuery(build.problem());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(8) of Transport"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not one rule body"), std::string::npos) << e.what();
+  }
+  ProblemBuilder other(solver);
+  other.text("utility", "object(X)\n#minimize { 1,X : object(X) }. p(X) :- object(X).",
+             {{"X", other.variable("X")}});
+  EXPECT_THROW(composeQuery(other.problem()), InputError);
+}
