@@ -1,0 +1,27 @@
+# apps/servicerobots/agent: the service robots' agent (thesis §5.2, §12.2) and the experiment of
+# the four knowledge configurations, on the simulator of apps/servicerobots.
+
+knowteam_add_library(srsim_agent
+  SOURCES
+    src/Experiment.cpp
+    src/KnowledgeConfig.cpp
+    src/LocationKnowledge.cpp
+    src/PathPlanner.cpp
+    src/RobotAgent.cpp
+    src/SearchFrontier.cpp
+    src/TransportBehaviours.cpp
+    src/WorldModel.cpp
+  DEPS knowteam::servicerobots knowteam::engine knowteam::kb knowteam::commonsense
+       knowteam::dialogue knowteam::core)
+# The ALICA program the agents run (ServeMaster -> Serve -> Transport), read at start.
+target_compile_definitions(knowteam_srsim_agent PRIVATE
+  KNOWTEAM_SRSIM_PLANS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plans")
+
+knowteam_add_test(srsim_agent_tests LABEL servicerobots
+  SOURCES
+    tests/AgentTest.cpp
+    tests/ExperimentTest.cpp
+    tests/KnowledgeTest.cpp
+    tests/PathPlannerTest.cpp
+    tests/WorldModelTest.cpp
+  DEPS knowteam::srsim_agent)

@@ -1,0 +1,97 @@
+#pragma once
+
+// The simulator's small map (apps/servicerobots/examples/maps/small) with robots stepped tick by
+// tick on a SimulatedClock, as the experiment steps them.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "knowteam/core/SimulatedClock.hpp"
+#include "knowteam/engine/model/Model.hpp"
+#include "knowteam/servicerobots/ObjectsFile.hpp"
+#include "knowteam/servicerobots/Simulator.hpp"
+#include "knowteam/servicerobots/TmxLoader.hpp"
+#include "knowteam/servicerobots/agent/RobotAgent.hpp"
+
+namespace knowteam::servicerobots::agent::test {
+
+inline std::filesystem::path smallMapDir() {
+  return std::filesystem::path(KNOWTEAM_SOURCE_DIR) / "apps/servicerobots/examples/maps/small";
+}
+inline std::filesystem::path departmentMap() {
+  return std::filesystem::path(KNOWTEAM_SHARED_DIR) / "maps/department/Department.tmx";
+}
+
+inline World smallWorld() {
+  const auto objects = smallMapDir() / "Objects.conf";
+  return World(loadTmxMap(smallMapDir() / "Small.tmx"), loadObjects(objects), objects.string());
+}
+
+// ConceptNet says cups are in kitchens.
+inline std::vector<CommonsenseLocation> kitchenCommonsense() {
+  return {{"kitchen", 2.0}};
+}
+
+class AgentFixture : public ::testing::Test {
+ protected:
+  void SetUp() override { plans = loadTransportPlans(); }
+
+  // A simulator without beaming (unless asked) and one robot at `at`.
+  void start(Cell at, KnowledgeConfig config = KnowledgeConfig::Sensors,
+             double meanBeamSeconds = 0.0) {
+    SimulatorOptions so;
+    so.meanBeamSeconds = meanBeamSeconds;
+    sim = std::make_unique<Simulator>(smallWorld(), so);
+    RobotAgentOptions ro;
+    ro.robotId = 1;
+    ro.config = config;
+    ro.commonsense = kitchenCommonsense();
+    robot = std::make_unique<RobotAgent>(sim->world().map(), *plans, clock, ro);
+    sim->submit({1, 0, SpawnRobot{at}});
+    sim->tick();
+    deliver();
+  }
+  void deliver() {
+    for (const auto& e : sim->takeEvents()) {
+      if (std::holds_alternative<TaskCompleted>(e.body))
+        ++completed;
+      robot->onEvent(e);
+    }
+  }
+  void tick() {
+    for (const auto& p : sim->perceptions())
+      if (p.agentId == robot->id())
+        if (const auto a = robot->step(sim->ticks(), p))
+          sim->submit({robot->id(), next++, *a});
+    clock.advance(sim->tickPeriod());
+    sim->tick();
+    deliver();
+  }
+  // Ticks until `done` or `limit` ticks; whether `done` held.
+  template <typename F>
+  bool tickUntil(F done, int limit) {
+    for (int i = 0; i < limit; ++i) {
+      if (done())
+        return true;
+      tick();
+    }
+    return done();
+  }
+  TransportTask task(CupColour colour, Cell destination, int id = 1) {
+    TransportTask t;
+    t.id = id;
+    t.colour = colour;
+    t.destination = destination;
+    return t;
+  }
+
+  std::unique_ptr<engine::model::Model> plans;
+  SimulatedClock clock;
+  std::unique_ptr<Simulator> sim;
+  std::unique_ptr<RobotAgent> robot;
+  std::uint64_t next = 1;
+  int completed = 0;
+};
+
+}  // namespace knowteam::servicerobots::agent::test
