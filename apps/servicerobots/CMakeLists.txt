@@ -53,3 +53,4 @@ knowteam_add_cli_test(cli.srsim_serve_full_speed LABEL servicerobots EXIT 0
   MATCH "900 ticks \\(30 s simulated\\), 0 commands, 0 robots spawned, [0-9]+ cups beamed, 2 tasks given"
   COMMAND srsim serve ${_small} --factor 0 --seconds 30 --tasks 2 --quiet
           --publish tcp://127.0.0.1:* --commands tcp://127.0.0.1:*)
+add_subdirectory(agent)
