@@ -247,8 +247,9 @@ TEST_F(AspSolverTest, QuantifiedVariablesGiveOneValuePerAgent) {
     auto& q = b.quantifier({"X"});
     auto* a1 = b.agentVariable(q, "X", AgentId(1));
     auto* a2 = b.agentVariable(q, "X", AgentId(2));
-    auto& handles = b.text("runtime condition 'HasHandle' of TransportHeavy", "hasHandle(X)");
-    handles.quantified.push_back({&q, {{AgentId(1), {a1}}, {AgentId(2), {a2}}}});
+    const engine::ConstraintPart::Quantified both{&q, {{AgentId(1), {a1}}, {AgentId(2), {a2}}}};
+    b.text("runtime condition 'HasHandle' of TransportHeavy", "hasHandle(X)")
+        .quantified.push_back(both);
     auto& apart = b.code("runtime condition 'Apart' of Transport",
                          std::make_shared<AspConstraint>([](const engine::ConstraintPart& part) {
                            AspText text;
@@ -262,7 +263,7 @@ TEST_F(AspSolverTest, QuantifiedVariablesGiveOneValuePerAgent) {
                            }
                            return text;
                          }));
-    apart.quantified = handles.quantified;
+    apart.quantified.push_back(both);
     b.query(a1);
     b.query(a2);
   };

@@ -53,6 +53,7 @@ class ProblemBuilder {
   }
 
   // A part from a condition string in `plugin`'s formalism, its text names bound to variables.
+  // The reference is valid until the next part is added.
   engine::ConstraintPart& text(const std::string& origin, const std::string& conditionString,
                                std::map<std::string, engine::SolverVariable*> names = {},
                                const std::string& plugin = "ASP") {
