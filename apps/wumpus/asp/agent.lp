@@ -66,7 +66,13 @@ immediate :- can_climb.
 cand(gold,X,Y,grab,any) :- glitter(X,Y), not has_gold, reached(X,Y).
 cand(home,X,Y,climb,any) :- home(X,Y), has_gold, reached(X,Y).
 cand(explore,X,Y,none,any) :- safe(X,Y), not visited(X,Y), reached(X,Y), not has_gold.
-useful_shot(X,Y) :- frontier(X,Y), possible_wumpus(X,Y), not known_trap(X,Y).
+% A shot is worth its actions when it can make a cave safe (one without a trap), or when it
+% lowers the risk of a cave among the least risky ones for a brave move.
+useful_shot(X,Y) :- frontier(X,Y), possible_wumpus(X,Y), no_trap(X,Y).
+useful_shot(X,Y) :- frontier(X,Y), possible_wumpus(X,Y), not known_trap(X,Y), risk(X,Y,R),
+                    least_risk(L), R <= L.
+brave_risk(R) :- brave_ok(X,Y), risk(X,Y,R).
+least_risk(R) :- brave_risk(R), not brave_risk(R2) : brave_risk(R2), R2 < R.
 cand(shoot,X,Y,shoot,D) :- has_arrow, not has_gold, reached(X,Y), dir(D),
                            ahead(X,Y,D,X2,Y2), useful_shot(X2,Y2).
 brave_ok(X,Y) :- frontier(X,Y), not safe(X,Y), not known_wumpus(X,Y), not known_trap(X,Y), not deadly(X,Y).
@@ -80,10 +86,20 @@ mode(M) :- rank(M,R), open(R), not open(R2) : rank(_,R2), R2 < R.
 
 % One target, chosen by optimisation: least risk, then fewest actions, then a fixed order.
 { target(X,Y,F,D) : cand(M,X,Y,F,D) } = 1 :- mode(M), not immediate.
+% The risk of a cave (in 60ths): for each kind of danger, the shares it has among the suspects of
+% the visited caves that perceive it, added up (a breeze with two suspect caves gives each 30).
+suspects(X,Y,trap,S) :- visited(X,Y), breeze(X,Y), S = #count{ X2,Y2 : trap_suspect(X,Y,X2,Y2) }, S > 0.
+suspects(X,Y,wumpus,S) :- visited(X,Y), stench(X,Y), S = #count{ X2,Y2 : wumpus_suspect(X,Y,X2,Y2) }, S > 0.
+share(X2,Y2,trap,X,Y,60/S) :- suspects(X,Y,trap,S), trap_suspect(X,Y,X2,Y2).
+share(X2,Y2,wumpus,X,Y,60/S) :- suspects(X,Y,wumpus,S), wumpus_suspect(X,Y,X2,Y2).
 risk(X,Y,R) :- cell(X,Y), R = #count{ trap : possible_trap(X,Y); wumpus : possible_wumpus(X,Y) }.
-#minimize { R@3 : target(X,Y,move,D), fwd(X,Y,D,X2,Y2), risk(X2,Y2,R) }.
+#minimize { R@4 : target(X,Y,move,D), fwd(X,Y,D,X2,Y2), risk(X2,Y2,R) }.
+#minimize { R@3,T,X3,Y3 : target(X,Y,move,D), fwd(X,Y,D,X2,Y2), share(X2,Y2,T,X3,Y3,R) }.
+% Every action costs one (thesis Fig. 12.3), turns included: a step costs one, a bend of the way
+% one more (a reversal two), and so does facing the target's direction.
 #minimize { K@2,steps : target(X,Y,_,_), reach(X,Y,K) }.
-#minimize { 1@2,turn : target(_,_,_,D), D != any }.
+#minimize { C@2,bend,K : bend(K,C) }.
+#minimize { C@2,face : target(X,Y,_,D), D != any, lastdir(D2), turns(D2,D,C) }.
 #minimize { (X*n+Y)*5+I@1 : target(X,Y,_,D), dindex(D,I) }.
 dindex(any,4).
 
@@ -96,8 +112,12 @@ way(X,Y,K) :- target(X,Y,_,_), reach(X,Y,K), K > 0.
 wdir(0,D) :- heading(D).
 wdir(1,D) :- here(X,Y), way(X2,Y2,1), fwd(X,Y,D,X2,Y2).
 wdir(K+1,D) :- way(X,Y,K), way(X2,Y2,K+1), fwd(X,Y,D,X2,Y2).
-bend(K) :- wdir(K,D), wdir(K+1,D2), D != D2.
-#minimize { 1@0,K : bend(K) }.
+turns(D,D,0) :- dir(D).
+turns(D,D2,1) :- turn(D,_,D2).
+turns(D,D2,2) :- dir(D), dir(D2), D != D2, not turn(D,turn_left,D2), not turn(D,turn_right,D2).
+bend(K,C) :- wdir(K,D), wdir(K+1,D2), turns(D,D2,C), C > 0.
+lastwdir(K) :- wdir(K,_), not wdir(K+1,_) : step(K+1).
+lastdir(D) :- wdir(K,D), lastwdir(K).
 % Among equally good ways the one whose earliest caves come first: the optimum is unique, so an
 % agent that has solved before (clingo keeps what it learned) plans exactly as a fresh one.
 #minimize { X*n+Y@-K,K : way(X,Y,K) }.

@@ -1,7 +1,9 @@
 // The ASP agent: the knowledge base decides (thesis §12.1).
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <map>
+#include <set>
 
 #include "knowteam/core/Error.hpp"
 #include "knowteam/wumpus/Game.hpp"
@@ -68,6 +70,142 @@ TEST(AspAgent, NeverMovesIntoACaveItKnowsToBeUnsafe) {
       a.observe(sim.act(*who, sim.turn(), act));
     }
   }
+}
+
+// The fewest actions (turns included, thesis Fig. 12.3) from a cave and heading to a cave, over
+// the caves in `open`: breadth-first over (cave, heading).
+int fewestActions(Cell from, Heading heading, Cell to, const std::set<Cell>& open) {
+  std::map<std::pair<Cell, Heading>, int> dist{{{from, heading}, 0}};
+  std::deque<std::pair<Cell, Heading>> queue{{from, heading}};
+  while (!queue.empty()) {
+    const auto [c, h] = queue.front();
+    queue.pop_front();
+    const int d = dist.at({c, h});
+    if (c == to)
+      return d;
+    std::vector<std::pair<Cell, Heading>> next{{c, turnedLeft(h)}, {c, turnedRight(h)}};
+    if (open.count(step(c, h)))
+      next.push_back({step(c, h), h});
+    for (const auto& s : next) {
+      if (dist.emplace(s, d + 1).second)
+        queue.push_back(s);
+    }
+  }
+  return -1;
+}
+
+// Plays a one-agent world with the agent driven here, so its decisions can be looked at.
+struct OneAgentRun {
+  std::vector<Decision> decisions;  // before each action
+  std::vector<AgentState> before;   // the agent's state before each action
+  std::vector<Action> actions;
+};
+OneAgentRun playOne(const World& w) {
+  Simulator sim(w);
+  AspAgent agent(w.size);
+  auto s = sim.spawn(w.spawns[0].agentId);
+  agent.begin(*s, sim.perceive(s->id));
+  sim.start();
+  OneAgentRun run;
+  while (auto who = sim.whoseTurn()) {
+    run.before.push_back(agent.state());
+    const Action act = agent.decide();
+    run.decisions.push_back(agent.lastDecision());
+    run.actions.push_back(act);
+    agent.observe(sim.act(*who, sim.turn(), act));
+  }
+  return run;
+}
+
+TEST(AspAgent, TurnsCountAsActionsSoItExploresStraightAheadFirst) {
+  // Four unexplored safe caves one step away: the one ahead costs one action, the others two or
+  // three (a turn is an action, thesis Table 11.1).
+  World w;
+  w.size = 4;
+  w.gold = {3, 3};
+  w.spawns = {{1, {1, 1}, Heading::Right}};
+  const auto run = playOne(w);
+  ASSERT_FALSE(run.actions.empty());
+  EXPECT_EQ(run.actions[0], Action::Move);
+  EXPECT_EQ(run.decisions[0].mode, "explore");
+}
+
+TEST(AspAgent, TakesTheCheapestKnownSafeWayHomeWithTheGold) {
+  // Two traps in the middle column; the agent finds the gold and walks home over the caves it knows
+  // to be safe with the fewest actions, turns included.
+  for (const Heading spawnHeading : kHeadings) {
+    World w;
+    w.size = 5;
+    w.traps = {{2, 0}, {2, 2}};
+    w.gold = {4, 3};
+    w.spawns = {{1, {0, 0}, spawnHeading}};
+    const auto run = playOne(w);
+    std::size_t grab = run.actions.size();
+    for (std::size_t i = 0; i < run.actions.size(); ++i) {
+      if (run.actions[i] == Action::Grab)
+        grab = i;
+    }
+    ASSERT_LT(grab + 1, run.actions.size()) << toString(spawnHeading);
+    EXPECT_EQ(run.actions.back(), Action::Climb);
+    // The first decision with the gold saw every cave the agent knew to be safe.
+    const auto& home = run.decisions[grab + 1];
+    ASSERT_TRUE(home.solved);
+    EXPECT_EQ(home.mode, "home");
+    const AgentState& at = run.before[grab + 1];
+    const int fewest = fewestActions(at.cell, at.heading, {0, 0}, home.safe);
+    ASSERT_GT(fewest, 0);
+    EXPECT_EQ(int(run.actions.size() - (grab + 1)), fewest + 1)
+        << toString(spawnHeading);  // + climb
+  }
+}
+
+TEST(AspAgent, ShootsOnlyWhenTheArrowCanMakeACaveSafeOrLowerTheLeastRisk) {
+  // (0,1) smells the wumpus in (0,2) and feels a breeze, (1,0) feels a breeze: the wumpus is
+  // known, but (0,2) may hold a trap as well, so killing it makes nothing safe, and (2,0) and
+  // (1,1) are less risky brave moves (a trap at most) than (0,2) would be after the shot. The
+  // agent keeps its arrow.
+  World w;
+  w.size = 4;
+  w.traps = {{1, 1}};
+  w.wumpi = {{0, 2}};
+  w.gold = {3, 3};
+  w.spawns = {{1, {0, 0}, Heading::Up}};
+  auto run = playOne(w);
+  bool brave = false;
+  for (std::size_t i = 0; i < run.actions.size() && !brave; ++i) {
+    EXPECT_NE(run.actions[i], Action::Shoot) << i;
+    brave = run.decisions[i].mode == "brave";
+  }
+  EXPECT_TRUE(brave);
+  // Stench only: the caves next to the ladder have no trap, so a shot that kills no wumpus there
+  // proves it safe, and the agent shoots (straight ahead: no turn needed).
+  w.traps = {};
+  w.wumpi = {{1, 0}};
+  w.spawns = {{1, {0, 0}, Heading::Right}};
+  run = playOne(w);
+  EXPECT_EQ(run.decisions[0].mode, "shoot");
+  EXPECT_EQ(run.actions[0], Action::Shoot);
+}
+
+TEST(AspAgent, BraveMoveIntoTheCaveLeastLikelyToHoldATrap) {
+  // (1,0) and (0,1) are safe and breezy; the suspects are (2,0) and (1,1) for the one breeze,
+  // (0,2) and (1,1) for the other. One trap in (1,1) would explain both, so it is the likeliest
+  // trap (share 30 + 30 against 30); the brave move goes elsewhere.
+  World w;
+  w.size = 4;
+  w.traps = {{2, 0}, {0, 2}};
+  w.gold = {3, 3};
+  w.spawns = {{1, {0, 0}, Heading::Right}};
+  const auto run = playOne(w);
+  bool brave = false;
+  for (std::size_t i = 0; i < run.actions.size() && !brave; ++i) {
+    const Cell ahead = step(run.before[i].cell, run.before[i].heading);
+    if (run.actions[i] != Action::Move || run.decisions[i].safe.count(ahead))
+      continue;
+    brave = true;
+    EXPECT_NE(ahead, (Cell{1, 1}));
+  }
+  EXPECT_TRUE(brave);
 }
 
 TEST(AspAgent, SameWorldSameRun) {
