@@ -26,6 +26,14 @@ if(TARGET solvers_asp_tests)
   target_precompile_headers(solvers_asp_tests PRIVATE <clingo.hh>)
 endif()
 
+# Agreement across agents through shared knowledge (an Inform through the dialogue manager).
+knowteam_add_test(solvers_asp_agreement_tests LABEL constraints
+  SOURCES tests/AspAgreementTest.cpp
+  DEPS knowteam::solvers_asp knowteam::dialogue)
+if(TARGET solvers_asp_agreement_tests)
+  target_precompile_headers(solvers_asp_agreement_tests PRIVATE <clingo.hh>)
+endif()
+
 # End to end through an engine; plans are written with the engine tests' PlanSet.
 knowteam_add_test(solvers_asp_engine_tests LABEL constraints
   SOURCES tests/AspEngineTest.cpp
