@@ -13,6 +13,8 @@ void addKeysCommands(CLI::App& app);
 void addNetCommands(CLI::App& app);
 void addPlanCommands(CLI::App& app);
 void addSrsimCommands(CLI::App& app);
+// Adds `experiment` to the srsim group (apps/servicerobots/agent).
+void addSrsimExperimentCommand(CLI::App& srsim);
 void addWumpusCommands(CLI::App& app);
 void addStudioCommands(CLI::App& app);
 

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   knowteam::cli::addDialogueCommands(app);
   knowteam::cli::addWumpusCommands(app);
   knowteam::cli::addSrsimCommands(app);
+  knowteam::cli::addSrsimExperimentCommand(*app.get_subcommand("srsim"));
   knowteam::cli::addStudioCommands(app);
 
   try {

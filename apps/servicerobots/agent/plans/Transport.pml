@@ -132,7 +132,8 @@
       ],
       "variableBindings": [],
       "inTransitions": [
-        323
+        323,
+        329
       ],
       "outTransitions": [
         325,
@@ -166,7 +167,8 @@
       ],
       "outTransitions": [
         327,
-        328
+        328,
+        329
       ]
     },
     {
@@ -298,6 +300,19 @@
       "inState": 314,
       "outState": 310,
       "condition": "conditions.cnd#19",
+      "synchronisation": null,
+      "keyMapping": {
+        "input": [],
+        "output": []
+      }
+    },
+    {
+      "id": 329,
+      "name": "AwayFromDestination",
+      "comment": "",
+      "inState": 314,
+      "outState": 313,
+      "condition": "conditions.cnd#9",
       "synchronisation": null,
       "keyMapping": {
         "input": [],

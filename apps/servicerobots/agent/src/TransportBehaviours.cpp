@@ -111,6 +111,7 @@ void addTransportImplementations(engine::ImplementationRegistry& registry, Robot
   condition(registry, "CupInReach", robot, &RobotAgent::cupInReach);
   condition(registry, "HoldingCup", robot, &RobotAgent::holdingCup);
   condition(registry, "AtDestination", robot, &RobotAgent::atDestination);
+  condition(registry, "AwayFromDestination", robot, &RobotAgent::awayFromDestination);
   condition(registry, "TaskDone", robot, &RobotAgent::taskDone);
   condition(registry, "CupDropped", robot, &RobotAgent::cupDropped);
 }

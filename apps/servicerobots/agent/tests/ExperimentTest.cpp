@@ -52,6 +52,22 @@ TEST(Experiment, EveryConfigurationCompletesItsTasks) {
   }
 }
 
+TEST(Experiment, ThreeRobotsOnTheDepartmentMap) {
+  const auto plans = loadTransportPlans();
+  ExperimentOptions o;
+  o.config = KnowledgeConfig::Shared;
+  o.tasks = 5;
+  o.seed = 2;
+  o.map = departmentMap();
+  o.commonsense = kitchenCommonsense();
+  o.maxTicks = 30 * 60 * 10;
+  const auto r = runExperiment(o, *plans);
+  EXPECT_FALSE(r.hitTickLimit);
+  ASSERT_EQ(r.tasks.size(), 5u);
+  for (const auto& t : r.tasks)
+    EXPECT_TRUE(t.robot >= 1 && t.robot <= 3);
+}
+
 TEST(Experiment, SummaryAndCsv) {
   const std::vector<TaskRecord> tasks = {{1, KnowledgeConfig::Human, 2.0, 1},
                                          {2, KnowledgeConfig::Human, 4.0, 2}};

@@ -97,6 +97,7 @@ class RobotAgent {
   bool cupInReach() const;
   bool holdingCup() const { return model_.carrying().has_value(); }
   bool atDestination() const;
+  bool awayFromDestination() const { return model_.carrying() && !atDestination(); }
   bool cupDropped() const { return !model_.carrying() && !taskDone_; }
 
  private:

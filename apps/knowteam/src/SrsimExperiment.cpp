@@ -1,0 +1,173 @@
+// knowteam srsim experiment: the four knowledge configurations of thesis §12.2 on the service-robot
+// simulator, in process and faster than real time (apps/servicerobots/agent).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "Commands.hpp"
+#include "knowteam/commonsense/ConceptStore.hpp"
+#include "knowteam/commonsense/DumpImporter.hpp"
+#include "knowteam/commonsense/WordNetImporter.hpp"
+#include "knowteam/core/Error.hpp"
+#include "knowteam/engine/model/Model.hpp"
+#include "knowteam/servicerobots/agent/Experiment.hpp"
+#include "knowteam/servicerobots/agent/RobotAgent.hpp"
+
+namespace knowteam::cli {
+
+namespace {
+
+using namespace knowteam::servicerobots::agent;
+
+struct ExperimentCliOptions {
+  std::string configs = "sensors,commonsense,human,shared";
+  std::size_t tasks = 100;
+  std::uint64_t seed = 1;
+  int robots = 3;
+  std::string map = "../shared/maps/department/Department.tmx";
+  std::string objects;
+  std::string conceptnet;  // a store; empty: built from the dump and WordNet below
+  std::string dump = "../shared/conceptnet/household.csv";
+  std::string wordnet = "/usr/share/wordnet";
+  std::string lesson = kDefaultLesson;
+  std::string csv = "srsim-experiment.csv";
+  bool quiet = false;
+};
+
+// Thesis §12.2, Figure 12.8: seconds per task, mean and sd over 3000 tasks.
+std::pair<double, double> thesisFigure(KnowledgeConfig c) {
+  switch (c) {
+    case KnowledgeConfig::Sensors:
+      return {10.03, 8.52};
+    case KnowledgeConfig::Commonsense:
+      return {10.98, 9.34};
+    case KnowledgeConfig::Human:
+      return {8.08, 5.5};
+    case KnowledgeConfig::Shared:
+      return {7.11, 4.25};
+  }
+  return {0, 0};
+}
+
+std::vector<KnowledgeConfig> parseConfigs(const std::string& text) {
+  std::vector<KnowledgeConfig> out;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    const auto c = parseKnowledgeConfig(part);
+    if (!c)
+      throw InputError("--config '" + part +
+                       "': expected sensors, commonsense, human, shared or all");
+    out.push_back(*c);
+  }
+  if (out.empty())
+    throw InputError("--config: no configuration given");
+  return out;
+}
+
+std::vector<CommonsenseLocation> commonsenseFor(const ExperimentCliOptions& o,
+                                                const std::filesystem::path& csv) {
+  std::filesystem::path file = o.conceptnet;
+  if (file.empty()) {
+    // A small store of our own, built once beside the CSV: the household edges and WordNet
+    // (for "kitchen IsA room").
+    file = std::filesystem::absolute(csv).parent_path() / "srsim-conceptnet.sqlite";
+    if (!std::filesystem::exists(file)) {
+      const auto partial = std::filesystem::path(file.string() + ".part");
+      std::filesystem::remove(partial);
+      {
+        commonsense::ConceptStore store(partial);
+        commonsense::importDump(store, o.dump);
+        commonsense::importWordNet(store, o.wordnet);
+      }
+      std::filesystem::rename(partial, file);
+    }
+  }
+  commonsense::ConceptStore store(file, commonsense::ConceptStore::Mode::ReadOnly);
+  return typicalCupLocations(store);
+}
+
+void runExperimentCommand(const ExperimentCliOptions& o) {
+  const auto configs = parseConfigs(o.configs);
+  if (o.tasks == 0)
+    throw InputError("--tasks must be at least 1");
+  const auto plans = loadTransportPlans();
+  std::vector<CommonsenseLocation> commonsense;
+  for (auto c : configs)
+    if (usesCommonsense(c) && commonsense.empty())
+      commonsense = commonsenseFor(o, o.csv);
+  if (!o.quiet && !commonsense.empty()) {
+    std::cout << "ConceptNet (Algorithm 2, cup in room):";
+    for (const auto& l : commonsense)
+      std::cout << " " << l.name << " (" << fmt::format("{:.2f}", l.weight) << ")";
+    std::cout << "\n";
+  }
+  std::ofstream csv(o.csv);
+  if (!csv)
+    throw InputError("cannot write " + o.csv);
+  std::vector<TaskRecord> all;
+  std::vector<std::pair<ExperimentResult, KnowledgeConfig>> results;
+  for (auto c : configs) {
+    ExperimentOptions eo;
+    eo.config = c;
+    eo.tasks = o.tasks;
+    eo.seed = o.seed;
+    eo.robots = o.robots;
+    eo.map = o.map;
+    eo.objects = o.objects;
+    eo.commonsense = commonsense;
+    eo.lesson = o.lesson;
+    const std::size_t step = std::max<std::size_t>(1, o.tasks / 10);
+    auto r = runExperiment(eo, *plans, [&](std::size_t done) {
+      if (!o.quiet && done % step == 0)
+        std::cerr << toString(c) << ": " << done << "/" << o.tasks << " tasks\n";
+    });
+    all.insert(all.end(), r.tasks.begin(), r.tasks.end());
+    results.emplace_back(std::move(r), c);
+  }
+  writeCsv(csv, all);
+  std::cout << fmt::format("{:<12} {:>6} {:>9} {:>8} {:>16} {:>9} {:>12}\n", "config", "tasks",
+                           "mean s", "sd s", "thesis mean±sd", "wall s", "wall ms/task");
+  for (const auto& [r, c] : results) {
+    const auto s = summarise(r.tasks);
+    const auto [tm, tsd] = thesisFigure(c);
+    std::cout << fmt::format("{:<12} {:>6} {:>9.2f} {:>8.2f} {:>16} {:>9.2f} {:>12.2f}{}\n",
+                             toString(c), s.count, s.mean, s.sd,
+                             fmt::format("{:.2f} ± {:.2f}", tm, tsd), r.wallSeconds,
+                             s.count ? 1000.0 * r.wallSeconds / static_cast<double>(s.count) : 0.0,
+                             r.hitTickLimit ? "  (stopped at the tick limit)" : "");
+  }
+  std::cout << "per task: " << o.csv << "\n";
+}
+
+}  // namespace
+
+void addSrsimExperimentCommand(CLI::App& srsim) {
+  auto o = std::make_shared<ExperimentCliOptions>();
+  auto* e = srsim.add_subcommand(
+      "experiment",
+      "The four knowledge configurations of thesis §12.2: robots serving transport tasks, in "
+      "process, faster than real time; CSV per task and a summary next to the thesis's figures");
+  e->add_option("--config", o->configs,
+                "sensors, commonsense, human, shared (= all), or several separated by commas");
+  e->add_option("--tasks", o->tasks, "Completed tasks per configuration");
+  e->add_option("--seed", o->seed, "Seed of the simulator (the same for every configuration)");
+  e->add_option("--robots", o->robots, "Number of robots");
+  e->add_option("--map", o->map, "Tiled map (.tmx)");
+  e->add_option("--objects", o->objects, "Objects file (default: Objects.conf beside the map)");
+  e->add_option("--conceptnet", o->conceptnet,
+                "ConceptNet store (default: built beside the CSV from --dump and WordNet)");
+  e->add_option("--dump", o->dump, "ConceptNet edges for the default store");
+  e->add_option("--wordnet", o->wordnet, "WordNet database directory for the default store");
+  e->add_option("--lesson", o->lesson, "ASP the department's people teach (human, shared)");
+  e->add_option("--csv", o->csv, "Where the per-task CSV goes");
+  e->add_flag("--quiet", o->quiet, "No progress");
+  e->callback([o] { runExperimentCommand(*o); });
+}
+
+}  // namespace knowteam::cli
