@@ -3,11 +3,15 @@
 knowteam_add_library(studio
   SOURCES
     src/CodeGenerator.cpp
+    src/JsonIds.cpp
     src/KbConsole.cpp
     src/LiveMonitor.cpp
     src/PlanFolder.cpp
+    src/ServiceRobotView.cpp
     src/StudioServer.cpp
-  DEPS knowteam::core knowteam::engine knowteam::net knowteam::commonsense nlohmann_json::nlohmann_json
+    src/WumpusView.cpp
+  DEPS knowteam::core knowteam::engine knowteam::net knowteam::commonsense knowteam::servicerobots
+       knowteam::wumpus nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::httplib Threads::Threads)
 
 set(KNOWTEAM_STUDIO_WEB ${CMAKE_CURRENT_SOURCE_DIR}/web/dist CACHE PATH
@@ -18,7 +22,12 @@ knowteam_add_test(studio_tests LABEL studio
     tests/PlanFolderTest.cpp
     tests/CodeGeneratorTest.cpp
     tests/LiveMonitorTest.cpp
+    tests/JsonIdsTest.cpp
+    tests/ServiceRobotViewTest.cpp
+    tests/WumpusViewTest.cpp
   DEPS knowteam::studio)
+target_compile_definitions(studio_tests PRIVATE
+  KNOWTEAM_SMALL_MAP="${CMAKE_SOURCE_DIR}/apps/servicerobots/examples/maps/small/Small.tmx")
 
 if(KNOWTEAM_BUILD_TESTS)
   add_executable(studio_team_publisher tests/TeamPublisher.cpp)
@@ -42,8 +51,9 @@ if(KNOWTEAM_BUILD_TESTS)
               --fixtures ${CMAKE_SOURCE_DIR}/examples/plans/coffee
               --work ${CMAKE_BINARY_DIR}/studio-browser
               --screenshots ${CMAKE_BINARY_DIR}/studio-screenshots
-              --publisher $<TARGET_FILE:studio_team_publisher>)
-    set_tests_properties(studio.browser PROPERTIES LABELS studio TIMEOUT 180)
+              --publisher $<TARGET_FILE:studio_team_publisher>
+              --srsim-map ${CMAKE_SOURCE_DIR}/apps/servicerobots/examples/maps/small/Small.tmx)
+    set_tests_properties(studio.browser PROPERTIES LABELS studio TIMEOUT 240)
   endif()
 endif()
 target_compile_definitions(knowteam_studio PRIVATE KNOWTEAM_STUDIO_WEB="${KNOWTEAM_STUDIO_WEB}")
@@ -56,3 +66,9 @@ knowteam_add_cli_test(cli.codegen_broken LABEL studio EXIT 1
   COMMAND codegen ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/broken --out ${CMAKE_BINARY_DIR}/studio-codegen-broken)
 knowteam_add_cli_test(cli.studio_missing_plans LABEL studio EXIT 1 MATCH "plan folder .*: no such directory"
   COMMAND studio --plans /nonexistent/plans)
+knowteam_add_cli_test(cli.studio_missing_srsim_map LABEL studio EXIT 1 MATCH "/nonexistent/Map.tmx"
+  COMMAND studio --plans ${CMAKE_SOURCE_DIR}/examples/plans/coffee --srsim-map /nonexistent/Map.tmx)
+knowteam_add_cli_test(cli.studio_broken_wumpus_world LABEL studio EXIT 1
+  MATCH "outside.wwf \\[playground\\[1\\] \\(7,1\\)\\]: tile is outside the 4x4 world"
+  COMMAND studio --plans ${CMAKE_SOURCE_DIR}/examples/plans/coffee
+          --wumpus-world ${CMAKE_SOURCE_DIR}/apps/wumpus/tests/data/outside.wwf)

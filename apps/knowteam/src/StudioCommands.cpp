@@ -123,6 +123,18 @@ void addStudioCommands(CLI::App& app) {
   studioCmd->add_option("--cn-db", o->server.conceptNet, "ConceptNet store for the lookup panel");
   studioCmd->add_option("--codegen-out", o->server.codegenOut,
                         "Where the designer's 'Generate code' writes (default: beside the plans)");
+  studioCmd->add_option("--srsim-map", o->server.srsimMap,
+                        "Service-robot control panel: the map the simulator runs (.tmx)");
+  studioCmd->add_option("--srsim-objects", o->server.srsimObjects,
+                        "Its objects file (default: Objects.conf beside the map)");
+  studioCmd->add_option("--srsim-connect", o->server.srsimConnect,
+                        "The simulator's publish address (srsim serve --publish)");
+  studioCmd->add_option("--srsim-commands", o->server.srsimCommands,
+                        "The simulator's command address (srsim serve --commands)");
+  studioCmd->add_option("--wumpus-connect", o->server.wumpusConnect,
+                        "Wumpus live view: the server's publish address (wumpus serve --publish)");
+  studioCmd->add_option("--wumpus-world", o->server.wumpusWorld,
+                        "Its world file, to show traps, wumpi and gold");
   studioCmd->callback([o] { runStudio(*o); });
 
   auto* codegen = app.add_subcommand(

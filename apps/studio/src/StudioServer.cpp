@@ -12,8 +12,11 @@
 #include "knowteam/core/Error.hpp"
 #include "knowteam/engine/io/PlanLoader.hpp"
 #include "knowteam/studio/CodeGenerator.hpp"
+#include "knowteam/studio/JsonIds.hpp"
 #include "knowteam/studio/LiveMonitor.hpp"
 #include "knowteam/studio/PlanFolder.hpp"
+#include "knowteam/studio/ServiceRobotView.hpp"
+#include "knowteam/studio/WumpusView.hpp"
 
 namespace knowteam::studio {
 
@@ -26,6 +29,8 @@ struct StudioServer::State {
   PlanFolder folder;
   KbConsole console;
   LiveMonitor monitor;
+  std::optional<ServiceRobotView> srsim;
+  std::optional<WumpusView> wumpus;
   std::string monitorEndpoint;
   std::optional<commonsense::ConceptStore> conceptNet;
   std::mutex conceptNetMutex;
@@ -40,9 +45,10 @@ struct StudioServer::State {
 
 namespace {
 
+// Every answer goes through toBrowser: ids beyond 2^53 travel as strings (JsonIds.hpp).
 void reply(httplib::Response& res, const json& body, int status = 200) {
   res.status = status;
-  res.set_content(body.dump(), "application/json");
+  res.set_content(toBrowser(body).dump(), "application/json");
 }
 
 // Every API handler answers JSON; an error the user can fix is a 400 with its message.
@@ -67,7 +73,7 @@ json bodyOf(const httplib::Request& req) {
   json body = json::parse(req.body, nullptr, false);
   if (body.is_discarded())
     throw InputError("the request body is not JSON");
-  return body;
+  return fromBrowser(std::move(body));
 }
 
 std::string param(const httplib::Request& req, const char* name) {
@@ -96,6 +102,46 @@ json reportJson(const CodegenReport& r) {
           {"conditions", r.conditions}, {"utilities", r.utilities}};
 }
 
+// Server-sent events: one `data:` line with the whole snapshot of `source` per change, a ping
+// comment every second without one. Source: snapshot() with a "version", waitNewer().
+template <typename Source>
+void eventStream(StudioServer::State& s, const Source& source, httplib::Response& res) {
+  auto seen = std::make_shared<std::uint64_t>(0);
+  auto first = std::make_shared<bool>(true);
+  res.set_header("Cache-Control", "no-cache");
+  res.set_chunked_content_provider(
+      "text/event-stream", [&s, &source, seen, first](std::size_t, httplib::DataSink& sink) {
+        if (s.stopping.load())
+          return false;
+        if (!*first) {
+          const auto version = source.waitNewer(*seen, std::chrono::milliseconds(1000));
+          if (s.stopping.load())
+            return false;
+          if (version == *seen) {
+            const std::string ping = ": ping\n\n";
+            return sink.write(ping.data(), ping.size());
+          }
+        }
+        *first = false;
+        const json snapshot = source.snapshot();
+        *seen = snapshot["version"].get<std::uint64_t>();
+        const std::string event = "data: " + toBrowser(snapshot).dump() + "\n\n";
+        return sink.write(event.data(), event.size());
+      });
+}
+
+template <typename View>
+View& need(std::optional<View>& view, const char* what) {
+  if (!view)
+    throw InputError(what);
+  return *view;
+}
+
+const char* kNoSrsim =
+    "no service-robot simulator; start the Studio with --srsim-map MAP "
+    "--srsim-connect ADDR [--srsim-commands ADDR]";
+const char* kNoWumpus = "no Wumpus server; start the Studio with --wumpus-connect ADDR";
+
 const char* kNoWebApp =
     "<!doctype html><title>KnowTeam Studio</title><h1>KnowTeam Studio</h1>"
     "<p>The web app is not built. Run <code>bash scripts/setup.sh</code> (it runs npm ci and "
@@ -108,7 +154,9 @@ void routes(StudioServer::State& s) {
              reply(res, {{"plans", s.folder.root().string()},
                          {"codegenOut", s.options.codegenOut.string()},
                          {"conceptNet", s.conceptNet.has_value()},
-                         {"monitor", s.monitor.snapshot()["addresses"]}});
+                         {"monitor", s.monitor.snapshot()["addresses"]},
+                         {"srsim", s.srsim.has_value()},
+                         {"wumpus", s.wumpus.has_value()}});
            }));
 
   http.Get("/api/tree", api([&s](const httplib::Request&, httplib::Response& res) {
@@ -219,30 +267,38 @@ void routes(StudioServer::State& s) {
   http.Get("/api/monitor", api([&s](const httplib::Request&, httplib::Response& res) {
              reply(res, s.monitor.snapshot());
            }));
-  // Server-sent events: one `data:` line with the whole monitor snapshot per change.
   http.Get("/api/monitor/events", [&s](const httplib::Request&, httplib::Response& res) {
-    auto seen = std::make_shared<std::uint64_t>(0);
-    auto first = std::make_shared<bool>(true);
-    res.set_header("Cache-Control", "no-cache");
-    res.set_chunked_content_provider(
-        "text/event-stream", [&s, seen, first](std::size_t, httplib::DataSink& sink) {
-          if (s.stopping.load())
-            return false;
-          if (!*first) {
-            const auto version = s.monitor.waitNewer(*seen, std::chrono::milliseconds(1000));
-            if (s.stopping.load())
-              return false;
-            if (version == *seen) {
-              const std::string ping = ": ping\n\n";
-              return sink.write(ping.data(), ping.size());
-            }
-          }
-          *first = false;
-          const json snapshot = s.monitor.snapshot();
-          *seen = snapshot["version"].get<std::uint64_t>();
-          const std::string event = "data: " + snapshot.dump() + "\n\n";
-          return sink.write(event.data(), event.size());
-        });
+    eventStream(s, s.monitor, res);
+  });
+
+  // The service-robot control panel: the map once, the moving objects as events, commands.
+  http.Get("/api/srsim/map", api([&s](const httplib::Request&, httplib::Response& res) {
+             reply(res, need(s.srsim, kNoSrsim).map());
+           }));
+  http.Get("/api/srsim", api([&s](const httplib::Request&, httplib::Response& res) {
+             reply(res, need(s.srsim, kNoSrsim).snapshot());
+           }));
+  http.Get("/api/srsim/events", [&s](const httplib::Request&, httplib::Response& res) {
+    if (!s.srsim) {
+      reply(res, {{"error", kNoSrsim}}, 400);
+      return;
+    }
+    eventStream(s, *s.srsim, res);
+  });
+  http.Post("/api/srsim/command", api([&s](const httplib::Request& req, httplib::Response& res) {
+              reply(res, need(s.srsim, kNoSrsim).send(bodyOf(req).at("line").get<std::string>()));
+            }));
+
+  // The Wumpus live view.
+  http.Get("/api/wumpus", api([&s](const httplib::Request&, httplib::Response& res) {
+             reply(res, need(s.wumpus, kNoWumpus).snapshot());
+           }));
+  http.Get("/api/wumpus/events", [&s](const httplib::Request&, httplib::Response& res) {
+    if (!s.wumpus) {
+      reply(res, {{"error", kNoWumpus}}, 400);
+      return;
+    }
+    eventStream(s, *s.wumpus, res);
   });
 
   http.Get("/api/cn", api([&s](const httplib::Request& req, httplib::Response& res) {
@@ -285,7 +341,14 @@ StudioServer::StudioServer(StudioOptions options, KbBackendFactory kb) {
     state_->conceptNet.emplace(state_->options.conceptNet,
                                commonsense::ConceptStore::Mode::ReadOnly);
   }
-  routes(*state_);
+  auto& s = *state_;
+  if (!s.options.srsimMap.empty()) {
+    s.srsim.emplace(ServiceRobotViewOptions{s.options.srsimMap, s.options.srsimObjects,
+                                            s.options.srsimConnect, s.options.srsimCommands});
+  }
+  if (!s.options.wumpusConnect.empty() || !s.options.wumpusWorld.empty())
+    s.wumpus.emplace(WumpusViewOptions{s.options.wumpusConnect, s.options.wumpusWorld});
+  routes(s);
 }
 
 StudioServer::~StudioServer() {
@@ -298,6 +361,10 @@ int StudioServer::bind() {
   if (!s.options.listen.empty())
     s.monitorEndpoint = s.monitor.bind(s.options.listen);
   s.monitor.start();
+  if (s.srsim)
+    s.srsim->start();
+  if (s.wumpus)
+    s.wumpus->start();
   if (s.options.port == 0) {
     s.port = s.http.bind_to_any_port(s.options.host);
   } else {
@@ -322,6 +389,10 @@ void StudioServer::stop() {
     return;
   state_->stopping.store(true);
   state_->monitor.close();
+  if (state_->srsim)
+    state_->srsim->close();
+  if (state_->wumpus)
+    state_->wumpus->close();
   state_->http.stop();
 }
 

@@ -40,7 +40,7 @@ async function call(method: string, url: string, body?: Json): Promise<Json> {
     headers: body === undefined ? {} : { "Content-Type": "application/json" },
     body: body === undefined ? undefined : JSON.stringify(body),
   });
-  const data = await response.json();
+  const data = await response.json(); // ids beyond 2^53 arrive as strings (toId)
   if (!response.ok) throw new ApiError(data.error ?? response.statusText, data);
   return data;
 }
@@ -63,8 +63,19 @@ export const api = {
   kbRun: (command: string) => call("POST", "/api/kb", { command }),
   kbUndo: () => call("POST", "/api/kb/undo"),
   monitor: () => call("GET", "/api/monitor"),
+  srsimMap: () => call("GET", "/api/srsim/map"),
+  srsimCommand: (line: string) => call("POST", "/api/srsim/command", { line }),
   conceptNet: (query: string) => call("GET", `/api/cn?q=${q(query)}`),
 };
+
+// An element id as the server sends it: a number, or for ids beyond 2^53 (which a double cannot
+// hold) the string of its digits (apps/studio/include/knowteam/studio/JsonIds.hpp). Text from the
+// DOM (data-id, select values) becomes an id here, never through Number() alone.
+export function toId(text: string | null | undefined): number | null {
+  if (text === null || text === undefined || !/^-?[0-9]+$/.test(text.trim())) return null;
+  const n = Number(text);
+  return (Number.isSafeInteger(n) ? n : text.trim()) as number;
+}
 
 export function describeUse(u: ElementUse): string {
   return `${u.file} ${u.pointer}` + (u.holderName ? ` (${u.holderName}, ${u.holder})` : ` (${u.holder})`);

@@ -1,6 +1,6 @@
 // The plan designer: the plan folder as a file tree, a repository to drag from, the canvas, the
 // properties view, validation findings where they are, undo/redo, save, where-used, codegen.
-import { api, ApiError, describeUse, el, say, type Diagnostic, type Json, type TreeFile } from "./api";
+import { api, ApiError, describeUse, el, say, toId, type Diagnostic, type Json, type TreeFile } from "./api";
 import { PlanCanvas } from "./canvas";
 import {
   emptyPlan, findElement, History, newEntryPoint, newId, newState, newSynchronisation, newTransition,
@@ -27,8 +27,7 @@ function kindOf(path: string): string {
 function refId(value: Json): number | null {
   if (value === null || value === undefined) return null;
   if (typeof value === "number") return value;
-  const n = Number(String(value).split("#").pop());
-  return Number.isFinite(n) ? n : null;
+  return toId(String(value).split("#").pop());
 }
 
 export class Designer {
@@ -378,10 +377,11 @@ export class Designer {
     this.editorHost.addEventListener("dragover", (e) => e.preventDefault());
     this.editorHost.addEventListener("drop", (e) => {
       e.preventDefault();
-      const id = Number(e.dataTransfer?.getData("text/plain"));
+      const id = toId(e.dataTransfer?.getData("text/plain"));
       const target = (document.elementFromPoint(e.clientX, e.clientY) as Element | null)?.closest(".state");
-      if (!target || !Number.isFinite(id)) return say("drop behaviours, plans and plantypes onto a state", true);
-      this.addToState(Number(target.getAttribute("data-id")), id);
+      const into = toId(target?.getAttribute("data-id"));
+      if (!target || id === null || into === null) return say("drop behaviours, plans and plantypes onto a state", true);
+      this.addToState(into, id);
     });
   }
 
@@ -511,7 +511,7 @@ export class Designer {
       opt.selected = true;
       s.append(opt);
     }
-    s.addEventListener("change", () => this.edit(() => set(s.value === "" ? null : Number(s.value))));
+    s.addEventListener("change", () => this.edit(() => set(s.value === "" ? null : toId(s.value))));
     return s;
   }
 
@@ -570,7 +570,7 @@ export class Designer {
       const options = [{ id: null, name: "add behaviour, plan or plantype…" }, ...["behaviour", "plan", "plantype"].flatMap((k) => this.repository(k).map((x) => ({ id: x.id, name: `${k} ${x.name}` })))];
       const add = el("select", { id: "prop-add-use" });
       for (const o of options) add.append(el("option", { value: o.id === null ? "" : String(o.id), text: o.name }));
-      add.addEventListener("change", () => { if (add.value) this.addToState(e.id, Number(add.value)); });
+      add.addEventListener("change", () => { if (add.value) { const v = toId(add.value); if (v !== null) this.addToState(e.id, v); }; });
       this.props.append(add);
     }
     if (found.kind === "entryPoint") {

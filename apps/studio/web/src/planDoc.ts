@@ -1,6 +1,6 @@
 // A plan document in the canonical element shape (docs/formats/plans.md) with its layout, and
 // the edits the designer makes on it. Every edit goes through History, so it can be undone.
-import type { Json } from "./api";
+import { toId, type Json } from "./api";
 
 export interface Point {
   x: number;
@@ -15,8 +15,7 @@ export interface Layout {
 export function refId(value: Json): number | null {
   if (value === null || value === undefined) return null;
   if (typeof value === "number") return value;
-  const n = Number(String(value).split("#").pop());
-  return Number.isFinite(n) ? n : null;
+  return toId(String(value).split("#").pop());
 }
 
 let counter = 0;

@@ -2,6 +2,8 @@
 // Started by CTest (studio.browser) with the knowteam binary, the built web app, a plan folder to
 // copy, a work folder and the team stand-in that publishes engine messages on the middleware.
 // Every wait is Playwright's waiting for a selector or a text, bounded by a timeout; no sleeps.
+// With --srsim-map and --wumpus-world it also starts `knowteam srsim serve` and
+// `knowteam wumpus serve` on loopback and checks the Studio's live views of them.
 import { spawn, spawnSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
@@ -34,11 +36,48 @@ function stopAll() {
 }
 process.on("exit", stopAll);
 
+// Starts a knowteam command and resolves with the match of `pattern` on its standard output.
+function startAndRead(commandArgs, pattern, what) {
+  const child = spawn(args.knowteam, commandArgs, { stdio: ["ignore", "pipe", "inherit"] });
+  children.push(child);
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`${what} did not start within 20 s`)), 20000);
+    child.on("exit", (code) => reject(new Error(`${what} exited with ${code}`)));
+    readline.createInterface({ input: child.stdout }).on("line", (line) => {
+      const m = line.match(pattern);
+      if (m) { clearTimeout(timer); resolve(m); }
+    });
+  });
+}
+
+// The service-robot simulator in real time for long enough, cups beamed often; the Wumpus
+// server on a generated 4x4 world for one agent.
+let srsim = null;
+if (args["srsim-map"]) {
+  const m = await startAndRead(["srsim", "serve", args["srsim-map"], "--publish", "tcp://127.0.0.1:*",
+    "--commands", "tcp://127.0.0.1:*", "--seconds", "170", "--beam", "0.3", "--seed", "7", "--quiet"],
+    /^srsim: agents hear it at (\S+) and send commands to (\S+);/, "srsim serve");
+  srsim = { publish: m[1], commands: m[2] };
+}
+let wumpusServer = null;
+const wumpusWorld = path.join(args.work, "w.wwf");
+if (args["srsim-map"]) {
+  const gen = spawnSync(args.knowteam, ["wumpus", "generate", "--size", "4", "--agents", "1", "--traps", "1",
+    "--wumpi", "1", "--seed", "1", "-o", wumpusWorld], { encoding: "utf8" });
+  if (gen.status !== 0) throw new Error(`wumpus generate failed: ${gen.stdout}${gen.stderr}`);
+  const m = await startAndRead(["wumpus", "serve", wumpusWorld, "--publish", "tcp://127.0.0.1:*",
+    "--requests", "tcp://127.0.0.1:*", "--timeout", "170"],
+    /^simulator: agents hear it at (\S+) and talk to it at (\S+);/, "wumpus serve");
+  wumpusServer = { publish: m[1], requests: m[2] };
+}
+
 // Starts the Studio on a free port and reads its addresses from its first lines.
 function startStudio() {
   const studioArgs = ["studio", "--plans", plans, "--port", "0", "--web", args.web,
     "--listen", "tcp://127.0.0.1:*", "--codegen-out", path.join(args.work, "codegen")];
   if (haveCn) studioArgs.push("--cn-db", cnDb);
+  if (srsim) studioArgs.push("--srsim-map", args["srsim-map"], "--srsim-connect", srsim.publish, "--srsim-commands", srsim.commands);
+  if (wumpusServer) studioArgs.push("--wumpus-connect", wumpusServer.publish, "--wumpus-world", wumpusWorld);
   const child = spawn(args.knowteam, studioArgs, { stdio: ["ignore", "pipe", "inherit"] });
   children.push(child);
   return new Promise((resolve, reject) => {
@@ -265,6 +304,103 @@ await test("the monitor shows the state of a team running in the test", async ()
   await page.waitForSelector('#monitor-canvas g.state.current[data-name="Deliver"]');
   await shot("monitor");
 });
+
+
+await test("a plan with 19-digit ids round-trips unchanged through the designer", async () => {
+  // Ids beyond 2^53 lose digits in a browser's JSON.parse unless they travel as strings.
+  const P = "1234567890123456789", E = "1234567890123456791", S = "1234567890123456790";
+  const text = `{"id": ${P}, "name": "BigIds", "comment": "", "masterPlan": false, "utilityThreshold": 0.1,
+  "blackboard": [], "variables": [], "preCondition": null, "runtimeCondition": null,
+  "entryPoints": [{"id": ${E}, "name": "", "comment": "", "task": "tasks.tsk#3", "state": ${S}, "plan": ${P},
+    "minCardinality": 0, "maxCardinality": 1, "successRequired": false}],
+  "states": [{"id": ${S}, "name": "Waiting", "comment": "", "type": "State", "parentPlan": ${P}, "entryPoint": ${E},
+    "confAbstractPlanWrappers": [], "inTransitions": [], "outTransitions": []}],
+  "transitions": [], "synchronisations": []}`;
+  fs.writeFileSync(path.join(plans, "BigIds.pml"), text);
+  await page.reload();
+  await page.click('.tree-file[data-path="BigIds.pml"]');
+  await page.waitForSelector('#canvas g.state[data-name="Waiting"][data-id="1234567890123456790"]');
+  // An edit and a save: the ids in the file are the same digits.
+  await page.click(state("Waiting"));
+  await page.fill("#prop-name", "Idle");
+  await page.click("#save");
+  await page.waitForSelector("#message:has-text('saved BigIds.pml (canonical)')");
+  const saved = fs.readFileSync(path.join(plans, "BigIds.pml"), "utf8");
+  expect(/"id": 1234567890123456789\b/.test(saved), `the plan keeps its id: ${saved.slice(0, 200)}`);
+  expect(/"id": 1234567890123456790\b/.test(saved) && saved.includes('"Idle"'), "the state keeps its id and its new name");
+  expect(/"parentPlan": 1234567890123456789\b/.test(saved), "the state's parent plan is the same id");
+  expect(/"id": 1234567890123456791\b/.test(saved), "the entry point keeps its id");
+  fs.rmSync(path.join(plans, "BigIds.pml"));
+});
+
+if (srsim) {
+  const attr = async (name) => Number(await page.getAttribute("#srsim", name));
+  // Sends a command line until `done` holds: PUB/SUB may drop what is sent before the Studio's
+  // connection to the simulator stands; at most 5 attempts, each waiting up to 3 s.
+  async function sendUntil(line, done) {
+    for (let attempt = 0; attempt < 5; ++attempt) {
+      await page.fill("#sr-command", line);
+      await page.click("#sr-send");
+      await page.waitForSelector(`#sr-result.ok:has-text('sent "${line}"')`);
+      if (await page.waitForFunction(done, null, { timeout: 3000 }).then(() => true, () => false)) return;
+    }
+    throw new Error(`"${line}" never took effect`);
+  }
+
+  await test("the service-robot panel draws the simulator's robots and cups and they move", async () => {
+    await page.click("#tab-srsim");
+    await page.waitForSelector("#srsim[data-cups='3'][data-doors]");
+    expect((await attr("data-open-doors")) < (await attr("data-doors")), "a closed door is drawn closed");
+    await sendUntil("spawn 1 6 5", () => document.querySelector("#srsim")?.getAttribute("data-robots") === "1");
+    await page.waitForSelector('#sr-agents tr.sr-agent.robot[data-agent="1"]');
+    const before = await page.getAttribute("#srsim", "data-positions");
+    await sendUntil("move 1 right", () => /r1@7,5/.test(document.querySelector("#srsim")?.getAttribute("data-positions") ?? ""));
+    await page.waitForSelector('#sr-log li:has-text("move right done")');
+    // Cups are beamed about every 0.3 s: the positions change without anyone asking.
+    await page.waitForFunction((b) => {
+      const now = document.querySelector("#srsim")?.getAttribute("data-positions") ?? "";
+      return now.replace(/r1@\S+/, "") !== b.replace(/r1@\S+/, "") && /c\d+@/.test(now);
+    }, before);
+    const pixels = await page.evaluate(() => {
+      const c = document.querySelector("#sr-canvas");
+      return c.width * c.height > 0 ? c.getContext("2d").getImageData(0, 0, c.width, c.height).data.some((v, i) => i % 4 === 2 && v > 200) : false;
+    });
+    expect(pixels, "the canvas is drawn");
+    await shot("srsim-panel");
+  });
+
+  await test("a transport task sent from the panel is listed, and a bad line is refused", async () => {
+    await page.click("#tab-srsim");
+    await sendUntil("task", () => document.querySelectorAll("#sr-tasks li.sr-task-item").length >= 1);
+    await page.waitForSelector("#sr-tasks li:has-text('cup to')");
+    await sendUntil("teach likely(cup, kitchen).", () => [...document.querySelectorAll("#sr-log li")].some((l) => l.textContent.includes("taught: likely(cup, kitchen).")));
+    await page.fill("#sr-command", "fly 1 home");
+    await page.click("#sr-send");
+    await page.waitForSelector("#sr-result.error:has-text(\"unknown verb 'fly'\")");
+    await shot("srsim-task");
+  });
+}
+
+if (wumpusServer) {
+  await test("the Wumpus view shows a game played against the server", async () => {
+    await page.click("#tab-wumpus");
+    await page.waitForSelector("#wumpus[data-size='4']");
+    // The agent plays only now, with the Studio listening.
+    const agent = spawn(args.knowteam, ["wumpus", "agent", "--id", "1", "--server", wumpusServer.publish,
+      "--requests", wumpusServer.requests, "--agents", "1", "--timeout", "60"], { stdio: ["ignore", "ignore", "inherit"] });
+    children.push(agent);
+    await page.waitForSelector("#wumpus[data-agents='1']", { timeout: 30000 });
+    await page.waitForSelector("#wumpus-agents tr.wumpus-agent[data-agent='1']");
+    // Seed 1's world is one the ASP agent solves (18 actions): the view follows it to the end.
+    // The server's GameOver did not reach the Studio in a trial (the server exits right after
+    // publishing it); the agent's own status in the last ActionResponse always does.
+    await page.waitForSelector("#wumpus[data-playing='0'][data-gold-carried='1']", { timeout: 60000 });
+    await page.waitForSelector("#wumpus-agents tr[data-agent='1'] .wumpus-state:has-text('left the caves')");
+    expect(Number(await page.getAttribute("#wumpus", "data-visited")) >= 2, "the agent visited caves");
+    await page.waitForSelector("#wumpus-log li:has-text('agent 1 grab')");
+    await shot("wumpus-view");
+  });
+}
 
 if (haveCn) {
   await test("the ConceptNet panel looks up edges", async () => {

@@ -19,6 +19,16 @@ struct StudioOptions {
   std::string listen;                // a middleware address engines connect to (optional)
   std::filesystem::path conceptNet;  // a ConceptNet store for the lookup panel (optional)
   std::filesystem::path codegenOut;  // where "Generate code" writes (default: <plans>/../codegen)
+  // The service-robot control panel (optional): the simulator's map, its publish and command
+  // addresses (`knowteam srsim serve MAP --publish A --commands B`).
+  std::filesystem::path srsimMap;
+  std::filesystem::path srsimObjects;  // default: Objects.conf beside the map
+  std::string srsimConnect;
+  std::string srsimCommands;
+  // The Wumpus live view (optional): the server's publish address and, to show what the agents
+  // cannot see, its world file.
+  std::string wumpusConnect;
+  std::filesystem::path wumpusWorld;
 };
 
 // The web app this build serves by default (apps/studio/web/dist in the source tree).

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include "knowteam/core/Error.hpp"
+#include "knowteam/studio/ServiceRobotView.hpp"
+
+namespace knowteam::studio {
+namespace {
+
+namespace sr = servicerobots;
+using nlohmann::json;
+
+ServiceRobotView smallMap() {
+  return ServiceRobotView(ServiceRobotViewOptions{KNOWTEAM_SMALL_MAP, {}, {}, {}});
+}
+
+const json* byId(const json& list, int id) {
+  for (const auto& e : list)
+    if (e["id"] == id)
+      return &e;
+  return nullptr;
+}
+
+TEST(ServiceRobotViewTest, ServesTheMapAndTheObjectsFilesState) {
+  auto view = smallMap();
+  const json map = view.map();
+  EXPECT_EQ(map["width"], 14);
+  EXPECT_EQ(map["height"], 8);
+  EXPECT_EQ(map["rows"][0], "##############");
+  EXPECT_EQ(map["rows"][1], "#....#....#..#");
+  EXPECT_FALSE(map["rooms"].empty());
+  const json s = view.snapshot();
+  EXPECT_EQ(s["cups"].size(), 3u);
+  ASSERT_NE(byId(s["cups"], 1000), nullptr);
+  EXPECT_EQ((*byId(s["cups"], 1000))["colour"], "red");
+  ASSERT_NE(byId(s["doors"], 1011), nullptr);
+  EXPECT_EQ((*byId(s["doors"], 1011))["open"], false);
+}
+
+TEST(ServiceRobotViewTest, FollowsSpawnsPerceptionsBeamsAndTasks) {
+  auto view = smallMap();
+  const auto v0 = view.snapshot()["version"].get<std::uint64_t>();
+  view.apply(sr::Event{3, sr::AgentSpawned{1, sr::AgentKind::Robot, {6, 5}}});
+  sr::Perception p;
+  p.agentId = 1;
+  p.position = {7, 5};
+  p.doors = {{1011, {7, 4}, true}};
+  p.cups = {{1002, sr::CupColour::Yellow, {9, 6}}};
+  view.apply(p, 4);
+  view.apply(sr::Event{5, sr::CupBeamed{1000, {2, 2}, {3, 3}, sr::Area::Kitchen}});
+  sr::TransportTask task{7, 0, sr::CupColour::Blue, {12, 2}, sr::Area::Elsewhere, 5};
+  view.apply(sr::Event{5, sr::TaskGiven{task}});
+  json s = view.snapshot();
+  EXPECT_GT(s["version"].get<std::uint64_t>(), v0);
+  ASSERT_NE(byId(s["agents"], 1), nullptr);
+  EXPECT_EQ((*byId(s["agents"], 1))["x"], 7);
+  EXPECT_EQ((*byId(s["doors"], 1011))["open"], true);
+  EXPECT_EQ((*byId(s["cups"], 1002))["x"], 9);
+  EXPECT_EQ((*byId(s["cups"], 1000))["y"], 3);
+  ASSERT_EQ(s["tasks"].size(), 1u);
+  EXPECT_EQ(s["tasks"][0]["colour"], "blue");
+
+  // Carrying a cup, then putting it down unseen: it lies on the robot's cell.
+  p.carrying = 1002;
+  p.cups.clear();
+  view.apply(p, 6);
+  EXPECT_EQ((*byId(view.snapshot()["cups"], 1002))["carrier"], 1);
+  p.carrying.reset();
+  p.position = {8, 5};
+  view.apply(p, 7);
+  s = view.snapshot();
+  EXPECT_EQ((*byId(s["cups"], 1002))["x"], 8);
+  EXPECT_FALSE((*byId(s["cups"], 1002)).contains("carrier"));
+
+  view.apply(sr::Event{9, sr::TaskCompleted{7, 1, 1001, 4}});
+  s = view.snapshot();
+  EXPECT_TRUE(s["tasks"].empty());
+  EXPECT_EQ(s["completed"].size(), 1u);
+  // A perception that changes nothing within the same simulated second is no new version.
+  const auto v = s["version"].get<std::uint64_t>();
+  view.apply(p, 8);
+  EXPECT_EQ(view.snapshot()["version"].get<std::uint64_t>(), v);
+}
+
+TEST(ServiceRobotViewTest, CommandLinesAreCheckedBeforeAnythingIsSent) {
+  auto view = smallMap();
+  EXPECT_THROW(view.send(""), InputError);
+  EXPECT_THROW(view.send("fly 1"), InputError);
+  EXPECT_THROW(view.send("move 1 sideways"), InputError);
+  EXPECT_THROW(view.send("open one 1011"), InputError);
+  EXPECT_THROW(view.send("teach"), InputError);
+  try {
+    view.send("task");
+    FAIL() << "no command address";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--srsim-commands"), std::string::npos);
+  }
+}
+
+TEST(ServiceRobotViewTest, AMissingMapIsAClearError) {
+  EXPECT_THROW(ServiceRobotView(ServiceRobotViewOptions{"/nonexistent/Map.tmx", {}, {}, {}}),
+               InputError);
+}
+
+}  // namespace
+}  // namespace knowteam::studio
