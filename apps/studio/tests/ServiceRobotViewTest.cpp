@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include "knowteam/core/Error.hpp"
+#include "knowteam/net/Context.hpp"
+#include "knowteam/servicerobots/ObjectsFile.hpp"
+#include "knowteam/servicerobots/SimulatorServer.hpp"
+#include "knowteam/servicerobots/TmxLoader.hpp"
 #include "knowteam/studio/ServiceRobotView.hpp"
 
 namespace knowteam::studio {
@@ -94,6 +98,48 @@ TEST(ServiceRobotViewTest, CommandLinesAreCheckedBeforeAnythingIsSent) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--srsim-commands"), std::string::npos);
   }
+}
+
+// Over loopback against the simulator's own server, stepped by the test: commands typed into the
+// view reach the simulator and what it publishes reaches the view.
+TEST(ServiceRobotViewTest, SendsCommandsToAndFollowsARunningSimulator) {
+  const std::filesystem::path map = KNOWTEAM_SMALL_MAP;
+  sr::SimulatorOptions so;
+  so.meanBeamSeconds = 0;
+  sr::Simulator sim(
+      sr::World(sr::loadTmxMap(map), sr::loadObjects(map.parent_path() / "Objects.conf")), so);
+  net::Context context;
+  sr::SimulatorServer server(context, sim);
+  ServiceRobotView view(
+      ServiceRobotViewOptions{map, {}, server.publishEndpoint(), server.commandEndpoint()});
+  view.start();
+
+  // PUB/SUB drops what is sent before the connections stand: the command is repeated every
+  // tenth step until its effect shows; at most 500 steps of at most 10 ms.
+  auto until = [&](const std::string& line, auto done) {
+    for (int step = 0; step < 500; ++step) {
+      if (step % 10 == 0)
+        view.send(line);
+      server.step();
+      view.waitNewer(view.snapshot()["version"].get<std::uint64_t>(),
+                     std::chrono::milliseconds(10));
+      if (done(view.snapshot()))
+        return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(until("spawn 1 6 5", [](const json& s) { return byId(s["agents"], 1) != nullptr; }));
+  EXPECT_TRUE(until("move 1 right", [](const json& s) {
+    const json* robot = byId(s["agents"], 1);
+    return robot && (*robot)["x"] == 7;
+  }));
+  EXPECT_TRUE(until("task", [](const json& s) { return !s["tasks"].empty(); }));
+  EXPECT_TRUE(
+      until("teach likely(cup, kitchen).", [](const json& s) { return !s["taught"].empty(); }));
+  // (A repeated "move 1 right" may have moved it further along the corridor.)
+  ASSERT_NE(sim.world().agent(1), nullptr);
+  EXPECT_GE(sim.world().agent(1)->cell.x, 7);
+  EXPECT_EQ(sim.world().agent(1)->cell.y, 5);
 }
 
 TEST(ServiceRobotViewTest, AMissingMapIsAClearError) {
