@@ -17,6 +17,7 @@
 #include "knowteam/engine/model/Model.hpp"
 #include "knowteam/servicerobots/agent/Experiment.hpp"
 #include "knowteam/servicerobots/agent/RobotAgent.hpp"
+#include "knowteam/servicerobots/agent/SummaryPlot.hpp"
 
 namespace knowteam::cli {
 
@@ -36,6 +37,7 @@ struct ExperimentCliOptions {
   std::string wordnet = "/usr/share/wordnet";
   std::string lesson = kDefaultLesson;
   std::string csv = "srsim-experiment.csv";
+  std::string svg;  // empty: no plot
   bool quiet = false;
 };
 
@@ -143,6 +145,19 @@ void runExperimentCommand(const ExperimentCliOptions& o) {
                              r.hitTickLimit ? "  (stopped at the tick limit)" : "");
   }
   std::cout << "per task: " << o.csv << "\n";
+  if (!o.svg.empty()) {
+    std::vector<SummaryBar> bars;
+    for (const auto& [r, c] : results) {
+      const auto s = summarise(r.tasks);
+      const auto [tm, tsd] = thesisFigure(c);
+      bars.push_back({toString(c), s.mean, s.sd, tm, tsd});
+    }
+    std::ofstream svg(o.svg);
+    if (!svg)
+      throw InputError("cannot write " + o.svg);
+    writeSummarySvg(svg, bars);
+    std::cout << "plot: " << o.svg << "\n";
+  }
 }
 
 }  // namespace
@@ -166,6 +181,7 @@ void addSrsimExperimentCommand(CLI::App& srsim) {
   e->add_option("--wordnet", o->wordnet, "WordNet database directory for the default store");
   e->add_option("--lesson", o->lesson, "ASP the department's people teach (human, shared)");
   e->add_option("--csv", o->csv, "Where the per-task CSV goes");
+  e->add_option("--svg", o->svg, "Where a bar chart beside thesis Figure 12.8 goes (SVG)");
   e->add_flag("--quiet", o->quiet, "No progress");
   e->callback([o] { runExperimentCommand(*o); });
 }

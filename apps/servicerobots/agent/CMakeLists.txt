@@ -9,6 +9,7 @@ knowteam_add_library(srsim_agent
     src/PathPlanner.cpp
     src/RobotAgent.cpp
     src/SearchFrontier.cpp
+    src/SummaryPlot.cpp
     src/TransportBehaviours.cpp
     src/WorldModel.cpp
   DEPS knowteam::servicerobots knowteam::engine knowteam::kb knowteam::commonsense

@@ -5,6 +5,7 @@
 #include "AgentFixture.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/servicerobots/agent/Experiment.hpp"
+#include "knowteam/servicerobots/agent/SummaryPlot.hpp"
 
 namespace knowteam::servicerobots::agent::test {
 namespace {
@@ -79,6 +80,19 @@ TEST(Experiment, SummaryAndCsv) {
   writeCsv(out, tasks);
   EXPECT_EQ(out.str(), "task,config,seconds,robot\n1,human,2,1\n2,human,4,2\n");
   EXPECT_EQ(summarise({}).count, 0u);
+}
+
+TEST(Experiment, SummaryPlotHasABarPairPerConfiguration) {
+  std::ostringstream svg;
+  writeSummarySvg(svg, {{"sensors", 4.2, 5.1, 10.03, 8.52}, {"shared", 3.1, 2.5, 7.11, 4.25}});
+  const std::string text = svg.str();
+  std::size_t rects = 0;
+  for (auto at = text.find("<rect"); at != std::string::npos; at = text.find("<rect", at + 1))
+    ++rects;
+  EXPECT_EQ(rects, 4u);
+  EXPECT_NE(text.find(">sensors<"), std::string::npos);
+  EXPECT_NE(text.find(">shared<"), std::string::npos);
+  EXPECT_EQ(text.rfind("</svg>\n"), text.size() - 7);
 }
 
 TEST(Experiment, BadOptionsAreRefused) {
