@@ -3,6 +3,7 @@
 knowteam_add_library(studio
   SOURCES
     src/CodeGenerator.cpp
+    src/EmbeddedSimulator.cpp
     src/JsonIds.cpp
     src/KbConsole.cpp
     src/LiveMonitor.cpp
@@ -24,6 +25,7 @@ knowteam_add_test(studio_tests LABEL studio
     tests/LiveMonitorTest.cpp
     tests/JsonIdsTest.cpp
     tests/ServiceRobotViewTest.cpp
+    tests/EmbeddedSimulatorTest.cpp
     tests/WumpusViewTest.cpp
   DEPS knowteam::studio)
 target_compile_definitions(studio_tests PRIVATE

@@ -131,6 +131,11 @@ void addStudioCommands(CLI::App& app) {
                         "The simulator's publish address (srsim serve --publish)");
   studioCmd->add_option("--srsim-commands", o->server.srsimCommands,
                         "The simulator's command address (srsim serve --commands)");
+  studioCmd->add_flag("--srsim-run", o->server.srsimRun,
+                      "Run the simulator of --srsim-map in the Studio, started and stopped there");
+  studioCmd->add_option("--srsim-seed", o->server.srsimSeed, "Its seed (with --srsim-run)");
+  studioCmd->add_option("--srsim-tasks", o->server.srsimTasks,
+                        "Transport tasks its humans keep open (with --srsim-run)");
   studioCmd->add_option("--wumpus-connect", o->server.wumpusConnect,
                         "Wumpus live view: the server's publish address (wumpus serve --publish)");
   studioCmd->add_option("--wumpus-world", o->server.wumpusWorld,

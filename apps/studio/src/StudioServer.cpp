@@ -12,6 +12,7 @@
 #include "knowteam/core/Error.hpp"
 #include "knowteam/engine/io/PlanLoader.hpp"
 #include "knowteam/studio/CodeGenerator.hpp"
+#include "knowteam/studio/EmbeddedSimulator.hpp"
 #include "knowteam/studio/JsonIds.hpp"
 #include "knowteam/studio/LiveMonitor.hpp"
 #include "knowteam/studio/PlanFolder.hpp"
@@ -29,6 +30,7 @@ struct StudioServer::State {
   PlanFolder folder;
   KbConsole console;
   LiveMonitor monitor;
+  std::optional<EmbeddedSimulator> embedded;  // --srsim-run
   std::optional<ServiceRobotView> srsim;
   std::optional<WumpusView> wumpus;
   std::string monitorEndpoint;
@@ -156,6 +158,8 @@ void routes(StudioServer::State& s) {
                          {"conceptNet", s.conceptNet.has_value()},
                          {"monitor", s.monitor.snapshot()["addresses"]},
                          {"srsim", s.srsim.has_value()},
+                         {"srsimControl", s.embedded.has_value()},
+                         {"srsimRunning", s.embedded && s.embedded->running()},
                          {"wumpus", s.wumpus.has_value()}});
            }));
 
@@ -278,6 +282,22 @@ void routes(StudioServer::State& s) {
   http.Get("/api/srsim", api([&s](const httplib::Request&, httplib::Response& res) {
              reply(res, need(s.srsim, kNoSrsim).snapshot());
            }));
+  // Start and stop: only for the simulator the Studio runs itself (--srsim-run).
+  for (const bool run : {true, false}) {
+    http.Post(run ? "/api/srsim/start" : "/api/srsim/stop",
+              api([&s, run](const httplib::Request&, httplib::Response& res) {
+                if (!s.embedded) {
+                  throw InputError(
+                      "the simulator runs outside the Studio (srsim serve has no pause); start "
+                      "the Studio with --srsim-run to start and stop it from here");
+                }
+                if (run)
+                  s.embedded->start();
+                else
+                  s.embedded->stop();
+                reply(res, {{"running", s.embedded->running()}, {"tick", s.embedded->ticks()}});
+              }));
+  }
   http.Get("/api/srsim/events", [&s](const httplib::Request&, httplib::Response& res) {
     if (!s.srsim) {
       reply(res, {{"error", kNoSrsim}}, 400);
@@ -342,6 +362,14 @@ StudioServer::StudioServer(StudioOptions options, KbBackendFactory kb) {
                                commonsense::ConceptStore::Mode::ReadOnly);
   }
   auto& s = *state_;
+  if (s.options.srsimRun) {
+    if (s.options.srsimMap.empty())
+      throw InputError("--srsim-run needs --srsim-map MAP");
+    s.embedded.emplace(EmbeddedSimulatorOptions{s.options.srsimMap, s.options.srsimObjects,
+                                                s.options.srsimSeed, s.options.srsimTasks});
+    s.options.srsimConnect = s.embedded->publishEndpoint();
+    s.options.srsimCommands = s.embedded->commandEndpoint();
+  }
   if (!s.options.srsimMap.empty()) {
     s.srsim.emplace(ServiceRobotViewOptions{s.options.srsimMap, s.options.srsimObjects,
                                             s.options.srsimConnect, s.options.srsimCommands});
@@ -389,6 +417,8 @@ void StudioServer::stop() {
     return;
   state_->stopping.store(true);
   state_->monitor.close();
+  if (state_->embedded)
+    state_->embedded->stop();
   if (state_->srsim)
     state_->srsim->close();
   if (state_->wumpus)

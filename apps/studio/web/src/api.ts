@@ -65,6 +65,8 @@ export const api = {
   monitor: () => call("GET", "/api/monitor"),
   srsimMap: () => call("GET", "/api/srsim/map"),
   srsimCommand: (line: string) => call("POST", "/api/srsim/command", { line }),
+  srsimStart: () => call("POST", "/api/srsim/start"),
+  srsimStop: () => call("POST", "/api/srsim/stop"),
   conceptNet: (query: string) => call("GET", `/api/cn?q=${q(query)}`),
 };
 

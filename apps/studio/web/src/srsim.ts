@@ -19,6 +19,9 @@ export class ServiceRobotPanel {
   private readonly log = el("ul", { id: "sr-log" });
   private readonly input = el("input", { id: "sr-command", placeholder: "task | teach ASP | spawn 1 [x y] | move 1 up | open 1 DOOR | pickup 1 CUP | putdown 1 x y", size: "60" });
   private readonly result = el("div", { id: "sr-result" });
+  private readonly startButton = el("button", { id: "sr-start", text: "Start" });
+  private readonly stopButton = el("button", { id: "sr-stop", text: "Stop" });
+  private readonly runHint = el("p", { class: "hint", id: "sr-run-hint" });
   private map: Json = null;
   private world: Json = null;
   private engines: Json[] = [];
@@ -30,11 +33,13 @@ export class ServiceRobotPanel {
     this.input.addEventListener("keydown", (e) => { if (e.key === "Enter") void this.send(); });
     const task = el("button", { id: "sr-give-task", text: "Give a task" });
     task.addEventListener("click", () => { this.input.value = "task"; void this.send(); });
+    this.startButton.addEventListener("click", () => void this.run(true));
+    this.stopButton.addEventListener("click", () => void this.run(false));
     host.append(this.root);
     this.root.append(
       el("section", { class: "grow" }, this.status, el("div", { class: "sr-map" }, this.canvas),
-        el("div", { class: "sr-commands" }, this.input, send, task), this.result,
-        el("p", { class: "hint", text: "Start and stop: `knowteam srsim serve` has no pause; start it with --seconds and stop it with Ctrl+C (docs/USER_GUIDE.md)." })),
+        el("div", { class: "sr-commands" }, this.input, send, task, this.startButton, this.stopButton), this.result,
+        this.runHint),
       el("section", {}, el("h3", { text: "Robots and humans" }), this.agents,
         el("h3", { text: "Open tasks" }), this.tasks, el("h3", { text: "What happened" }), this.log));
   }
@@ -45,6 +50,7 @@ export class ServiceRobotPanel {
       this.status.textContent = "no simulator: start the Studio with --srsim-map MAP --srsim-connect ADDR --srsim-commands ADDR";
       return;
     }
+    this.showRunning(info.srsimControl ? Boolean(info.srsimRunning) : null);
     this.map = await api.srsimMap();
     const events = new EventSource("/api/srsim/events");
     events.onmessage = (e) => this.show(JSON.parse(e.data));
@@ -62,6 +68,25 @@ export class ServiceRobotPanel {
     } catch (e) {
       this.result.textContent = String((e as Error).message);
       this.result.className = "error";
+      say(String((e as Error).message), true);
+    }
+  }
+
+  // null: the simulator runs outside the Studio and cannot be started or stopped from here.
+  private showRunning(running: boolean | null): void {
+    this.startButton.disabled = running !== false;
+    this.stopButton.disabled = running !== true;
+    this.root.setAttribute("data-running", running === null ? "external" : String(running));
+    this.runHint.textContent = running === null
+      ? "Start and stop: `knowteam srsim serve` has no pause; run it with --seconds and stop it with Ctrl+C, or start the Studio with --srsim-run to run the simulator here."
+      : `The simulator runs in the Studio: ${running ? "running" : "stopped"}.`;
+  }
+
+  private async run(start: boolean): Promise<void> {
+    try {
+      const r = start ? await api.srsimStart() : await api.srsimStop();
+      this.showRunning(Boolean(r.running));
+    } catch (e) {
       say(String((e as Error).message), true);
     }
   }

@@ -379,6 +379,25 @@ if (srsim) {
     await page.waitForSelector("#sr-result.error:has-text(\"unknown verb 'fly'\")");
     await shot("srsim-task");
   });
+
+  await test("the simulator the Studio runs itself is started and stopped from the panel", async () => {
+    await page.click("#tab-srsim");
+    await page.waitForSelector("#srsim[data-running='external'] #sr-start:disabled");
+    const m = await startAndRead(["studio", "--plans", plans, "--port", "0", "--web", args.web,
+      "--srsim-map", args["srsim-map"], "--srsim-run"], /^studio: (\S+)/, "a second studio");
+    try {
+      await page.goto(`${m[1]}#srsim`);
+      await page.waitForSelector("#srsim[data-running='false'][data-cups='3'] #sr-stop:disabled");
+      await page.click("#sr-start");
+      await page.waitForSelector("#srsim[data-running='true']");
+      await sendUntil("spawn 1 6 5", () => document.querySelector("#srsim")?.getAttribute("data-robots") === "1");
+      await page.click("#sr-stop");
+      await page.waitForSelector("#srsim[data-running='false'] #sr-start:enabled");
+      await shot("srsim-run-stopped");
+    } finally {
+      await page.goto(studio);
+    }
+  });
 }
 
 if (wumpusServer) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -25,6 +26,11 @@ struct StudioOptions {
   std::filesystem::path srsimObjects;  // default: Objects.conf beside the map
   std::string srsimConnect;
   std::string srsimCommands;
+  // Or run the simulator in the Studio (on loopback ports of its own), started and stopped from
+  // the panel; stopped at first.
+  bool srsimRun = false;
+  std::uint64_t srsimSeed = 1;
+  std::size_t srsimTasks = 0;
   // The Wumpus live view (optional): the server's publish address and, to show what the agents
   // cannot see, its world file.
   std::string wumpusConnect;
