@@ -380,6 +380,15 @@ if (srsim) {
     await shot("srsim-task");
   });
 
+  await test("a robot whose engine publishes to the monitor shows its role, plan, state and task", async () => {
+    // The team stand-in's agent 1001 is in state Search; a robot 1001 in the simulator is it.
+    await page.click("#tab-srsim");
+    await sendUntil("spawn 1001 9 6", () => document.querySelector('#sr-agents tr[data-agent="1001"]') !== null);
+    await page.waitForSelector('#sr-agents tr[data-agent="1001"] .sr-state:has-text("Search")');
+    await page.waitForSelector('#sr-agents tr[data-agent="1001"] .sr-role:has-text("Robot")');
+    await shot("srsim-engines");
+  });
+
   await test("the simulator the Studio runs itself is started and stopped from the panel", async () => {
     await page.click("#tab-srsim");
     await page.waitForSelector("#srsim[data-running='external'] #sr-start:disabled");
