@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# make demo: the longest real end-to-end paths KnowTeam has so far, on embedded defaults.
+# make demo: the service-robot scenario (thesis §12.2) on embedded defaults, then the shorter
+# end-to-end paths underneath it:
+#  0. three robots serve transport tasks on the department map, headless, in the four knowledge
+#     configurations, and the summary table beside the thesis's figures;
 #  1. an ASP program through the knowledge base;
 #  2. an ALICA plan executed by the engine (one agent, simulated time);
 #  3. a robot agent taught by a human over the middleware: a rule, a query, a command.
@@ -14,6 +17,18 @@ cleanup() {
 }
 trap cleanup EXIT
 step() { printf '\n== %s\n' "$*"; }
+
+step "0. Service robots: 3 robots, 8 cups, the department map; 250 tasks per knowledge configuration"
+cd "$root"  # the map and the ConceptNet edges are read from ../shared
+mkdir -p "$work/srsim"
+"$knowteam" srsim experiment --tasks 250 --seed 1 --quiet --csv "$work/srsim/tasks.csv" \
+  --svg "$work/srsim/fig12_8.svg"
+cat <<TEXT
+(simulated time, faster than real time; the full experiment: knowteam srsim experiment --tasks 3000)
+To watch the simulator live in the Studio (map, robots, cups, doors; start and stop):
+  $knowteam studio --srsim-map ../shared/maps/department/Department.tmx --srsim-run
+then open the address it prints; docs/USER_GUIDE.md "Service robots" has the rest.
+TEXT
 
 step "1. Three-colouring a graph with the knowledge base (examples/asp/colouring.lp)"
 "$knowteam" kb solve "$root/examples/asp/colouring.lp" --models 0
