@@ -98,6 +98,8 @@ void runExperimentCommand(const ExperimentCliOptions& o) {
   const auto configs = parseConfigs(o.configs);
   if (o.tasks == 0)
     throw InputError("--tasks must be at least 1");
+  // The CSV's folder (where the default ConceptNet store is built too) is made if missing.
+  std::filesystem::create_directories(std::filesystem::absolute(o.csv).parent_path());
   const auto plans = loadTransportPlans();
   std::vector<CommonsenseLocation> commonsense;
   for (auto c : configs)

@@ -28,12 +28,13 @@ knowteam_add_test(srsim_agent_tests LABEL servicerobots
     tests/WorldModelTest.cpp
   DEPS knowteam::srsim_agent)
 
-# knowteam srsim experiment as users call it (the sensors configuration needs no ConceptNet store).
+# knowteam srsim experiment as users call it (the sensors configuration needs no ConceptNet store;
+# the CSV goes into a folder that does not exist yet).
 knowteam_add_cli_test(cli.srsim_experiment_small LABEL servicerobots EXIT 0
   MATCH "sensors +3 +[0-9.]+ +[0-9.]+ +10.03 ± 8.52"
   COMMAND srsim experiment --config sensors --tasks 3 --robots 2 --seed 4 --quiet
           --map ${CMAKE_CURRENT_SOURCE_DIR}/../examples/maps/small/Small.tmx
-          --csv ${CMAKE_CURRENT_BINARY_DIR}/cli-experiment.csv)
+          --csv ${CMAKE_CURRENT_BINARY_DIR}/cli-experiment/new-folder/tasks.csv)
 knowteam_add_cli_test(cli.srsim_experiment_bad_config LABEL servicerobots EXIT 1
   MATCH "--config 'maybe': expected sensors, commonsense, human, shared or all"
   COMMAND srsim experiment --config maybe)
