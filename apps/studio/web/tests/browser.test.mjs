@@ -221,8 +221,15 @@ await test("deleting a file that is still used is refused with the places", asyn
 });
 
 await test("generate code from the designer", async () => {
-  await page.click("#codegen");
-  await page.waitForSelector("#message:has-text('generated')");
+  // Generating again is harmless: a click the page lost while it still redrew after the deletion
+  // before is given again (bounded).
+  let generated = false;
+  for (let attempt = 0; attempt < 3 && !generated; ++attempt) {
+    await page.click("#codegen");
+    generated = await page.waitForSelector("#message:has-text('generated')", { timeout: 10000 })
+      .then(() => true, () => false);
+  }
+  expect(generated, "the designer never said it generated the code");
   expect(fs.existsSync(path.join(args.work, "codegen", "generated", "Registration.cpp")), "Registration.cpp written");
 });
 
