@@ -307,8 +307,15 @@ await test("the monitor shows the state of a team running in the test", async ()
   await page.waitForSelector('.agent-row[data-agent="1002"] .agent-state:has-text("Deliver")');
   await page.waitForSelector('#monitor-canvas g.state.current[data-name="Search"]');
   await page.waitForSelector("#monitor-tree:has-text('Coffee/Search')");
-  await page.click('.agent-row[data-agent="1002"]');
-  await page.waitForSelector('#monitor-canvas g.state.current[data-name="Deliver"]');
+  // The agent list is redrawn as messages come in; a click that met a row being replaced is given
+  // again (bounded).
+  let selected = false;
+  for (let attempt = 0; attempt < 3 && !selected; ++attempt) {
+    await page.click('.agent-row[data-agent="1002"]');
+    selected = await page.waitForSelector('#monitor-canvas g.state.current[data-name="Deliver"]',
+      { timeout: 5000 }).then(() => true, () => false);
+  }
+  expect(selected, "selecting agent 1002 never showed its state Deliver");
   await shot("monitor");
 });
 
