@@ -57,6 +57,9 @@ TEST(EmbeddedSimulatorTest, StartsStopsAndGoesOnWhereItStopped) {
         return true;
     return false;
   }));
+  // The tick that carried the move out may publish before its count is read: wait (bounded).
+  for (int round = 0; round < 100 && sim.ticks() <= stoppedAt; ++round)
+    view.waitNewer(view.snapshot()["version"].get<std::uint64_t>(), std::chrono::milliseconds(10));
   EXPECT_GT(sim.ticks(), stoppedAt);
 }
 
