@@ -45,11 +45,10 @@ ExperimentResult runExperiment(const ExperimentOptions& options, const engine::m
   if (!options.lesson.empty())
     sim.submit({0, 0, Teach{options.lesson}});
 
-  const std::uint64_t maxTicks =
-      options.maxTicks > 0
-          ? options.maxTicks
-          : static_cast<std::uint64_t>(options.tasks + 1) * 30 * 60 *
-                static_cast<std::uint64_t>(so.ticksPerSecond);
+  const std::uint64_t maxTicks = options.maxTicks > 0
+                                     ? options.maxTicks
+                                     : static_cast<std::uint64_t>(options.tasks + 1) * 30 * 60 *
+                                           static_cast<std::uint64_t>(so.ticksPerSecond);
   ExperimentResult result;
   std::deque<TransportTask> waiting;
   std::uint64_t nextCommand = 1;

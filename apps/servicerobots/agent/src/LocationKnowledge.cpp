@@ -14,23 +14,32 @@ namespace knowteam::servicerobots::agent {
 
 namespace {
 
-constexpr RoomType kAllTypes[] = {RoomType::Floor,      RoomType::Office,     RoomType::Bathroom,
-                                  RoomType::UtilityRoom, RoomType::Kitchen,   RoomType::Reception,
-                                  RoomType::Conference, RoomType::ServerRoom, RoomType::Storeroom,
+constexpr RoomType kAllTypes[] = {RoomType::Floor,       RoomType::Office,     RoomType::Bathroom,
+                                  RoomType::UtilityRoom, RoomType::Kitchen,    RoomType::Reception,
+                                  RoomType::Conference,  RoomType::ServerRoom, RoomType::Storeroom,
                                   RoomType::Workshop};
 
 // The ConceptNet concepts that name each room type of the department map.
 const std::vector<std::pair<const char*, RoomType>>& conceptNames() {
   static const std::vector<std::pair<const char*, RoomType>> names = {
-      {"kitchen", RoomType::Kitchen},         {"office", RoomType::Office},
-      {"workroom", RoomType::Office},         {"study", RoomType::Office},
-      {"bathroom", RoomType::Bathroom},       {"restroom", RoomType::Bathroom},
-      {"toilet", RoomType::Bathroom},         {"utility_room", RoomType::UtilityRoom},
-      {"reception", RoomType::Reception},     {"lobby", RoomType::Reception},
-      {"conference_room", RoomType::Conference}, {"meeting_room", RoomType::Conference},
-      {"server_room", RoomType::ServerRoom},  {"storeroom", RoomType::Storeroom},
-      {"storage_room", RoomType::Storeroom},  {"workshop", RoomType::Workshop},
-      {"hall", RoomType::Floor},              {"hallway", RoomType::Floor},
+      {"kitchen", RoomType::Kitchen},
+      {"office", RoomType::Office},
+      {"workroom", RoomType::Office},
+      {"study", RoomType::Office},
+      {"bathroom", RoomType::Bathroom},
+      {"restroom", RoomType::Bathroom},
+      {"toilet", RoomType::Bathroom},
+      {"utility_room", RoomType::UtilityRoom},
+      {"reception", RoomType::Reception},
+      {"lobby", RoomType::Reception},
+      {"conference_room", RoomType::Conference},
+      {"meeting_room", RoomType::Conference},
+      {"server_room", RoomType::ServerRoom},
+      {"storeroom", RoomType::Storeroom},
+      {"storage_room", RoomType::Storeroom},
+      {"workshop", RoomType::Workshop},
+      {"hall", RoomType::Floor},
+      {"hallway", RoomType::Floor},
       {"corridor", RoomType::Floor}};
   return names;
 }
@@ -108,8 +117,8 @@ void LocationKnowledge::update() {
   if (result.models.empty())
     return;
   for (const auto& s : result.models.front().symbols) {
-    if (s.type() != Clingo::SymbolType::Function || s.name() != name ||
-        s.arguments().size() != 2 || s.arguments()[1].type() != Clingo::SymbolType::Number)
+    if (s.type() != Clingo::SymbolType::Function || s.name() != name || s.arguments().size() != 2 ||
+        s.arguments()[1].type() != Clingo::SymbolType::Number)
       continue;
     const std::string type = s.arguments()[0].name();
     for (auto t : kAllTypes)

@@ -16,9 +16,7 @@ PathPlanner::PathPlanner(const GridMap& map, int closedDoorCost)
 
 std::optional<std::vector<Cell>> PathPlanner::plan(Cell from, Cell goal, bool withinReachGoal,
                                                    const ClosedFn& closed) const {
-  const auto done = [&](Cell c) {
-    return withinReachGoal ? withinReach(c, goal) : c == goal;
-  };
+  const auto done = [&](Cell c) { return withinReachGoal ? withinReach(c, goal) : c == goal; };
   if (done(from))
     return std::vector<Cell>{};
   if (!map_->inside(from))

@@ -41,8 +41,9 @@ void SearchFrontier::setPriorities(const std::map<RoomType, long>& priorities) {
 }
 
 int SearchFrontier::classOf(Cell c) const {
-  const auto it = std::lower_bound(candidates_.begin(), candidates_.end(), c,
-                                   [](Cell a, Cell b) { return std::tie(a.y, a.x) < std::tie(b.y, b.x); });
+  const auto it = std::lower_bound(candidates_.begin(), candidates_.end(), c, [](Cell a, Cell b) {
+    return std::tie(a.y, a.x) < std::tie(b.y, b.x);
+  });
   if (it == candidates_.end() || *it != c)
     return classes_ - 1;
   return class_[static_cast<std::size_t>(it - candidates_.begin())];

@@ -13,7 +13,8 @@ void writeSummarySvg(std::ostream& out, const std::vector<SummaryBar>& bars) {
     top = std::max({top, b.mean + b.sd, b.thesisMean + b.thesisSd});
   top = std::ceil(top / 5.0) * 5.0;
   const double plotH = kHeight - kBottom - kTop;
-  const double group = (kWidth - kLeft - 10) / static_cast<double>(std::max<std::size_t>(1, bars.size()));
+  const double group =
+      (kWidth - kLeft - 10) / static_cast<double>(std::max<std::size_t>(1, bars.size()));
   const auto y = [&](double v) { return kTop + plotH * (1.0 - v / top); };
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
@@ -31,8 +32,7 @@ void writeSummarySvg(std::ostream& out, const std::vector<SummaryBar>& bars) {
       out << "<rect x=\"" << x << "\" y=\"" << y(mean) << "\" width=\"" << w << "\" height=\""
           << y(0) - y(mean) << "\" fill=\"" << colour << "\"/>\n"
           << "<line x1=\"" << x + w / 2 << "\" x2=\"" << x + w / 2 << "\" y1=\""
-          << y(std::max(0.0, mean - sd)) << "\" y2=\"" << y(mean + sd)
-          << "\" stroke=\"#000\"/>\n"
+          << y(std::max(0.0, mean - sd)) << "\" y2=\"" << y(mean + sd) << "\" stroke=\"#000\"/>\n"
           << "<text x=\"" << x + w / 2 << "\" y=\"" << y(mean) - 4
           << "\" text-anchor=\"middle\" font-size=\"10\">" << std::round(mean * 100) / 100
           << "</text>\n";

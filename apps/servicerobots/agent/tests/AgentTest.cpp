@@ -1,5 +1,4 @@
 #include "AgentFixture.hpp"
-
 #include "knowteam/servicerobots/agent/Experiment.hpp"
 
 namespace knowteam::servicerobots::agent::test {
@@ -56,7 +55,10 @@ TEST_F(TransportOnSmallMap, OpensTheClosedOfficeDoorForTheBlueCup) {
   // Put down on the destination (the simulator knows no such task: nothing completes, and a cup
   // lying on its own destination is not taken up again).
   ASSERT_TRUE(tickUntil(
-      [&] { return sim->world().cup(1001)->cell == std::optional<Cell>{Cell{1, 6}}; }, 600));
+      [&] {
+        return sim->world().cup(1001)->cell == std::optional<Cell>{Cell{1, 6}};
+      },
+      600));
   for (int i = 0; i < 30; ++i)
     tick();
   EXPECT_EQ(sim->world().cup(1001)->cell, (std::optional<Cell>{Cell{1, 6}}));

@@ -60,7 +60,8 @@ TEST(LocationKnowledge, Algorithm2OnASmallConceptNetStore) {
   std::filesystem::create_directories(dir);
   {
     std::ofstream csv(dir / "edges.csv");
-    csv << "/a/[/r/AtLocation/,/c/en/cup/,/c/en/kitchen/]\t/r/AtLocation\t/c/en/cup\t/c/en/kitchen\t"
+    csv << "/a/[/r/AtLocation/,/c/en/cup/,/c/en/kitchen/]\t/r/AtLocation\t/c/en/cup\t/c/en/"
+           "kitchen\t"
            "{\"weight\": 2.0}\n"
            "/a/[/r/IsA/,/c/en/kitchen/,/c/en/room/]\t/r/IsA\t/c/en/kitchen\t/c/en/room\t"
            "{\"weight\": 1.0}\n";

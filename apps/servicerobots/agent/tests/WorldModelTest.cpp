@@ -56,7 +56,8 @@ TEST(WorldModel, TeammatesInformsAndBoundedBuffers) {
   for (int i = 0; i < 100; ++i) {
     dialogue::SpeechAct act;
     act.performative = dialogue::Performative::Inform;
-    act.content = dialogue::Program{"cupAt(1001,blue,8," + std::to_string(1 + i % 3) + ").\n", false};
+    act.content =
+        dialogue::Program{"cupAt(1001,blue,8," + std::to_string(1 + i % 3) + ").\n", false};
     model.addSpeechAct({}, static_cast<std::uint64_t>(i), act);
   }
   EXPECT_LE(model.speechActs().size(), model.speechActs().capacity());

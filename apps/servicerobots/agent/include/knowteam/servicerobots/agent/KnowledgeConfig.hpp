@@ -17,10 +17,14 @@ const char* toString(KnowledgeConfig config);  // "sensors", "commonsense", "hum
 std::optional<KnowledgeConfig> parseKnowledgeConfig(std::string_view text);
 std::vector<KnowledgeConfig> allKnowledgeConfigs();
 
-inline bool usesCommonsense(KnowledgeConfig c) { return c != KnowledgeConfig::Sensors; }
+inline bool usesCommonsense(KnowledgeConfig c) {
+  return c != KnowledgeConfig::Sensors;
+}
 inline bool usesTeaching(KnowledgeConfig c) {
   return c == KnowledgeConfig::Human || c == KnowledgeConfig::Shared;
 }
-inline bool usesSharing(KnowledgeConfig c) { return c == KnowledgeConfig::Shared; }
+inline bool usesSharing(KnowledgeConfig c) {
+  return c == KnowledgeConfig::Shared;
+}
 
 }  // namespace knowteam::servicerobots::agent
