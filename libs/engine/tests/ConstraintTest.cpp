@@ -7,6 +7,7 @@
 #include <atomic>
 #include <mutex>
 
+#include "AskingBehaviour.hpp"
 #include "EngineFixture.hpp"
 #include "PlanSet.hpp"
 #include "knowteam/core/Error.hpp"
@@ -68,36 +69,6 @@ class RecordingSolver : public Solver {
   std::mutex mutex_;
   ConstraintProblem last_;
   int calls_ = 0;
-};
-
-// Asks for `variables` from `solver` every time it runs and keeps the last answer.
-struct Asker {
-  Asker() = default;
-  Asker(std::string s, std::vector<std::string> v)
-      : solver(std::move(s)), variables(std::move(v)) {}
-  std::string solver;
-  std::vector<std::string> variables;
-  std::mutex mutex;
-  QueryResult last;
-  std::atomic<int> answered{0};
-  QueryResult get() {
-    std::lock_guard lock(mutex);
-    return last;
-  }
-};
-
-class AskingBehaviour : public Behaviour {
- public:
-  explicit AskingBehaviour(Asker& asker) : asker_(asker) {}
-  void run(BehaviourContext& context) override {
-    auto result = context.solve(Query{asker_.solver, asker_.variables});
-    std::lock_guard lock(asker_.mutex);
-    asker_.last = std::move(result);
-    ++asker_.answered;
-  }
-
- private:
-  Asker& asker_;
 };
 
 json variable(long id, const std::string& name) {

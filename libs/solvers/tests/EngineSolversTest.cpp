@@ -5,6 +5,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "AskingBehaviour.hpp"
 #include "EngineFixture.hpp"
 #include "PlanSet.hpp"
 #include "knowteam/engine/team/TeamHarness.hpp"
@@ -20,31 +21,6 @@ using solvers::csp::CspBuilder;
 using solvers::csp::CspConstraint;
 using solvers::csp::CspEngineSolver;
 using solvers::simple::SimpleSolver;
-
-// Asks for `variables` from `solver` every time it runs and keeps the last answer.
-struct Asker {
-  std::string solver;
-  std::vector<std::string> variables;
-  std::mutex mutex;
-  QueryResult last;
-  QueryResult get() {
-    std::lock_guard lock(mutex);
-    return last;
-  }
-};
-
-class AskingBehaviour : public Behaviour {
- public:
-  explicit AskingBehaviour(Asker& asker) : asker_(asker) {}
-  void run(BehaviourContext& context) override {
-    auto result = context.solve(Query{asker_.solver, asker_.variables});
-    std::lock_guard lock(asker_.mutex);
-    asker_.last = std::move(result);
-  }
-
- private:
-  Asker& asker_;
-};
 
 json constraint(long id, const std::string& name, const std::string& plugin,
                 const std::string& text, std::vector<long> variables,
