@@ -59,3 +59,8 @@ knowteam_add_cli_test(cli.wumpus_broken_json LABEL wumpus EXIT 1 MATCH "syntax.w
   COMMAND wumpus play ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/syntax.wwf)
 knowteam_add_cli_test(cli.wumpus_experiment_bad_sharing LABEL wumpus EXIT 1 MATCH "--sharing 'maybe'"
   COMMAND wumpus experiment --sharing maybe)
+
+# Where a single agent's actions go (issue 10): a per-world analysis of the experiment's worlds.
+add_executable(wumpus_costs tools/CostAnalysis.cpp)
+target_link_libraries(wumpus_costs PRIVATE knowteam::wumpus)
+knowteam_target_options(wumpus_costs)

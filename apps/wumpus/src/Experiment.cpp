@@ -41,7 +41,28 @@ struct Job {
   std::uint64_t seed;
 };
 
+std::uint64_t worldSeed(std::uint64_t seed, int size, int agents, int index) {
+  return mix(seed ^
+             mix(std::uint64_t(size) << 32 | std::uint64_t(agents) << 16 | std::uint64_t(index)));
+}
+
+ExperimentWorld worldFromSeed(int size, int agents, std::uint64_t seed) {
+  const auto range = hazardsFor(size);
+  std::mt19937_64 rng(seed);
+  GeneratorOptions g;
+  g.size = size;
+  g.agents = agents;
+  g.wumpi = range.minWumpi + int(rng() % std::uint64_t(range.maxWumpi - range.minWumpi + 1));
+  g.traps = range.minTraps + int(rng() % std::uint64_t(range.maxTraps - range.minTraps + 1));
+  World world = generateWorld(g, rng());
+  return {std::move(world), g.wumpi, g.traps};
+}
+
 }  // namespace
+
+ExperimentWorld experimentWorld(int size, int agents, int index, std::uint64_t seed) {
+  return worldFromSeed(size, agents, worldSeed(seed, size, agents, index));
+}
 
 std::vector<RunRow> runExperiment(const ExperimentOptions& o) {
   if (o.worlds <= 0)
@@ -50,9 +71,7 @@ std::vector<RunRow> runExperiment(const ExperimentOptions& o) {
   for (int size : o.sizes) {
     for (int agents : o.agents) {
       for (int w = 0; w < o.worlds; ++w) {
-        const std::uint64_t seed =
-            mix(o.seed ^
-                mix(std::uint64_t(size) << 32 | std::uint64_t(agents) << 16 | std::uint64_t(w)));
+        const std::uint64_t seed = worldSeed(o.seed, size, agents, w);
         for (bool sharing : o.sharing) {
           if (sharing && agents < 2)
             continue;  // nobody to share with (thesis Fig. 12.1)
@@ -72,14 +91,7 @@ std::vector<RunRow> runExperiment(const ExperimentOptions& o) {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       const Job& j = jobs[i];
       try {
-        const auto range = hazardsFor(j.size);
-        std::mt19937_64 rng(j.seed);
-        GeneratorOptions g;
-        g.size = j.size;
-        g.agents = j.agents;
-        g.wumpi = range.minWumpi + int(rng() % std::uint64_t(range.maxWumpi - range.minWumpi + 1));
-        g.traps = range.minTraps + int(rng() % std::uint64_t(range.maxTraps - range.minTraps + 1));
-        const World world = generateWorld(g, rng());
+        const auto [world, wumpi, traps] = worldFromSeed(j.size, j.agents, j.seed);
         GameOptions game;
         game.sharing = j.sharing;
         game.maxActionsPerAgent = o.maxActionsPerAgent;
@@ -90,8 +102,8 @@ std::vector<RunRow> runExperiment(const ExperimentOptions& o) {
         row.size = j.size;
         row.agents = j.agents;
         row.sharing = j.sharing;
-        row.wumpi = g.wumpi;
-        row.traps = g.traps;
+        row.wumpi = wumpi;
+        row.traps = traps;
         row.kind = toString(classify(world).world);
         row.solved = r.solved;
         row.leftWithGold = r.leftWithGold();

@@ -34,6 +34,12 @@ TEST(Experiment, ASmallRunIsDeterministicAndWritesCsvAndPlots) {
     const auto range = hazardsFor(4);
     EXPECT_GE(a[i].wumpi, range.minWumpi);
     EXPECT_LE(a[i].traps, range.maxTraps);
+    // The world of a run can be made again on its own (wumpus_costs analyses these worlds).
+    const auto w = experimentWorld(a[i].size, a[i].agents, a[i].world, o.seed);
+    EXPECT_EQ(w.wumpi, a[i].wumpi);
+    EXPECT_EQ(w.traps, a[i].traps);
+    EXPECT_EQ(int(w.world.wumpi.size()), a[i].wumpi);
+    EXPECT_EQ(int(w.world.spawns.size()), a[i].agents);
   }
   const auto dir = std::filesystem::temp_directory_path() / "knowteam-wumpus-experiment-test";
   std::filesystem::create_directories(dir);

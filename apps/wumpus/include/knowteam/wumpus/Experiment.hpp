@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "knowteam/wumpus/World.hpp"
+
 namespace knowteam::wumpus {
 
 // The thesis's experiment (§12.1): for each size and agent count, `worlds` random worlds, each
@@ -30,6 +32,15 @@ struct HazardRange {
   int minWumpi, maxWumpi, minTraps, maxTraps;
 };
 HazardRange hazardsFor(int size);
+
+// The world the experiment plays as run `index` (0-based) of (size, agents) from `seed`, with
+// the wumpi and traps drawn for it: the same for both sharing settings.
+struct ExperimentWorld {
+  World world;
+  int wumpi = 0;
+  int traps = 0;
+};
+ExperimentWorld experimentWorld(int size, int agents, int index, std::uint64_t seed);
 
 struct RunRow {
   int world = 0;  // index within (size, agents)
