@@ -202,14 +202,69 @@ def run(policy, worlds, verbose=False):
 
 def manhattan(a, b): return abs(a[0] - b[0]) + abs(a[1] - b[1])
 
+def unknown_neighbours(k, c):
+    return sum(1 for a in k.w.adj(c) if a not in k.visited and a not in k.safe)
+
+def nearest_other(k, c):
+    others = [x for x in k.safe if x not in k.visited and x != c]
+    return min([manhattan(c, x) for x in others], default=0)
+
+# The probability that a frontier cave holds a trap or a wumpus, by enumerating the assignments
+# of the frontier that explain every breeze and stench (priors: 2.5 traps and 3.5 wumpi in 25).
+P_TRAP, P_WUMPUS = 2.5 / 25, 3.5 / 25
+def danger(k):
+    w = k.w
+    front = [c for c in k.frontier if c not in k.safe]
+    cons = []
+    for c, (st, br) in k.visited.items():
+        if st and not k.nowumpus:  # after a shot a stench may be stale: not used
+            cons.append(('w', [a for a in w.adj(c) if a not in k.no_wumpus]))
+        if br:
+            cons.append(('t', [a for a in w.adj(c) if a not in k.no_trap]))
+    vt = [c for c in front if c not in k.no_trap]
+    vw = [c for c in front if c not in k.no_wumpus]
+    total = 0; pd = {c: 0 for c in front}
+    for ts in itertools.product([0, 1], repeat=len(vt)):
+        T = {c for c, b in zip(vt, ts) if b}
+        if not all(any(a in T for a in l) for kind, l in cons if kind == 't'): continue
+        pt = 1
+        for b in ts: pt *= P_TRAP if b else 1 - P_TRAP
+        for ws in itertools.product([0, 1], repeat=len(vw)):
+            W = {c for c, b in zip(vw, ws) if b}
+            if T & W or not all(any(a in W for a in l) for kind, l in cons if kind == 'w'): continue
+            p = pt
+            for b in ws: p *= P_WUMPUS if b else 1 - P_WUMPUS
+            total += p
+            for c in front:
+                if c in T or c in W: pd[c] += p
+    if total == 0: return {c: k.risk(c) for c in front}
+    return {c: v / total for c, v in pd.items()}
+
+_danger_cache = {}
+def by_danger(k, f, d):
+    key = (k.w.spawn, k.w.gold, frozenset(k.visited.items()), frozenset(k.nowumpus))
+    if key not in _danger_cache:
+        _danger_cache.clear(); _danger_cache[key] = danger(k)
+    return (round(_danger_cache[key][f], 3), d)
+
+def with_keys(**kw): return lambda k, p, h, g, a: baseline(k, p, h, g, a, **kw)
+
 POLICIES = {
-    'model of agent.lp': lambda k, p, h, g, a: baseline(k, p, h, g, a),
-    'brave: risk, then share + 2 x cost': lambda k, p, h, g, a: baseline(
-        k, p, h, g, a, brave_key=lambda k, f, d: (k.risk(f), k.share.get(f, 0) + 2 * d)),
-    'shoot first when it makes a cave safe': lambda k, p, h, g, a: baseline(
-        k, p, h, g, a, shoot_mode='first1'),
-    'CHEAT: explore nearest to the gold first': lambda k, p, h, g, a: baseline(
-        k, p, h, g, a, explore_key=lambda k, p, h, t: (manhattan(t[1], k.w.gold), t[0], t)),
+    'model of agent.lp': with_keys(),
+    'brave: risk, then share + 2 x cost': with_keys(
+        brave_key=lambda k, f, d: (k.risk(f), k.share.get(f, 0) + 2 * d)),
+    'shoot first when it makes a cave safe': with_keys(shoot_mode='first1'),
+    'explore: unknown neighbours first': with_keys(
+        explore_key=lambda k, p, h, t: (t[0], -unknown_neighbours(k, t[1]), t)),
+    'explore: unknown neighbours last': with_keys(
+        explore_key=lambda k, p, h, t: (t[0], unknown_neighbours(k, t[1]), t)),
+    'explore: cost + distance home / 2': with_keys(
+        explore_key=lambda k, p, h, t: (t[0] + 0.5 * manhattan(t[1], k.w.spawn), t)),
+    'explore: one-step look-ahead': with_keys(
+        explore_key=lambda k, p, h, t: (t[0] + 0.5 * nearest_other(k, t[1]), t)),
+    'brave: by probability of danger': with_keys(brave_key=by_danger),
+    'CHEAT: explore nearest to the gold first': with_keys(
+        explore_key=lambda k, p, h, t: (manhattan(t[1], k.w.gold), t[0], t)),
 }
 
 if __name__ == '__main__':
