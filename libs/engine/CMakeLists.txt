@@ -9,6 +9,9 @@ knowteam_add_library(engine
     src/io/JsonFields.cpp
     src/io/ModelValidator.cpp
     src/io/PlanFileParser.cpp
+    src/io/PlanFileParserElements.cpp
+    src/io/PlanFileParserFields.cpp
+    src/io/PlanFileParserPlans.cpp
     src/io/PlanLoader.cpp
     src/allocation/BestFirstTaskAllocator.cpp
     src/allocation/CapabilityRoleAllocator.cpp
@@ -27,6 +30,8 @@ knowteam_add_library(engine
     src/runtime/ImplementationRegistry.cpp
     src/runtime/Rule.cpp
     src/runtime/RuleBook.cpp
+    src/runtime/RuleBookRules.cpp
+    src/runtime/RuleBookTree.cpp
     src/runtime/RuleBookConstraints.cpp
     src/runtime/RuleBookTeam.cpp
     src/runtime/RunningPlan.cpp
