@@ -81,6 +81,17 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out);
   const auto gz = out / "cn_import_dump.csv.gz";
   const auto plain = out / "cn_import_dump.csv";
+  if (argc > 3 && std::string(argv[3]) == "--import-only") {
+    // For profiling (perf record): one all-languages import of a dump written before.
+    const auto db = out / "cn_import.db";
+    std::filesystem::remove(db);
+    cs::ConceptStore store(db);
+    const auto start = Clock::now();
+    const auto report = cs::importDump(store, gz);
+    std::printf("%llu edges in %.2f s\n", static_cast<unsigned long long>(report.added),
+                secondsSince(start));
+    return 0;
+  }
   const auto english = writeDump(gz, plain, edges);
   std::printf("dump: %zu edges (%zu English-English), %.1f MiB gzip\n", edges, english,
               static_cast<double>(std::filesystem::file_size(gz)) / (1 << 20));

@@ -86,9 +86,20 @@ int main(int argc, char** argv) {
   const auto out = bench::outputDir(argc, argv);
   std::filesystem::create_directories(out);
   const auto db = out / "cn_query.db";
-  std::filesystem::remove(db);
+  // --reuse: keep the store of an earlier run (and keep it after this one); --profile: only the
+  // default Rel(c,_) queries, 50 rounds, for perf record.
+  bool reuse = false;
+  bool profile = false;
+  for (int i = 2; i < argc; ++i) {
+    reuse = reuse || std::string(argv[i]) == "--reuse";
+    profile = profile || std::string(argv[i]) == "--profile";
+  }
+  const bool build = !reuse || !std::filesystem::exists(db);
+  if (build) {
+    std::filesystem::remove(db);
+  }
   const std::string shared = std::string(KNOWTEAM_SHARED_DIR) + "/conceptnet/";
-  {
+  if (build) {
     cs::ConceptStore store(db);
     for (const auto* f : {"household.csv", "format-sample-assertions.csv",
                           "raw/usc-isi-i2__kgtk/tests/data/conceptnet.csv",
@@ -116,30 +127,32 @@ int main(int argc, char** argv) {
     }
   }
   const std::size_t n = pairs.size();
+  if (profile) {
+    const auto session = store.readSession();
+    for (int round = 0; round < 50; ++round) {
+      for (std::size_t i = 0; i < n; ++i) {
+        sink = sink + store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)).size();
+      }
+    }
+    return 0;
+  }
 
   std::vector<std::size_t> sizes(n);
-  const auto apiAll = percentiles(timeEach(n, [&](std::size_t i) {
+  auto everyEdge = [&](std::size_t i) {
     sizes[i] = store
                    .query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)
                               .withLimit(cs::EdgeQuery::kNoLimit))
                    .size();
-  }));
-  std::size_t pageFull = 0;
-  std::size_t largest = 0;
-  for (const auto size : sizes) {
-    pageFull += size >= cs::EdgeQuery::kDefaultLimit ? 1 : 0;
-    largest = std::max(largest, size);
-  }
-  // The default query last, so that it does not profit from a cache the other one warmed less.
+  };
   auto defaultQuery = [&](std::size_t i) {
     sink = sink + store.query(cs::EdgeQuery::relFrom(pairs[i].first, pairs[i].second)).size();
   };
-  const auto api = percentiles(timeEach(n, defaultQuery));
-  const auto apiCpu = percentiles(cpuEach(n, defaultQuery));
 
-  // Peer 1: bare SQL on ids resolved beforehand.
+  // Peer 1: bare SQL on ids resolved beforehand, on a connection of its own with the store's
+  // memory map.
   sqlite3* raw = nullptr;
   sqlite3_open_v2(db.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_exec(raw, "PRAGMA mmap_size = 4294967296", nullptr, nullptr, nullptr);
   std::vector<std::pair<std::int64_t, std::int64_t>> ids;
   {
     sqlite3_stmt* s = nullptr;
@@ -169,10 +182,6 @@ int main(int argc, char** argv) {
     }
     sqlite3_reset(bare);
   };
-  const auto sql = percentiles(timeEach(n, bareQuery));
-  const auto sqlCpu = percentiles(cpuEach(n, bareQuery));
-  sqlite3_finalize(bare);
-  sqlite3_close(raw);
 
   // Peer 2: the REST server over loopback.
   cs::RestServer server(db);
@@ -182,61 +191,150 @@ int main(int argc, char** argv) {
   client.set_keep_alive(true);
   client.set_tcp_nodelay(true);
   const std::size_t restN = std::min<std::size_t>(n, 500);
-  const auto rest = percentiles(timeEach(restN, [&](std::size_t i) {
+  auto restQuery = [&](std::size_t i) {
     const auto path = "/query?start=" + pairs[i].second + "&rel=" + pairs[i].first;
     const auto r = client.Get(path.c_str());
     sink = sink + (r ? r->body.size() : 0);
-  }));
-  server.stop();
-  serving.join();
+  };
 
-  // The searches.
   cs::TypicalLocationSearch locations(store);
   std::size_t rooms = 0;
-  const auto alg2 =
-      percentiles(timeEach(50, [&](std::size_t) { rooms = locations.run("cup", "room").size(); }));
   cs::SearchOptions exact;
   exact.normalised = false;
   cs::TypicalLocationSearch exactLocations(store, exact);
-  const auto alg2exact = percentiles(
-      timeEach(50, [&](std::size_t) { sink = sink + exactLocations.run("cup", "room").size(); }));
   cs::AssistanceSearch assist(store);
   std::size_t assists = 0;
-  const auto alg3 = percentiles(
-      timeEach(20, [&](std::size_t) { assists = assist.run("thirsty").assists.size(); }));
 
-  std::string load;
-  std::getline(std::ifstream("/proc/loadavg"), load);
-  std::printf("\nload average (1, 5, 15 min): %s\n", load.c_str());
+  // Each case is measured in three rounds (all cases of round 1, then of round 2, ...).
+  enum Case {
+    kDefault,
+    kDefaultCpu,
+    kSession,
+    kSessionCpu,
+    kEvery,
+    kBare,
+    kBareCpu,
+    kBareTxn,
+    kRest,
+    kAlg2,
+    kAlg2Exact,
+    kAlg3,
+    kCases
+  };
+  const char* names[kCases] = {"Rel(c,_) API, one query alone (page of 20)",
+                               "Rel(c,_) API, one query alone, thread CPU",
+                               "Rel(c,_) API, in a ReadSession",
+                               "Rel(c,_) API, in a ReadSession, thread CPU",
+                               "Rel(c,_) API, every edge (limit 0), alone",
+                               "peer: bare SQL, resolved ids, LIMIT 20, alone",
+                               "peer: bare SQL, alone, thread CPU",
+                               "peer: bare SQL in one transaction",
+                               "peer: REST /query over loopback",
+                               "Algorithm 2 (cup, room), normalised",
+                               "Algorithm 2 (cup, room), exact",
+                               "Algorithm 3 (thirsty), normalised"};
+  const std::size_t counts[kCases] = {n, n, n, n, n, n, n, n, restN, 50, 50, 20};
+  constexpr int kRounds = 3;
+  std::vector<Percentiles> results[kCases];
+  std::vector<std::string> loads;
+  for (int round = 0; round < kRounds; ++round) {
+    results[kEvery].push_back(percentiles(timeEach(n, everyEdge)));
+    results[kDefault].push_back(percentiles(timeEach(n, defaultQuery)));
+    results[kDefaultCpu].push_back(percentiles(cpuEach(n, defaultQuery)));
+    {
+      const auto session = store.readSession();
+      results[kSession].push_back(percentiles(timeEach(n, defaultQuery)));
+      results[kSessionCpu].push_back(percentiles(cpuEach(n, defaultQuery)));
+    }
+    results[kBare].push_back(percentiles(timeEach(n, bareQuery)));
+    results[kBareCpu].push_back(percentiles(cpuEach(n, bareQuery)));
+    sqlite3_exec(raw, "BEGIN", nullptr, nullptr, nullptr);
+    results[kBareTxn].push_back(percentiles(timeEach(n, bareQuery)));
+    sqlite3_exec(raw, "COMMIT", nullptr, nullptr, nullptr);
+    results[kRest].push_back(percentiles(timeEach(restN, restQuery)));
+    results[kAlg2].push_back(percentiles(
+        timeEach(50, [&](std::size_t) { rooms = locations.run("cup", "room").size(); })));
+    results[kAlg2Exact].push_back(percentiles(timeEach(
+        50, [&](std::size_t) { sink = sink + exactLocations.run("cup", "room").size(); })));
+    results[kAlg3].push_back(percentiles(
+        timeEach(20, [&](std::size_t) { assists = assist.run("thirsty").assists.size(); })));
+    std::string load;
+    std::getline(std::ifstream("/proc/loadavg"), load);
+    loads.push_back(load);
+  }
+  server.stop();
+  serving.join();
+  sqlite3_finalize(bare);
+  sqlite3_close(raw);
+
+  std::size_t pageFull = 0;
+  std::size_t largest = 0;
+  for (const auto size : sizes) {
+    pageFull += size >= cs::EdgeQuery::kDefaultLimit ? 1 : 0;
+    largest = std::max(largest, size);
+  }
+  for (int round = 0; round < kRounds; ++round) {
+    std::printf("load average after round %d (1, 5, 15 min): %s\n", round + 1,
+                loads[static_cast<std::size_t>(round)].c_str());
+  }
   std::printf("Rel(c,_) answers: %zu of %zu fill a page of 20; the largest has %zu edges\n",
               pageFull, n, largest);
-  std::printf("\n%-48s %8s %12s %12s %12s\n", "latency", "n", "p50 us", "p99 us", "mean us");
-  auto row = [](const char* name, std::size_t count, const Percentiles& p) {
-    std::printf("%-48s %8zu %12.1f %12.1f %12.1f\n", name, count, p.p50 / 1e3, p.p99 / 1e3,
-                p.mean / 1e3);
+  std::printf("Algorithm 2 found %zu rooms, Algorithm 3 %zu assists\n", rooms, assists);
+  std::printf("\n%-46s %6s %21s %21s %10s\n", "latency in us, 3 rounds", "n", "p50 best / median",
+              "p99 best / median", "mean med");
+  // Best and median of each percentile over the rounds.
+  auto best = [&](Case c, double Percentiles::*field) {
+    double b = results[c][0].*field;
+    for (const auto& p : results[c]) {
+      b = std::min(b, p.*field);
+    }
+    return b;
   };
-  row("Rel(c,_) C++ API, default query (page of 20)", n, api);
-  row("Rel(c,_) C++ API, every edge (limit 0)", n, apiAll);
-  row("Rel(c,_) bare SQL on resolved ids, LIMIT 20 (peer)", n, sql);
-  row("Rel(c,_) C++ API, default query, thread CPU time", n, apiCpu);
-  row("Rel(c,_) bare SQL LIMIT 20 (peer), thread CPU time", n, sqlCpu);
-  row("Rel(c,_) REST /query over loopback (peer)", restN, rest);
-  row("Algorithm 2 (cup, room), normalised", 50, alg2);
-  row("Algorithm 2 (cup, room), exact", 50, alg2exact);
-  row("Algorithm 3 (thirsty), normalised", 20, alg3);
-  std::printf("Algorithm 2 found %zu rooms, Algorithm 3 %zu assists\n\n", rooms, assists);
+  auto median = [&](Case c, double Percentiles::*field) {
+    std::vector<double> v;
+    for (const auto& p : results[c]) {
+      v.push_back(p.*field);
+    }
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  for (int c = 0; c < kCases; ++c) {
+    const auto k = static_cast<Case>(c);
+    std::printf("%-46s %6zu %10.1f / %8.1f %10.1f / %8.1f %10.1f\n", names[c], counts[c],
+                best(k, &Percentiles::p50) / 1e3, median(k, &Percentiles::p50) / 1e3,
+                best(k, &Percentiles::p99) / 1e3, median(k, &Percentiles::p99) / 1e3,
+                median(k, &Percentiles::mean) / 1e3);
+  }
+  std::printf("\n");
 
   bench::Table table("cn_query");
-  table.add({"Rel(c,_) C++ API p50", "bare SQL on resolved ids p50", api.p50, sql.p50});
-  table.add({"Rel(c,_) C++ API p99", "bare SQL on resolved ids p99", api.p99, sql.p99});
-  table.add({"Rel(c,_) C++ API CPU p99", "bare SQL CPU p99", apiCpu.p99, sqlCpu.p99});
-  table.add({"Rel(c,_) C++ API p50", "REST /query loopback p50", api.p50, rest.p50});
-  table.add({"Rel(c,_) every edge p50", "Rel(c,_) default page p50", apiAll.p50, api.p50});
-  table.add({"Rel(c,_) every edge p99", "Rel(c,_) default page p99", apiAll.p99, api.p99});
-  table.add({"Algorithm 2 (cup, room) p50", "Algorithm 2 exact p50", alg2.p50, alg2exact.p50});
-  table.add({"Algorithm 2 (cup, room) p99", "", alg2.p99, 0});
-  table.add({"Algorithm 3 (thirsty) p50", "", alg3.p50, 0});
+  auto pair = [&](const char* name, Case c, double Percentiles::*f, const char* peer, Case pc,
+                  double Percentiles::*pf) {
+    table.add({name, peer, median(c, f), median(pc, pf)});
+  };
+  pair("Rel(c,_) alone p50 (median of 3)", kDefault, &Percentiles::p50, "bare SQL alone p50", kBare,
+       &Percentiles::p50);
+  pair("Rel(c,_) alone p99", kDefault, &Percentiles::p99, "bare SQL alone p99", kBare,
+       &Percentiles::p99);
+  pair("Rel(c,_) alone CPU p99", kDefaultCpu, &Percentiles::p99, "bare SQL alone CPU p99", kBareCpu,
+       &Percentiles::p99);
+  pair("Rel(c,_) ReadSession p50", kSession, &Percentiles::p50, "bare SQL in a transaction p50",
+       kBareTxn, &Percentiles::p50);
+  pair("Rel(c,_) ReadSession p99", kSession, &Percentiles::p99, "bare SQL in a transaction p99",
+       kBareTxn, &Percentiles::p99);
+  pair("Rel(c,_) ReadSession CPU p99", kSessionCpu, &Percentiles::p99, "Rel(c,_) alone CPU p99",
+       kDefaultCpu, &Percentiles::p99);
+  pair("Rel(c,_) alone p50", kDefault, &Percentiles::p50, "REST /query loopback p50", kRest,
+       &Percentiles::p50);
+  pair("Rel(c,_) every edge p99", kEvery, &Percentiles::p99, "Rel(c,_) default page p99", kDefault,
+       &Percentiles::p99);
+  pair("Algorithm 2 (cup, room) p50", kAlg2, &Percentiles::p50, "Algorithm 2 exact p50", kAlg2Exact,
+       &Percentiles::p50);
+  table.add({"Algorithm 2 (cup, room) p99", "", median(kAlg2, &Percentiles::p99), 0});
+  table.add({"Algorithm 3 (thirsty) p50", "", median(kAlg3, &Percentiles::p50), 0});
   table.report(out);
-  std::filesystem::remove(db);
+  if (!reuse) {
+    std::filesystem::remove(db);
+  }
   return 0;
 }

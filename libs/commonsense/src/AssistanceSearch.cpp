@@ -19,6 +19,7 @@ std::vector<SearchPath> AssistanceSearch::withEquivalents(const std::vector<Sear
 Assistance AssistanceSearch::run(const std::string& humanCondition) {
   using Direction = PathExpander::Direction;
   expander_.forget();
+  const auto session = expander_.store().readSession();  // one read transaction for the run
   SearchPath condition;
   condition.concepts.push_back(expander_.origin(humanCondition));
   // Lines 1-7: X MotivatedByGoal condition, condition CausesDesire X.

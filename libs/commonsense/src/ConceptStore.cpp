@@ -1,5 +1,6 @@
 #include "knowteam/commonsense/ConceptStore.hpp"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "Sqlite.hpp"
@@ -12,7 +13,10 @@ namespace knowteam::commonsense {
 namespace {
 
 constexpr const char* kSchemaName = "knowteam-conceptnet";
-constexpr const char* kSchemaVersion = "2";
+constexpr const char* kSchemaVersion = "3";
+// Version 2 differs only in edges.uri being NOT NULL (this version leaves out URIs that follow
+// ConceptNet's rule): such stores are read and written as they are.
+constexpr const char* kSchemaVersionWithUris = "2";
 
 // docs/formats/conceptnet.md describes every table and index.
 constexpr const char* kSchema = R"sql(
@@ -30,7 +34,7 @@ CREATE INDEX IF NOT EXISTS concepts_term ON concepts(term);
 CREATE INDEX IF NOT EXISTS concepts_norm ON concepts(norm);
 CREATE TABLE IF NOT EXISTS edges (
   id INTEGER PRIMARY KEY,
-  uri TEXT NOT NULL,
+  uri TEXT,
   rel_id INTEGER NOT NULL REFERENCES relations(id),
   start_id INTEGER NOT NULL REFERENCES concepts(id),
   end_id INTEGER NOT NULL REFERENCES concepts(id),
@@ -69,9 +73,36 @@ constexpr const char* kSelectPageEnd =
     "JOIN concepts s ON s.id = x.start_id JOIN concepts t ON t.id = x.end_id "
     "ORDER BY p.weight DESC, p.id";
 
+// Rel(c,_) and Rel(_,c), the searches' queries, have statements of their own (prepared once):
+// the concept's ids are resolved first (most terms have several senses, most of these no edges
+// of the relation), then each id's edges are read in index order, without the temporary B-trees
+// that sorting the union of ids needs in one statement.
+constexpr const char* kResolveTerm = "SELECT id, uri FROM concepts WHERE term = ?";
+constexpr const char* kResolveNorm = "SELECT id, uri FROM concepts WHERE norm = ?";
+constexpr const char* kResolveUri =
+    "SELECT id, uri FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?)";
+// Index only (edges_start_rel / edges_end_rel hold the weight and the row id).
+constexpr const char* kRankFromStart =
+    "SELECT id, weight FROM edges WHERE start_id = ? AND rel_id = ? ORDER BY weight DESC, id "
+    "LIMIT ?";
+constexpr const char* kRankFromEnd =
+    "SELECT id, weight FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
+    "LIMIT ?";
+// Full rows with the far concept's URI, in the same order.
+constexpr const char* kRowsFromStart =
+    "SELECT e.id, e.weight, e.uri, e.dataset_id, e.license, e.sources, e.surface_text, "
+    "e.surface_start, e.surface_end, c.uri FROM edges e CROSS JOIN concepts c ON c.id = e.end_id "
+    "WHERE e.start_id = ? AND e.rel_id = ? ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?";
+constexpr const char* kRowsFromEnd =
+    "SELECT e.id, e.weight, e.uri, e.dataset_id, e.license, e.sources, e.surface_text, "
+    "e.surface_start, e.surface_end, c.uri FROM edges e CROSS JOIN concepts c ON c.id = "
+    "e.start_id WHERE e.end_id = ? AND e.rel_id = ? ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?";
+
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
 constexpr const char* kInsertConcept =
     "INSERT INTO concepts(uri, term, language, norm) VALUES (?, ?, ?, ?)";
+constexpr const char* kInsertConceptWithId =
+    "INSERT INTO concepts(id, uri, term, language, norm) VALUES (?, ?, ?, ?, ?)";
 constexpr const char* kInsertEdge =
     "INSERT OR IGNORE INTO edges(uri, rel_id, start_id, end_id, weight, dataset_id, license, "
     "sources, surface_text, surface_start, surface_end) VALUES (?,?,?,?,?,?,?,?,?,?,?)";
@@ -99,6 +130,19 @@ std::string optionalText(const sqlite::Statement& s, int column) {
   return s.isNull(column) ? std::string() : s.text(column);
 }
 
+// True when `uri` is what ConceptNet's rule makes of the edge: /a/[REL/,START/,END/].
+bool derivedUri(std::string_view uri, const Edge& e) {
+  auto take = [&uri](std::string_view part) {
+    if (!uri.starts_with(part)) {
+      return false;
+    }
+    uri.remove_prefix(part.size());
+    return true;
+  };
+  return take("/a/[") && take(e.rel) && take("/,") && take(e.start) && take("/,") && take(e.end) &&
+         take("/]") && uri.empty();
+}
+
 void bindOptional(sqlite::Statement& s, int index, const std::string& text) {
   if (text.empty()) {
     s.bindNull(index);
@@ -121,12 +165,15 @@ struct ConceptStore::Impl {
   // hot path does not hash SQL strings.
   std::unordered_map<const char*, sqlite::Statement> hotStatements;
   bool bulk = false;  // the open writer fills an empty store: secondary indexes come at commit
+  bool externalIds = false;    // the bulk writer's importer gives concept ids (addConcept)
+  bool storeEveryUri = false;  // a version 2 store: edges.uri is NOT NULL
   // Ids of rows that are committed or belong to the open writer; cleared on rollback.
   std::unordered_map<std::string, std::int64_t> conceptIds, relationIds, datasetIds;
   std::unordered_map<std::int64_t, std::string> relationNames, datasetNames;
   // The last relation and dataset looked up: a dump is sorted by relation, so most edges hit.
   std::pair<std::string, std::int64_t> lastRelation{"", 0}, lastDataset{"", 0};
   bool writerOpen = false;
+  int sessions = 0;  // open ReadSessions that began the read transaction
 
   void forgetIds() {
     conceptIds.clear();
@@ -134,6 +181,7 @@ struct ConceptStore::Impl {
     datasetIds.clear();
     relationNames.clear();
     datasetNames.clear();
+    relationByUri.clear();
     lastRelation = {"", 0};
     lastDataset = {"", 0};
   }
@@ -147,12 +195,13 @@ struct ConceptStore::Impl {
     return it->second;
   }
 
+  // Every parameter of these is bound on each use, so bindings are not cleared.
   sqlite::Statement& hot(const char* sql) {
     auto it = hotStatements.find(sql);
     if (it == hotStatements.end()) {
       it = hotStatements.emplace(sql, sqlite::Statement(db.get(), sql)).first;
     }
-    it->second.reset();
+    it->second.rewind();
     return it->second;
   }
 
@@ -160,7 +209,11 @@ struct ConceptStore::Impl {
     sqlite::Statement tables(db.get(), "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
     tables.step();
     const bool empty = tables.integer(0) == 0;
+    tables.reset();  // ends its read transaction: page_size is set outside one
     if (empty && mode == Mode::ReadWrite) {
+      // 16 KiB pages (SQLite's default is 4 KiB): a quarter of the page allocations, splits and
+      // B-tree levels while an import fills the store, and shallower trees for the queries.
+      db.exec("PRAGMA page_size = 16384");
       db.exec(kSchema);
       db.exec(std::string("INSERT INTO meta VALUES ('schema', '") + kSchemaName +
               "'), ('version', '" + kSchemaVersion + "')");
@@ -185,11 +238,13 @@ struct ConceptStore::Impl {
                            std::string(kSchemaName) + ")",
                        Location(file.string()));
     }
-    if (version != kSchemaVersion) {
-      throw InputError("store schema version " + version + " is not the supported version " +
-                           kSchemaVersion + "; import the dumps again into a new store",
+    if (version != kSchemaVersion && version != kSchemaVersionWithUris) {
+      throw InputError("store schema version " + version + " is not a supported version (" +
+                           kSchemaVersionWithUris + ", " + kSchemaVersion +
+                           "); import the dumps again into a new store",
                        Location(file.string()));
     }
+    storeEveryUri = version == kSchemaVersionWithUris;
   }
 
   // SQL for "this column holds one of the concepts that `given` names", binding its values.
@@ -236,7 +291,185 @@ struct ConceptStore::Impl {
     return it->second;
   }
 
+  // The id of a relation URI (0: none); the table is read again when a URI is new.
+  std::int64_t relationIdOf(const std::string& uri) {
+    if (auto it = relationByUri.find(uri); it != relationByUri.end()) {
+      return it->second;
+    }
+    relationByUri.clear();
+    auto& all = statement("SELECT id, uri FROM relations");
+    while (all.step()) {
+      relationByUri.emplace(all.text(1), all.integer(0));
+    }
+    all.reset();
+    const auto it = relationByUri.find(uri);
+    return it == relationByUri.end() ? 0 : it->second;
+  }
+
+  // The (id, URI) of each concept that `given` names, as conceptCondition() matches them.
+  void resolve(const std::string& given, bool normalised,
+               std::vector<std::pair<std::int64_t, std::string>>& out) {
+    out.clear();
+    const std::string uri = conceptUri(given);
+    sqlite::Statement* s = nullptr;
+    std::string base;
+    if (normalised) {
+      base = normaliser.normaliseUri(uri);
+      s = &hot(kResolveNorm);
+      s->bind(1, base);
+    } else if (const auto parsed = ConceptUri::parse(uri);
+               parsed && parsed->pos.empty() && parsed->sense.empty()) {
+      base = parsed->term();
+      s = &hot(kResolveTerm);
+      s->bind(1, base);
+    } else {
+      base = uri;
+      while (base.ends_with("/")) {
+        base.pop_back();
+      }
+      s = &hot(kResolveUri);
+      s->bind(1, base).bind(2, base + "/").bind(3, base + "0");  // '0' follows '/'
+    }
+    while (s->step()) {
+      out.emplace_back(s->integer(0), s->text(1));
+    }
+    s->rewind();
+  }
+
+  // Makes the statements of one query one read transaction, unless one is open (a ReadSession
+  // or the writer's): each would otherwise take and drop SQLite's lock on its own.
+  class OneTransaction {
+   public:
+    explicit OneTransaction(Impl& impl) : impl_(impl) {
+      if (impl.sessions == 0 && !impl.writerOpen) {
+        impl.hot("BEGIN").step();
+        began_ = true;
+      }
+    }
+    ~OneTransaction() {
+      if (began_) {
+        try {
+          impl_.hot("COMMIT").step();
+        } catch (const Error&) {
+          // Ending a read transaction cannot lose anything; the next BEGIN would say so.
+        }
+      }
+    }
+    OneTransaction(const OneTransaction&) = delete;
+    OneTransaction& operator=(const OneTransaction&) = delete;
+
+   private:
+    Impl& impl_;
+    bool began_ = false;
+  };
+
+  // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query.
+  std::vector<Edge> runOneSide(const EdgeQuery& q, bool fromStart) {
+    const OneTransaction transaction(*this);
+    std::vector<Edge> edges;
+    const std::string relUri = relationUri(q.rel);
+    const auto rel = relationIdOf(relUri);
+    if (rel == 0) {
+      return edges;
+    }
+    resolve(fromStart ? q.start : q.end, q.normalised, resolved);
+    if (resolved.empty()) {
+      return edges;
+    }
+    const bool all = q.limit == EdgeQuery::kNoLimit;
+    // Each concept's share of the page: rows [skip, skip + take) of its own ordered edges.
+    shares.assign(resolved.size(), {0, all ? -1 : static_cast<std::int64_t>(q.limit)});
+    if (resolved.size() == 1) {
+      shares[0].first = static_cast<std::int64_t>(q.offset);
+    } else {
+      ranked.clear();
+      auto& rank = hot(fromStart ? kRankFromStart : kRankFromEnd);
+      const std::int64_t want = all ? -1 : static_cast<std::int64_t>(q.offset + q.limit);
+      for (std::size_t i = 0; i < resolved.size(); ++i) {
+        rank.bind(1, resolved[i].first).bind(2, rel).bind(3, want);
+        while (rank.step()) {
+          ranked.push_back({rank.real(1), rank.integer(0), i});
+        }
+        rank.rewind();
+      }
+      std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+        return a.weight != b.weight ? a.weight > b.weight : a.id < b.id;
+      });
+      for (auto& share : shares) {
+        share = {0, 0};
+      }
+      const std::size_t stop = all ? ranked.size() : std::min(ranked.size(), q.offset + q.limit);
+      for (std::size_t i = 0; i < stop; ++i) {
+        auto& share = shares[ranked[i].owner];
+        (i < q.offset ? share.first : share.second) += 1;
+      }
+    }
+    edges.reserve(all ? 0 : q.limit);
+    auto& rows = hot(fromStart ? kRowsFromStart : kRowsFromEnd);
+    std::vector<std::int64_t> ids;  // edge ids, parallel to edges, for the merge
+    for (std::size_t i = 0; i < resolved.size(); ++i) {
+      if (shares[i].second == 0) {
+        continue;
+      }
+      rows.bind(1, resolved[i].first).bind(2, rel).bind(3, shares[i].second);
+      rows.bind(4, shares[i].first);
+      while (rows.step()) {
+        Edge& e = edges.emplace_back();
+        ids.push_back(rows.integer(0));
+        e.rel = relUri;
+        e.weight = rows.real(1);
+        (fromStart ? e.start : e.end) = resolved[i].second;
+        rows.text(9, fromStart ? e.end : e.start);
+        if (rows.isNull(2)) {
+          e.uri = assertionUri(e.rel, e.start, e.end);
+        } else {
+          rows.text(2, e.uri);
+        }
+        if (!rows.isNull(3)) {
+          e.dataset = name(datasetNames, "datasets", rows.integer(3));
+        }
+        rows.text(4, e.license);
+        rows.text(5, e.sources);
+        rows.text(6, e.surfaceText);
+        rows.text(7, e.surfaceStart);
+        rows.text(8, e.surfaceEnd);
+      }
+      rows.rewind();
+    }
+    if (resolved.size() > 1 && edges.size() > 1) {
+      std::vector<std::size_t> order(edges.size());
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+      }
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return edges[a].weight != edges[b].weight ? edges[a].weight > edges[b].weight
+                                                  : ids[a] < ids[b];
+      });
+      std::vector<Edge> sorted;
+      sorted.reserve(edges.size());
+      for (const auto i : order) {
+        sorted.push_back(std::move(edges[i]));
+      }
+      edges = std::move(sorted);
+    }
+    return edges;
+  }
+
+  struct Ranked {
+    double weight;
+    std::int64_t id;
+    std::size_t owner;  // index into resolved
+  };
+  std::unordered_map<std::string, std::int64_t> relationByUri;
+  std::vector<std::pair<std::int64_t, std::string>> resolved;
+  std::vector<Ranked> ranked;
+  std::vector<std::pair<std::int64_t, std::int64_t>> shares;
+
   std::vector<Edge> run(const EdgeQuery& q) {
+    if (!q.rel.empty() && q.node.empty() && q.other.empty() && q.start.empty() != q.end.empty() &&
+        !bulk) {
+      return runOneSide(q, !q.start.empty());
+    }
     std::vector<std::string> binds;
     std::vector<std::string> where;
     if (!q.start.empty()) {
@@ -291,10 +524,14 @@ struct ConceptStore::Impl {
     }
     while (s.step()) {
       Edge& e = edges.emplace_back();
-      s.text(0, e.uri);
       e.rel = name(relationNames, "relations", s.integer(1));
       s.text(2, e.start);
       s.text(3, e.end);
+      if (s.isNull(0)) {
+        e.uri = assertionUri(e.rel, e.start, e.end);
+      } else {
+        s.text(0, e.uri);
+      }
       e.weight = s.real(4);
       if (!s.isNull(5)) {
         e.dataset = name(datasetNames, "datasets", s.integer(5));
@@ -348,7 +585,7 @@ struct ConceptStore::Impl {
       if (find.step()) {
         id = find.integer(0);
       }
-      find.reset();
+      find.rewind();
     }
     if (id == 0) {
       const auto parsed = ConceptUri::parse(uri);
@@ -361,7 +598,7 @@ struct ConceptStore::Impl {
       insert.bindStatic(1, uri).bindStatic(2, term).bindStatic(3, parsed->language);
       insert.bindStatic(4, norm);
       insert.step();
-      insert.reset();
+      insert.rewind();
       id = sqlite3_last_insert_rowid(db.get());
     }
     conceptIds.emplace(uri, id);
@@ -369,13 +606,37 @@ struct ConceptStore::Impl {
   }
 
   bool add(const Edge& e) {
+    if (bulk && externalIds) {
+      throw StateError("add() after addConcept() in a writer into an empty store",
+                       Location(file.string()));
+    }
+    return addWithIds(e, conceptId(e.start), conceptId(e.end));
+  }
+
+  void addConceptWithId(std::int64_t id, std::string_view uri, std::string_view term,
+                        std::string_view language, std::string_view norm) {
+    if (!bulk) {
+      throw StateError("addConcept() is for writers into an empty store", Location(file.string()));
+    }
+    externalIds = true;
+    auto& insert = hot(kInsertConceptWithId);
+    insert.bind(1, id).bindStatic(2, uri).bindStatic(3, term).bindStatic(4, language);
+    insert.bindStatic(5, norm);
+    insert.step();
+    insert.rewind();
+  }
+
+  bool addWithIds(const Edge& e, std::int64_t start, std::int64_t end) {
     const auto rel = idOf(relationIds, lastRelation, "relations", e.rel);
-    const auto start = conceptId(e.start);
-    const auto end = conceptId(e.end);
     const auto dataset =
         e.dataset.empty() ? 0 : idOf(datasetIds, lastDataset, "datasets", e.dataset);
     auto& insert = hot(kInsertEdge);
-    insert.bindStatic(1, e.uri).bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
+    if (!storeEveryUri && derivedUri(e.uri, e)) {
+      insert.bindNull(1);  // read back as assertionUri(rel, start, end)
+    } else {
+      insert.bindStatic(1, e.uri);
+    }
+    insert.bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
     if (dataset == 0) {
       insert.bindNull(6);
     } else {
@@ -388,7 +649,7 @@ struct ConceptStore::Impl {
     bindOptional(insert, 11, e.surfaceEnd);
     insert.step();
     const bool added = db.changes() == 1;
-    insert.reset();  // the statement refers to e's text until here
+    insert.rewind();  // the statement refers to e's text until here
     return added;
   }
 
@@ -478,6 +739,46 @@ StoreStats ConceptStore::stats() {
   return s;
 }
 
+struct ConceptStore::ReadSession::State {
+  Impl* impl = nullptr;  // nullptr: this session began nothing (a writer's transaction was open)
+};
+
+ConceptStore::ReadSession ConceptStore::readSession() {
+  auto state = std::make_unique<ReadSession::State>();
+  if (!impl_->writerOpen) {
+    if (impl_->sessions == 0) {
+      impl_->db.exec("BEGIN");  // deferred: the shared lock is taken by the first read
+    }
+    ++impl_->sessions;
+    state->impl = impl_.get();
+  }
+  return ReadSession(std::move(state));
+}
+
+ConceptStore::ReadSession::ReadSession(std::unique_ptr<State> state) : state_(std::move(state)) {}
+ConceptStore::ReadSession::ReadSession(ReadSession&&) noexcept = default;
+
+ConceptStore::ReadSession::~ReadSession() {
+  if (!state_ || state_->impl == nullptr) {
+    return;
+  }
+  auto& impl = *state_->impl;
+  if (--impl.sessions > 0) {
+    return;
+  }
+  for (auto& [sql, statement] : impl.statements) {
+    statement.reset();  // a statement stopped early would keep the transaction busy
+  }
+  for (auto& [sql, statement] : impl.hotStatements) {
+    statement.reset();
+  }
+  try {
+    impl.db.exec("COMMIT");
+  } catch (const Error&) {
+    // Ending a read transaction cannot lose anything; SQLite ends it on close as well.
+  }
+}
+
 struct ConceptStore::Writer::State {
   Impl* impl = nullptr;
   bool done = false;
@@ -490,17 +791,38 @@ ConceptStore::Writer ConceptStore::writer() {
   if (impl_->writerOpen) {
     throw StateError("another writer is open on this store", Location(impl_->file.string()));
   }
+  if (impl_->sessions > 0) {
+    throw StateError("a read session is open on this store; end it before writing",
+                     Location(impl_->file.string()));
+  }
+  auto isEmpty = [this] {
+    auto& any =
+        impl_->statement("SELECT EXISTS (SELECT 1 FROM edges) OR EXISTS (SELECT 1 FROM concepts)");
+    any.step();
+    const bool empty = any.integer(0) == 0;
+    any.reset();
+    return empty;
+  };
+  // Filling an empty store, the commit does not wait for the disk (a power loss right after it
+  // may leave a store to import again; a crashed process cannot, the journal rolls it back).
+  // SQLite takes this setting outside transactions only: the store is looked at before and again
+  // inside the writer's transaction (another process may have filled it in between).
+  const bool wasEmpty = isEmpty();
+  impl_->db.exec(wasEmpty ? "PRAGMA synchronous = OFF" : "PRAGMA synchronous = NORMAL");
   impl_->db.exec("BEGIN IMMEDIATE");
+  impl_->bulk = isEmpty();
+  if (wasEmpty && !impl_->bulk) {
+    impl_->db.exec("ROLLBACK");
+    impl_->db.exec("PRAGMA synchronous = NORMAL");
+    impl_->db.exec("BEGIN IMMEDIATE");
+    impl_->bulk = isEmpty();  // false: edges or concepts are not deleted by writers
+  }
   impl_->writerOpen = true;
-  auto& any =
-      impl_->statement("SELECT EXISTS (SELECT 1 FROM edges) OR EXISTS (SELECT 1 FROM concepts)");
-  any.step();
-  impl_->bulk = any.integer(0) == 0;
-  any.reset();
   if (impl_->bulk) {
     impl_->hotStatements.clear();  // prepared statements may refer to the dropped indexes
     impl_->statements.clear();
     impl_->db.exec(kDropIndexes);
+    impl_->db.exec("PRAGMA threads = 2");  // the index builds of settle() sort on two threads
   }
   auto state = std::make_unique<Writer::State>();
   state->impl = impl_.get();
@@ -522,12 +844,35 @@ ConceptStore::Writer::~Writer() {
   state_->impl->forgetIds();
   state_->impl->writerOpen = false;
   state_->impl->bulk = false;
+  state_->impl->externalIds = false;
+  try {
+    state_->impl->db.exec("PRAGMA synchronous = NORMAL; PRAGMA threads = 0");
+  } catch (const Error&) {
+    // The next writer sets them again.
+  }
   state_->impl->hotStatements.clear();
   state_->impl->statements.clear();
 }
 
 bool ConceptStore::Writer::add(const Edge& edge) {
   return state_->impl->add(edge);
+}
+
+bool ConceptStore::Writer::bulk() const {
+  return state_->impl->bulk;
+}
+
+void ConceptStore::Writer::addConcept(std::int64_t id, std::string_view uri, std::string_view term,
+                                      std::string_view language, std::string_view norm) {
+  state_->impl->addConceptWithId(id, uri, term, language, norm);
+}
+
+void ConceptStore::Writer::addEdge(const Edge& edge, std::int64_t startId, std::int64_t endId) {
+  if (!state_->impl->bulk) {
+    throw StateError("addEdge() is for writers into an empty store",
+                     Location(state_->impl->file.string()));
+  }
+  state_->impl->addWithIds(edge, startId, endId);
 }
 
 void ConceptStore::Writer::record(const ImportRecord& r) {
@@ -548,6 +893,7 @@ std::uint64_t ConceptStore::Writer::settle() {
     return 0;
   }
   impl.bulk = false;
+  impl.externalIds = false;
   impl.hotStatements.clear();
   impl.statements.clear();
   std::uint64_t copies = 0;
@@ -569,6 +915,7 @@ void ConceptStore::Writer::commit() {
   state_->impl->db.exec("COMMIT");
   state_->done = true;
   state_->impl->writerOpen = false;
+  state_->impl->db.exec("PRAGMA synchronous = NORMAL; PRAGMA threads = 0");
 }
 
 }  // namespace knowteam::commonsense

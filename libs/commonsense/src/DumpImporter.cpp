@@ -11,8 +11,10 @@
 #include <mutex>
 #include <thread>
 
+#include "ConceptIds.hpp"
 #include "DumpJson.hpp"
 #include "LineReader.hpp"
+#include "knowteam/commonsense/ConceptNormaliser.hpp"
 #include "knowteam/commonsense/ConceptUri.hpp"
 #include "knowteam/core/Error.hpp"
 
@@ -85,8 +87,19 @@ class LineImporter {
     return relations_.empty() || relations_.contains(std::string(rel));
   }
 
+  // ConceptUri::parse(uri) succeeds, without building its parts.
+  static bool isConceptUri(std::string_view uri) {
+    if (!uri.starts_with("/c/")) {
+      return false;
+    }
+    uri.remove_prefix(3);
+    const auto slash = uri.find('/');
+    return slash != 0 && slash != std::string_view::npos && slash + 1 < uri.size() &&
+           uri[slash + 1] != '/';
+  }
+
   static void requireConcept(std::string_view uri, const char* column) {
-    if (!ConceptUri::parse(uri)) {
+    if (!isConceptUri(uri)) {
       throw std::invalid_argument(std::string(column) + " '" + std::string(uri) +
                                   "' is not a concept URI (/c/<language>/<text>)");
     }
@@ -205,9 +218,20 @@ namespace {
 
 // Lines are read and parsed on a thread of their own and handed over in batches to the caller's
 // thread, which writes them into SQLite: the two halves take about the same time.
+// A concept first seen in this batch, when the reading thread keeps the ids (empty store).
+struct NewConcept {
+  std::int64_t id = 0;
+  std::string uri, term, language, norm;
+};
+
 struct Batch {
   std::vector<Edge> edges;  // edges[0, count) are this batch's; the rest keep their memory
   std::size_t count = 0;
+  // With ids kept by the reading thread: the (start, end) ids of edges[i], and the new concepts
+  // concepts[0, newConcepts).
+  std::vector<std::pair<std::int64_t, std::int64_t>> ids;
+  std::vector<NewConcept> concepts;
+  std::size_t newConcepts = 0;
   std::uint64_t lines = 0;      // lines read when the batch was closed
   std::uint64_t bytesRead = 0;  // file bytes consumed then
   bool progressPoint = false;   // closed at a multiple of progressEvery
@@ -269,9 +293,41 @@ constexpr std::size_t kBatchEdges = 2048;
 constexpr std::uint64_t kBatchLines = 16384;
 constexpr std::size_t kBatches = 4;
 
-// Reads every line of `reader` into batches; fills the producer's half of `report`.
+// Concept ids for a writer into an empty store, kept on the reading thread so that the writing
+// thread only runs SQLite.
+class Interner {
+ public:
+  std::int64_t id(const std::string& uri, Batch& batch) {
+    if (const auto known = ids_.find(uri); known != 0) {
+      return known;
+    }
+    const auto id = ids_.add(uri);
+    if (batch.concepts.size() == batch.newConcepts) {
+      batch.concepts.emplace_back();
+    }
+    NewConcept& c = batch.concepts[batch.newConcepts++];
+    c.id = id;
+    c.uri = uri;
+    // The importer checked the URI: /c/<language>/<text>[/...].
+    const std::string_view rest = std::string_view(uri).substr(3);
+    const auto slash = rest.find('/');
+    const auto textEnd = rest.find('/', slash + 1);
+    c.language.assign(rest.substr(0, slash));
+    c.term.assign(std::string_view(uri).substr(
+        0, textEnd == std::string_view::npos ? uri.size() : textEnd + 3));
+    c.norm = normaliser_.normaliseUri(uri);
+    return id;
+  }
+
+ private:
+  ConceptIds ids_;
+  ConceptNormaliser normaliser_;
+};
+
+// Reads every line of `reader` into batches; fills the producer's half of `report`. With an
+// interner, gives each edge its concept ids.
 void produce(LineReader& reader, const ImportOptions& options, BatchQueue& queue,
-             ImportReport& report) {
+             ImportReport& report, Interner* interner) {
   LineImporter importer(options);
   std::string_view line;
   bool eof = false;
@@ -281,6 +337,7 @@ void produce(LineReader& reader, const ImportOptions& options, BatchQueue& queue
       return;
     }
     batch->count = 0;
+    batch->newConcepts = 0;
     batch->progressPoint = false;
     const auto firstLine = report.lines;
     while (batch->count < kBatchEdges && report.lines - firstLine < kBatchLines) {
@@ -303,6 +360,14 @@ void produce(LineReader& reader, const ImportOptions& options, BatchQueue& queue
           }
           report.format = format;
           if (importer.parse(line, format, batch->edges[batch->count])) {
+            if (interner != nullptr) {
+              const Edge& e = batch->edges[batch->count];
+              if (batch->ids.size() == batch->count) {
+                batch->ids.emplace_back();
+              }
+              batch->ids[batch->count] = {interner->id(e.start, *batch),
+                                          interner->id(e.end, *batch)};
+            }
             ++batch->count;
           } else {
             ++report.filtered;
@@ -346,9 +411,11 @@ ImportReport importDump(ConceptStore& store, const std::filesystem::path& file,
   ImportReport read;  // the reading thread's half: lines, format, filtered, malformed, problems
   read.format = options.format;
   std::exception_ptr readError;
+  // Into an empty store the reading thread keeps the concept ids.
+  std::unique_ptr<Interner> interner = writer.bulk() ? std::make_unique<Interner>() : nullptr;
   std::thread reading([&] {
     try {
-      produce(reader, options, queue, read);
+      produce(reader, options, queue, read, interner.get());
     } catch (...) {
       readError = std::current_exception();
     }
@@ -356,11 +423,22 @@ ImportReport importDump(ConceptStore& store, const std::filesystem::path& file,
   });
   try {
     while (auto batch = queue.takeFull()) {
-      for (std::size_t i = 0; i < batch->count; ++i) {
-        if (writer.add(batch->edges[i])) {
-          ++report.added;
-        } else {
-          ++report.duplicates;
+      if (interner) {
+        for (std::size_t i = 0; i < batch->newConcepts; ++i) {
+          const auto& c = batch->concepts[i];
+          writer.addConcept(c.id, c.uri, c.term, c.language, c.norm);
+        }
+        for (std::size_t i = 0; i < batch->count; ++i) {
+          writer.addEdge(batch->edges[i], batch->ids[i].first, batch->ids[i].second);
+        }
+        report.added += batch->count;  // copies within the file are found by settle()
+      } else {
+        for (std::size_t i = 0; i < batch->count; ++i) {
+          if (writer.add(batch->edges[i])) {
+            ++report.added;
+          } else {
+            ++report.duplicates;
+          }
         }
       }
       progress.lines = batch->lines;

@@ -25,6 +25,8 @@ class Statement {
   // True while there is a row; false when done. Throws on errors.
   bool step();
   void reset();
+  // Like reset() but keeps the bindings: for statements whose every parameter is bound each use.
+  void rewind() { sqlite3_reset(stmt_.get()); }
 
   std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_.get(), column); }
   double real(int column) const { return sqlite3_column_double(stmt_.get(), column); }

@@ -9,6 +9,7 @@ std::vector<Finding> TypicalLocationSearch::run(const std::string& objectType,
                                                 const std::string& locationType,
                                                 std::size_t maxAtLocationEdges) {
   expander_.forget();
+  const auto session = expander_.store().readSession();  // one read transaction for the run
   const std::string type = expander_.origin(locationType);
   std::vector<SearchPath> searchPaths;
   SearchPath first;

@@ -242,6 +242,58 @@ TEST(DumpImport, DuplicatesCountOnceIntoEmptyAndFilledStores) {
   EXPECT_TRUE(again.contains("IsA", "mug", "cup"));
 }
 
+TEST(DumpImport, EdgeUrisReadBackAsTheDumpWroteThem) {
+  // The store leaves out URIs that follow ConceptNet's rule and keeps the others.
+  ScratchDir dir("uris");
+  const auto ruled = dumpLine("/c/en/mug", "/c/en/cup", "{\"weight\": 2}");
+  const std::string odd =
+      "/a/[/r/IsA/,/c/en/cup/n/,/c/en/container/]\t/r/IsA\t/c/en/cup\t/c/en/container\t{}\n";
+  test::writeFile(dir / "first.csv", ruled);
+  test::writeFile(dir / "second.csv", odd);
+  for (const auto* store : {"bulk.db", "filled.db"}) {
+    ConceptStore s(dir / store);
+    if (std::string(store) == "bulk.db") {
+      test::writeFile(dir / "both.csv", ruled + odd);
+      importDump(s, dir / "both.csv");  // into an empty store
+    } else {
+      importDump(s, dir / "first.csv");
+      importDump(s, dir / "second.csv");  // into a filled one
+    }
+    EXPECT_EQ(s.query(EdgeQuery::relFrom("IsA", "mug")).at(0).uri,
+              "/a/[/r/IsA/,/c/en/mug/,/c/en/cup/]")
+        << store;
+    EXPECT_EQ(s.query(EdgeQuery::relTo("IsA", "container")).at(0).uri,
+              "/a/[/r/IsA/,/c/en/cup/n/,/c/en/container/]")
+        << store;
+    EXPECT_EQ(s.query(EdgeQuery::connected("cup").withLimit(0)).size(), 2u) << store;
+  }
+}
+
+TEST(DumpImport, BulkWritersTakeConceptIdsFromTheImporterOnly) {
+  ScratchDir dir("bulk-api");
+  ConceptStore store(dir / "cn.db");
+  Edge e;
+  e.uri = "/a/[/r/IsA/,/c/en/mug/,/c/en/cup/]";
+  e.rel = "/r/IsA";
+  e.start = "/c/en/mug";
+  e.end = "/c/en/cup";
+  {
+    auto writer = store.writer();
+    ASSERT_TRUE(writer.bulk());
+    writer.addConcept(1, e.start, e.start, "en", e.start);
+    writer.addConcept(2, e.end, e.end, "en", e.end);
+    writer.addEdge(e, 1, 2);
+    EXPECT_THROW(writer.add(e), StateError);  // its concept ids would not know 1 and 2
+    writer.commit();
+  }
+  auto writer = store.writer();
+  EXPECT_FALSE(writer.bulk());
+  EXPECT_THROW(writer.addEdge(e, 1, 2), StateError);
+  EXPECT_FALSE(writer.add(e));  // already there
+  writer.commit();
+  EXPECT_EQ(store.query(EdgeQuery::relFrom("IsA", "mug")).at(0).end, "/c/en/cup");
+}
+
 TEST(DumpImport, AFailedImportIntoAnEmptyStoreLeavesItEmptyAndUsable) {
   ScratchDir dir("failed-bulk");
   gzipTo(readAll(sharedData("household.csv")), dir / "ok.csv.gz");
@@ -445,6 +497,82 @@ TEST_F(HouseholdStore, QueriesReturnOnePageOfTwentyByDefaultAsConceptNetsApi) {
       EXPECT_EQ(page[i], all[i]) << rel;
     }
   }
+}
+
+TEST_F(HouseholdStore, OneSidedQueriesAgreeWithTheGeneralQuery) {
+  // Rel(c,_) and Rel(_,c) have statements of their own; Rel(c) takes the general one. Their
+  // answers agree edge for edge and in order, over senses, paging and normalised matching.
+  for (const bool normalised : {false, true}) {
+    for (const auto* rel : {"IsA", "AtLocation", "HasProperty", "Synonym", "UsedFor"}) {
+      for (const auto* c : {"glass", "cup", "forks", "/c/en/glass/n"}) {
+        EdgeQuery any = EdgeQuery::relAny(rel, c).withLimit(0);
+        any.normalised = normalised;
+        EdgeQuery from = EdgeQuery::relFrom(rel, c).withLimit(0);
+        from.normalised = normalised;
+        EdgeQuery to = EdgeQuery::relTo(rel, c).withLimit(0);
+        to.normalised = normalised;
+        const auto all = store_.query(any);
+        const auto starts = store_.query(from);
+        const auto endsOf = store_.query(to);
+        std::vector<Edge> expectFrom, expectTo;
+        for (const auto& e : all) {
+          for (const auto& mine : starts) {
+            if (mine == e) {
+              expectFrom.push_back(e);
+              break;
+            }
+          }
+          for (const auto& mine : endsOf) {
+            if (mine == e) {
+              expectTo.push_back(e);
+              break;
+            }
+          }
+        }
+        EXPECT_EQ(starts, expectFrom) << rel << " " << c;
+        EXPECT_EQ(endsOf, expectTo) << rel << " " << c;
+        EXPECT_GE(starts.size() + endsOf.size(), all.size()) << rel << " " << c;
+        // Pages of the one-sided query are slices of its whole answer.
+        for (const std::size_t offset : {0u, 1u, 3u, 7u}) {
+          EdgeQuery page = from.withLimit(4);
+          page.offset = offset;
+          const auto got = store_.query(page);
+          const std::size_t expected =
+              offset >= starts.size() ? 0 : std::min<std::size_t>(4, starts.size() - offset);
+          ASSERT_EQ(got.size(), expected) << rel << " " << c << " " << offset;
+          for (std::size_t i = 0; i < got.size(); ++i) {
+            EXPECT_EQ(got[i], starts[offset + i]) << rel << " " << c << " " << offset;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(store_.query(EdgeQuery::relFrom("NoSuchRelation", "cup")).empty());
+  EXPECT_TRUE(store_.query(EdgeQuery::relFrom("IsA", "no_such_concept")).empty());
+}
+
+TEST_F(HouseholdStore, QueriesInAReadSessionAnswerAlike) {
+  const auto alone = store_.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(0));
+  const auto general = store_.query(EdgeQuery::connected("glass"));
+  {
+    const auto session = store_.readSession();
+    const auto inner = store_.readSession();  // sessions nest
+    EXPECT_EQ(store_.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(0)), alone);
+    EXPECT_EQ(store_.query(EdgeQuery::connected("glass")), general);
+  }
+  EXPECT_EQ(store_.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(0)), alone);
+
+  ScratchDir dir("session");
+  ConceptStore store(dir / "cn.db");
+  {
+    const auto session = store.readSession();
+    EXPECT_TRUE(store.query(EdgeQuery::relFrom("AtLocation", "cup")).empty());
+    EXPECT_THROW(store.writer(), StateError);
+  }
+  EXPECT_EQ(importDump(store, sharedData("household.csv")).added, 2853u);
+  auto writer = store.writer();
+  const auto session = store.readSession();  // reads the writer's transaction
+  EXPECT_EQ(store.query(EdgeQuery::relFrom("AtLocation", "cup").withLimit(0)), alone);
 }
 
 TEST_F(HouseholdStore, ReadOnlyAndForeignFiles) {

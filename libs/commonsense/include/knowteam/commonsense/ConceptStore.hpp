@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -56,6 +57,27 @@ class ConceptStore {
 
   // Adds edges inside one transaction: nothing is visible to others, and nothing stays in the
   // file, until commit(). Destroying a writer that was not committed rolls everything back.
+  // Queries made while a ReadSession lives read one state of the file in one SQLite read
+  // transaction. Without one, every query is a transaction of its own, and starting one costs
+  // SQLite six system calls (taking and dropping the shared lock, looking for a hot journal,
+  // checking the file size): about 25 us on this project's virtual machines, more than a
+  // query's own work. Hold one over a burst of queries (the searches hold one per run), not while
+  // idle: while it lives, writers in other processes cannot commit. Sessions nest; a session
+  // opened while this store's writer is open adds nothing (the writer's transaction is read).
+  class ReadSession {
+   public:
+    ~ReadSession();
+    ReadSession(ReadSession&&) noexcept;
+    ReadSession& operator=(ReadSession&&) = delete;
+
+   private:
+    friend class ConceptStore;
+    struct State;
+    explicit ReadSession(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
+  };
+  ReadSession readSession();
+
   class Writer {
    public:
     ~Writer();
@@ -65,6 +87,14 @@ class ConceptStore {
     // nothing twice. A writer that fills an empty store finds copies within its own input only in
     // settle(): until then add() returns true for them.
     bool add(const Edge& edge);
+    // For importers that fill an empty store (bulk() is true from writer() until settle()) and
+    // keep concept ids themselves, off the writing thread: concepts get the ids 1, 2, 3, ... in
+    // the order of addConcept(), and edges name their concepts by these ids. Using add() before
+    // settle() after addConcept(), or these when bulk() is false, throws StateError.
+    bool bulk() const;
+    void addConcept(std::int64_t id, std::string_view uri, std::string_view term,
+                    std::string_view language, std::string_view norm);
+    void addEdge(const Edge& edge, std::int64_t startId, std::int64_t endId);
     // Builds the indexes a writer into an empty store postponed and deletes the later copies of
     // edges that were added more than once; returns how many it deleted (0 for other writers).
     // commit() settles a writer that was not settled; add() after settle() is allowed.

@@ -67,6 +67,7 @@ class PathExpander {
   std::vector<SearchPath> equivalents(const SearchPath& path);
   bool isA(const std::string& uri, const std::string& type);
   const SearchOptions& options() const { return options_; }
+  ConceptStore& store() { return store_; }
   // Forgets remembered answers: each search run starts from the store as it is.
   void forget();
 
