@@ -1,26 +1,42 @@
 # apps/servicerobots/agent: the service robots' agent (thesis §5.2, §12.2) and the experiment of
 # the four knowledge configurations, on the simulator of apps/servicerobots.
 
+# The ALICA program the agents run (ServeMaster -> Serve -> Transport), compiled in as text, so
+# that no source path is needed at run time; editing a plan file reconfigures.
+file(GLOB _srsim_plan_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plans/*)
+list(SORT _srsim_plan_files)
+set(KNOWTEAM_EMBEDDED_PLANS "")
+foreach(_file IN LISTS _srsim_plan_files)
+  get_filename_component(_name ${_file} NAME)
+  file(READ ${_file} _text)
+  string(APPEND KNOWTEAM_EMBEDDED_PLANS
+         "      {\"${_name}\", R\"knowteam_plan(${_text})knowteam_plan\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_file})
+endforeach()
+configure_file(src/EmbeddedPlans.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedPlans.cpp @ONLY)
+
 knowteam_add_library(srsim_agent
   SOURCES
+    ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedPlans.cpp
+    src/DialogueLink.cpp
     src/Experiment.cpp
     src/KnowledgeConfig.cpp
     src/LocationKnowledge.cpp
     src/PathPlanner.cpp
     src/RobotAgent.cpp
+    src/RobotSpeechActs.cpp
     src/SearchFrontier.cpp
     src/SummaryPlot.cpp
     src/TransportBehaviours.cpp
     src/WorldModel.cpp
   DEPS knowteam::servicerobots knowteam::engine knowteam::kb knowteam::commonsense
        knowteam::dialogue knowteam::core)
-# The ALICA program the agents run (ServeMaster -> Serve -> Transport), read at start.
-target_compile_definitions(knowteam_srsim_agent PRIVATE
-  KNOWTEAM_SRSIM_PLANS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plans")
+target_include_directories(knowteam_srsim_agent PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 knowteam_add_test(srsim_agent_tests LABEL servicerobots
   SOURCES
     tests/AgentTest.cpp
+    tests/DialogueTest.cpp
     tests/ExperimentTest.cpp
     tests/KnowledgeTest.cpp
     tests/MiddlewareTest.cpp

@@ -108,3 +108,33 @@ struct WorldEvent {
     }
   }
 }
+
+# The whole moving world, published on "srsim/snapshot" once a simulated second (and at the first
+# tick), so that a panel or agent that joins late starts from the truth, not from the objects file.
+struct AgentState {
+  id @0 :Int32;
+  kind @1 :AgentKind;
+  cell @2 :Cell;
+  carrying @3 :Int32;    # cup id; -1: nothing
+}
+
+struct CupState {
+  id @0 :Int32;
+  colour @1 :Colour;
+  cell @2 :Cell;         # where it lies, when carrier is -1
+  carrier @3 :Int32;     # agent id; -1: it lies on cell
+}
+
+struct DoorState {
+  id @0 :Int32;
+  cell @1 :Cell;
+  open @2 :Bool;
+}
+
+struct WorldSnapshot {
+  tick @0 :UInt64;
+  agents @1 :List(AgentState);
+  cups @2 :List(CupState);
+  doors @3 :List(DoorState);
+  tasks @4 :List(TransportTask);   # the open transport tasks
+}

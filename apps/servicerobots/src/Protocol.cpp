@@ -265,4 +265,78 @@ Event fromWire(schema::WorldEvent::Reader in) {
   return e;
 }
 
+namespace {
+void taskTo(const TransportTask& task, schema::TransportTask::Builder t) {
+  t.setId(task.id);
+  t.setHumanId(task.humanId);
+  t.setColour(colourTo(task.colour));
+  cellTo(task.destination, t.initDestination());
+  t.setArea(areaTo(task.area));
+  t.setGivenAtTick(task.givenAtTick);
+}
+TransportTask taskFrom(schema::TransportTask::Reader t) {
+  return {t.getId(),
+          t.getHumanId(),
+          colourFrom(t.getColour()),
+          cellFrom(t.getDestination()),
+          areaFrom(t.getArea()),
+          t.getGivenAtTick()};
+}
+}  // namespace
+
+WorldState worldState(const Simulator& simulator) {
+  const World& w = simulator.world();
+  return {simulator.ticks(), w.agents(), w.cups(), w.doors(), simulator.openTasks()};
+}
+
+void toWire(const WorldState& state, schema::WorldSnapshot::Builder out) {
+  out.setTick(state.tick);
+  auto agents = out.initAgents(static_cast<unsigned>(state.agents.size()));
+  for (unsigned i = 0; i < state.agents.size(); ++i) {
+    const Agent& a = state.agents[i];
+    agents[i].setId(a.id);
+    agents[i].setKind(kindTo(a.kind));
+    cellTo(a.cell, agents[i].initCell());
+    agents[i].setCarrying(a.carrying.value_or(-1));
+  }
+  auto cups = out.initCups(static_cast<unsigned>(state.cups.size()));
+  for (unsigned i = 0; i < state.cups.size(); ++i) {
+    const Cup& c = state.cups[i];
+    cups[i].setId(c.id);
+    cups[i].setColour(colourTo(c.colour));
+    cellTo(c.cell.value_or(Cell{}), cups[i].initCell());
+    cups[i].setCarrier(c.carrier.value_or(-1));
+  }
+  auto doors = out.initDoors(static_cast<unsigned>(state.doors.size()));
+  for (unsigned i = 0; i < state.doors.size(); ++i) {
+    doors[i].setId(state.doors[i].id);
+    cellTo(state.doors[i].cell, doors[i].initCell());
+    doors[i].setOpen(state.doors[i].open);
+  }
+  auto tasks = out.initTasks(static_cast<unsigned>(state.tasks.size()));
+  for (unsigned i = 0; i < state.tasks.size(); ++i)
+    taskTo(state.tasks[i], tasks[i]);
+}
+
+WorldState fromWire(schema::WorldSnapshot::Reader in) {
+  WorldState s;
+  s.tick = in.getTick();
+  for (auto a : in.getAgents())
+    s.agents.push_back({a.getId(), kindFrom(a.getKind()), cellFrom(a.getCell()),
+                        a.getCarrying() < 0 ? std::nullopt : std::optional<int>(a.getCarrying())});
+  for (auto c : in.getCups()) {
+    Cup cup{c.getId(), colourFrom(c.getColour()), std::nullopt, std::nullopt};
+    if (c.getCarrier() < 0)
+      cup.cell = cellFrom(c.getCell());
+    else
+      cup.carrier = c.getCarrier();
+    s.cups.push_back(cup);
+  }
+  for (auto d : in.getDoors())
+    s.doors.push_back({d.getId(), cellFrom(d.getCell()), d.getOpen()});
+  for (auto t : in.getTasks())
+    s.tasks.push_back(taskFrom(t));
+  return s;
+}
+
 }  // namespace knowteam::servicerobots

@@ -13,6 +13,11 @@ SimulatorClient::SimulatorClient(net::Context& context, const std::string& publi
   subscriber_.connect(publishEndpoint);
   subscriber_.subscribe(agentTopic(agentId));
   subscriber_.subscribe(kEventTopic);
+  subscriber_.subscribe(kSnapshotTopic);
+  subscriber_.on<schema::WorldSnapshot>(
+      [this](const net::MessageInfo&, schema::WorldSnapshot::Reader r) {
+        snapshot_ = fromWire(r);
+      });
   subscriber_.on<schema::Perception>([this](const net::MessageInfo&, schema::Perception::Reader r) {
     perception_ = fromWire(r);
     perceptionTick_ = r.getTick();

@@ -48,6 +48,14 @@ void SimulatorServer::step() {
   const std::uint64_t tick = sim_.ticks();
   sim_.tick();
   publish(sim_.takeEvents());
+  if (options_.snapshotPeriodTicks > 0 && tick % options_.snapshotPeriodTicks == 0) {
+    capnp::MallocMessageBuilder message;
+    WorldState state = worldState(sim_);
+    state.tick = tick;  // the tick this step's perceptions carry
+    toWire(state, message.initRoot<schema::WorldSnapshot>());
+    publisher_.publish<schema::WorldSnapshot>(kSnapshotTopic, message);
+    ++snapshots_;
+  }
   if (!options_.publishPerceptions)
     return;
   for (const auto& p : sim_.perceptions()) {

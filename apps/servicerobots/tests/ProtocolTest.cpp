@@ -160,6 +160,63 @@ TEST(Protocol, RoundTripOverIpc) {
   roundTripOver(base + "-pub", base + "-cmd");
 }
 
+TEST(Protocol, ASnapshotSurvivesTheWire) {
+  SimulatorOptions o;
+  o.meanBeamSeconds = 0;
+  Simulator sim(test::smallWorld(), o);
+  sim.submit({1, 0, SpawnRobot{Cell{2, 3}}});
+  sim.submit({1, 0, Action::pickUp(1000)});
+  sim.submit({0, 0, GiveTask{}});
+  sim.tick();
+  const WorldState before = worldState(sim);
+  capnp::MallocMessageBuilder m;
+  toWire(before, m.initRoot<schema::WorldSnapshot>());
+  const WorldState after = fromWire(m.getRoot<schema::WorldSnapshot>().asReader());
+  EXPECT_EQ(after.tick, 1u);
+  ASSERT_EQ(after.agents.size(), before.agents.size());
+  ASSERT_EQ(after.cups.size(), 3u);
+  ASSERT_EQ(after.doors.size(), before.doors.size());
+  ASSERT_EQ(after.tasks.size(), 1u);
+  EXPECT_EQ(after.tasks[0].destination, before.tasks[0].destination);
+  for (std::size_t i = 0; i < after.cups.size(); ++i) {
+    EXPECT_EQ(after.cups[i].id, before.cups[i].id);
+    EXPECT_EQ(after.cups[i].cell, before.cups[i].cell);
+    EXPECT_EQ(after.cups[i].carrier, before.cups[i].carrier);
+  }
+  const Cup* red = nullptr;
+  for (const auto& c : after.cups)
+    red = c.id == 1000 ? &c : red;
+  ASSERT_NE(red, nullptr);
+  EXPECT_EQ(red->carrier, std::optional<int>(1));
+  EXPECT_FALSE(red->cell);
+  for (std::size_t i = 0; i < after.doors.size(); ++i)
+    EXPECT_EQ(after.doors[i].open, before.doors[i].open);
+}
+
+// A client that joins after the world changed learns it from the next snapshot, not from events
+// it never heard.
+TEST(Protocol, ALateClientHearsASnapshot) {
+  net::Context context;
+  SimulatorOptions o;
+  o.meanBeamSeconds = 0;
+  Simulator sim(test::smallWorld(), o);
+  SimulatorServer server(context, sim);
+  sim.submit({1, 0, SpawnRobot{Cell{7, 5}}});
+  sim.submit({1, 0, Action::open(1011)});
+  for (int i = 0; i < 40; ++i)
+    server.step();
+  SimulatorClient late(context, server.publishEndpoint(), server.commandEndpoint(), 9);
+  ASSERT_TRUE(pump(server, {&late}, [&] { return late.snapshot().has_value(); }));
+  const auto& s = *late.snapshot();
+  EXPECT_EQ(s.tick % 30, 0u);
+  bool open = false;
+  for (const auto& d : s.doors)
+    open = open || (d.id == 1011 && d.open);
+  EXPECT_TRUE(open);
+  ASSERT_EQ(s.agents.size(), 2u);  // the human 2000 and robot 1
+  EXPECT_GE(server.snapshotsPublished(), 2u);
+}
+
 TEST(Protocol, TheServerOnASimulatedClockLoop) {
   net::Context context;
   SimulatorOptions o;

@@ -12,8 +12,82 @@
 #include "knowteam/servicerobots/Simulator.hpp"
 #include "knowteam/servicerobots/TmxLoader.hpp"
 #include "knowteam/servicerobots/agent/RobotAgent.hpp"
+#include "knowteam/servicerobots/agent/RobotSpeechActs.hpp"
 
 namespace knowteam::servicerobots::agent {
+
+namespace {
+
+// The department's speech acts and the robots' among themselves, carried in this process as
+// their Cap'n Proto bytes (dialogue::encode, decode at the receiver), in a fixed order: the
+// department's first, then each robot's in id order, every reply right after its request. The
+// experiment's participants are known, so no sealing: the bus names the sender to the receiver.
+class InProcessDialogue {
+ public:
+  explicit InProcessDialogue(std::vector<std::unique_ptr<RobotAgent>>& robots) : robots_(robots) {}
+
+  // Delivers `act` to each receiver and returns their replies (for the sender).
+  std::vector<dialogue::SpeechAct> deliver(const dialogue::SpeechAct& act,
+                                           const dialogue::Peer& from) {
+    std::vector<dialogue::SpeechAct> replies;
+    const std::vector<std::byte> bytes = dialogue::encode(act);
+    ++acts_;
+    for (const AgentId receiver : act.receivers) {
+      RobotAgent* robot = find(receiver);
+      if (!robot)
+        throw StateError("a speech act for " + receiver.toString() + ", who is not in the team");
+      if (auto reply = robot->receive(dialogue::decode(bytes), from))
+        replies.push_back(dialogue::decode(dialogue::encode(*reply)));
+    }
+    return replies;
+  }
+
+  // Every robot's outbox, robots in id order; replies go back to the robot that asked.
+  void exchange() {
+    for (auto& sender : robots_) {
+      const dialogue::Peer from = robotPeer(sender->id());
+      for (const auto& act : sender->takeOutbox())
+        for (const auto& reply : deliver(act, from))
+          sender->receive(reply, robotPeer(static_cast<int>(reply.sender.value())));
+    }
+  }
+
+  std::uint64_t acts() const { return acts_; }
+
+ private:
+  RobotAgent* find(AgentId id) {
+    for (auto& r : robots_)
+      if (robotAgentId(r->id()) == id)
+        return r.get();
+    return nullptr;
+  }
+
+  std::vector<std::unique_ptr<RobotAgent>>& robots_;
+  std::uint64_t acts_ = 0;
+};
+
+// The department's act: a Command or an Inform from human 0.
+dialogue::SpeechAct departmentAct(std::uint64_t id, int robot, dialogue::Performative p,
+                                  dialogue::Content content) {
+  dialogue::SpeechAct act;
+  act.id = id;
+  act.sender = humanAgentId(0);
+  act.receivers = {robotAgentId(robot)};
+  act.performative = p;
+  act.content = std::move(content);
+  return act;
+}
+
+void expectAccepted(const std::vector<dialogue::SpeechAct>& replies, const char* what) {
+  for (const auto& r : replies) {
+    const auto* status = std::get_if<dialogue::Status>(&r.content);
+    if (!status || !status->accepted)
+      throw StateError(std::string("robot ") + r.sender.toString() + " refused the department's " +
+                       what + (status ? ": " + status->reason : std::string()));
+  }
+}
+
+}  // namespace
 
 ExperimentResult runExperiment(const ExperimentOptions& options, const engine::model::Model& plans,
                                const std::function<void(std::size_t)>& progress) {
@@ -42,8 +116,18 @@ ExperimentResult runExperiment(const ExperimentOptions& options, const engine::m
     robots.push_back(std::make_unique<RobotAgent>(sim.world().map(), plans, clock, ro));
     sim.submit({id, 0, SpawnRobot{}});
   }
+  InProcessDialogue dialogue(robots);
+  const dialogue::Peer department = humanPeer(0);
+  std::uint64_t nextAct = 1;
+  // The department teaches every robot (thesis §12.2: "look for cups in the offices"); only the
+  // configurations with human knowledge let it change where they search.
   if (!options.lesson.empty())
-    sim.submit({0, 0, Teach{options.lesson}});
+    for (auto& r : robots)
+      expectAccepted(
+          dialogue.deliver(departmentAct(nextAct++, r->id(), dialogue::Performative::Inform,
+                                         dialogue::Program{options.lesson, false}),
+                           department),
+          "lesson");
 
   const std::uint64_t maxTicks = options.maxTicks > 0
                                      ? options.maxTicks
@@ -72,9 +156,14 @@ ExperimentResult runExperiment(const ExperimentOptions& options, const engine::m
       for (auto& r : robots)
         r->onEvent(e);
     }
+    // The department commands idle robots, oldest task first; each robot queues and acknowledges.
     for (auto& r : robots)
       if (r->idle() && !waiting.empty()) {
-        r->assign(waiting.front());
+        expectAccepted(
+            dialogue.deliver(departmentAct(nextAct++, r->id(), dialogue::Performative::Command,
+                                           transportCommand(waiting.front())),
+                             department),
+            "task");
         waiting.pop_front();
       }
     const auto perceptions = sim.perceptions();
@@ -85,18 +174,14 @@ ExperimentResult runExperiment(const ExperimentOptions& options, const engine::m
       if (const auto action = robot.step(sim.ticks(), p))
         sim.submit({robot.id(), nextCommand++, *action});
     }
-    for (auto& sender : robots)
-      for (const auto& act : sender->takeOutbox())
-        for (const auto& receiver : act.receivers)
-          for (auto& r : robots)
-            if (static_cast<std::uint64_t>(r->id()) == receiver.value())
-              r->receive(act);
+    dialogue.exchange();
     clock.advance(period);
     sim.tick();
   }
   if (result.tasks.size() > options.tasks)
     result.tasks.resize(options.tasks);
   result.ticks = sim.ticks();
+  result.speechActs = dialogue.acts();
   result.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;

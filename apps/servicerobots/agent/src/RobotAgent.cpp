@@ -1,11 +1,15 @@
 #include "knowteam/servicerobots/agent/RobotAgent.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
+#include "EmbeddedPlans.hpp"
 #include "TransportBehaviours.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/engine/io/PlanLoader.hpp"
 #include "knowteam/engine/runtime/Engine.hpp"
+#include "knowteam/kb/FilterQuery.hpp"
+#include "knowteam/servicerobots/agent/RobotSpeechActs.hpp"
 
 namespace knowteam::servicerobots::agent {
 
@@ -23,22 +27,64 @@ std::optional<Direction> directionTo(Cell from, Cell to) {
     return Direction::Right;
   return std::nullopt;
 }
-}  // namespace
 
-std::filesystem::path defaultPlansDir() {
-  return KNOWTEAM_SRSIM_PLANS_DIR;
-}
-
-std::unique_ptr<engine::model::Model> loadTransportPlans(const std::filesystem::path& dir) {
-  auto result = engine::io::PlanLoader().load({dir});
+std::unique_ptr<engine::model::Model> checked(engine::io::LoadResult result,
+                                              const std::string& where) {
   if (!result.ok()) {
-    std::string text = "the transport plans in " + dir.string() + " do not load:";
+    std::string text = "the transport plans " + where + " do not load:";
     for (const auto& d : result.diagnostics)
       if (d.isError())
         text += "\n  " + d.toString();
     throw InputError(text);
   }
   return std::move(result.model);
+}
+
+// The subject of a sighting belief: the cup (seen/5 and gone/1 about one cup are one subject).
+std::string cupSubject(Clingo::Symbol literal) {
+  if (literal.type() == Clingo::SymbolType::Function && !literal.arguments().empty())
+    return "cup:" + literal.arguments()[0].to_string();
+  return literal.to_string();
+}
+
+dialogue::AccessPolicy policyOf(const RobotAgentOptions& o) {
+  dialogue::AccessPolicy p;
+  for (int h : o.teachers)
+    p.teachers.insert(humanAgentId(h));
+  for (const auto& s : sharedSightingPredicates())
+    p.sharedPredicates.insert(s);
+  return p;
+}
+
+// A reply of this robot's own (the dialogue manager makes the others).
+dialogue::SpeechAct replyTo(const dialogue::SpeechAct& request, AgentId self, std::uint64_t id,
+                            dialogue::Content content) {
+  dialogue::SpeechAct reply;
+  reply.id = id;
+  reply.answers = request.id;
+  reply.sender = self;
+  reply.receivers = {request.sender};
+  reply.performative = dialogue::Performative::Inform;
+  reply.timeNs = request.timeNs;
+  reply.content = std::move(content);
+  return reply;
+}
+
+}  // namespace
+
+std::unique_ptr<engine::model::Model> loadTransportPlans() {
+  return checked(engine::io::PlanLoader().loadTexts(embeddedTransportPlans()),
+                 "compiled into the agent");
+}
+
+std::unique_ptr<engine::model::Model> loadTransportPlans(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError("the transport plans folder " + dir.string() + " does not exist");
+  if (engine::io::PlanLoader::findFiles({dir}).empty())
+    throw InputError("the transport plans folder " + dir.string() +
+                     " holds no plan files (.pml, .beh, .tsk, .cnd, ...)");
+  return checked(engine::io::PlanLoader().load({dir}), "in " + dir.string());
 }
 
 RobotAgent::RobotAgent(const GridMap& map, const engine::model::Model& plans, Clock& clock,
@@ -48,6 +94,9 @@ RobotAgent::RobotAgent(const GridMap& map, const engine::model::Model& plans, Cl
       map_(map),
       model_(map),
       knowledge_(map),
+      manager_(robotAgentId(options_.robotId), knowledge_.kb(), policyOf(options_), tasks_, clock),
+      policy_(policyOf(options_)),
+      beliefs_(options_.sightingMaxAge, cupSubject),
       frontier_(map),
       planner_(map) {
   if (usesCommonsense(options_.config))
@@ -84,27 +133,67 @@ std::string RobotAgent::planState() const {
   }
 }
 
+TimePoint RobotAgent::timeOfTick(std::uint64_t tick) const {
+  return TimePoint{} + tick * std::chrono::duration_cast<Duration>(std::chrono::seconds(1)) / 30;
+}
+
 std::optional<Action> RobotAgent::step(std::uint64_t tick, const Perception& perception) {
   tick_ = tick;
   const auto changes = model_.addPerception(clock_.now(), tick, perception);
+  const AgentId self = robotAgentId(options_.robotId);
+  if (usesSharing(options_.config)) {
+    // What it sees itself now: the freshest belief about these cups.
+    for (const auto& c : model_.perceptions().at(0).value.cups)
+      beliefs_.perceive(seenLiteral(c.id, c.colour, c.cell, tick), self, timeOfTick(tick));
+    for (const auto& c : changes)
+      if (!c.cell)
+        beliefs_.perceive(goneLiteral(c.cupId), self, timeOfTick(tick));
+    const auto maxAgeTicks = static_cast<std::uint64_t>(toSeconds(options_.sightingMaxAge) * 30);
+    if (tick > maxAgeTicks)
+      model_.forgetToldBefore(tick - maxAgeTicks);
+  }
   if (usesSharing(options_.config) && !changes.empty() && !options_.teammates.empty()) {
-    dialogue::SpeechAct act;
-    act.id = nextActId_++;
-    act.sender = AgentId(static_cast<std::uint64_t>(options_.robotId));
+    std::vector<AgentId> to;
     for (int t : options_.teammates)
-      act.receivers.push_back(AgentId(static_cast<std::uint64_t>(t)));
-    act.performative = dialogue::Performative::Inform;
+      to.push_back(robotAgentId(t));
     std::string text;
     for (const auto& c : changes)
       text += sightingText(c) + "\n";
-    act.content = dialogue::Program{std::move(text), false};
-    outbox_.push_back(std::move(act));
+    outbox_.push_back(
+        newAct(std::move(to), dialogue::Performative::Inform, dialogue::Program{text, false}));
   }
   if (targetCup_ && !model_.cup(*targetCup_))
     targetCup_.reset();  // the cup aimed at is not where it was: lost
+  takeQueuedTask();
   pending_.reset();
   engine_->step();
   return pending_;
+}
+
+void RobotAgent::takeQueuedTask() {
+  if (task_ && !taskDone_)
+    return;
+  while (auto queued = tasks_.tryPop()) {
+    try {
+      assign(parseTransportCommand(queued->task));
+      return;
+    } catch (const InputError&) {
+      ++teachingErrors_;  // checked when it came; kept for tasks queued otherwise
+    }
+  }
+}
+
+dialogue::SpeechAct RobotAgent::newAct(std::vector<AgentId> to, dialogue::Performative performative,
+                                       dialogue::Content content) {
+  dialogue::SpeechAct act;
+  act.id = nextActId_++;
+  act.sender = robotAgentId(options_.robotId);
+  act.receivers = std::move(to);
+  act.performative = performative;
+  act.timeNs =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(clock_.now().time_since_epoch()).count();
+  act.content = std::move(content);
+  return act;
 }
 
 void RobotAgent::assign(const TransportTask& task) {
@@ -133,22 +222,153 @@ void RobotAgent::onEvent(const Event& event) {
   } else if (const auto* completed = std::get_if<TaskCompleted>(&event.body)) {
     if (task_ && completed->taskId == task_->id)
       taskDone_ = true;
-  } else if (const auto* taught = std::get_if<Taught>(&event.body)) {
-    if (!usesTeaching(options_.config))
-      return;
-    try {
-      knowledge_.teach(taught->asp, "human " + std::to_string(taught->humanId));
-      frontier_.setPriorities(knowledge_.priorities());
-    } catch (const InputError&) {
-      ++teachingErrors_;  // a lesson that does not parse changes nothing
-    }
   }
 }
 
-void RobotAgent::receive(const dialogue::SpeechAct& act) {
-  model_.addSpeechAct(clock_.now(), tick_, act);
+std::optional<dialogue::SpeechAct> RobotAgent::receive(const dialogue::SpeechAct& act,
+                                                       const dialogue::Peer& from) {
+  model_.addSpeechAct(clock_.now(), act);
+  const AgentId self = robotAgentId(options_.robotId);
+  if (act.answers != 0) {
+    // The answer to one of its Queries: where a teammate saw cups, as of when.
+    const auto open = std::find(openQueries_.begin(), openQueries_.end(), act.answers);
+    const auto* answer = std::get_if<dialogue::Answer>(&act.content);
+    if (open == openQueries_.end() || !answer)
+      return std::nullopt;
+    openQueries_.erase(open);
+    for (const auto& text : answer->inAll) {
+      std::optional<SeenCup> seen;
+      try {
+        seen = parseSeen(Clingo::parse_term(text.c_str()));
+      } catch (const std::exception&) {
+      }
+      if (!seen) {
+        ++teachingErrors_;
+        continue;
+      }
+      mergeTold(Sighting{seen->cupId, seen->colour, seen->cell}, seen->tick, from.id);
+    }
+    return std::nullopt;
+  }
+  if (act.performative == dialogue::Performative::Command) {
+    // A transport task: refused before it reaches the queue when it is none.
+    if (const auto* task = std::get_if<dialogue::Task>(&act.content)) {
+      try {
+        parseTransportCommand(*task);
+      } catch (const InputError& e) {
+        ++teachingErrors_;
+        return replyTo(act, self, nextActId_++, dialogue::Status{false, e.what()});
+      }
+    }
+    return manager_.handle(act, from);
+  }
+  if (act.performative == dialogue::Performative::Query) {
+    const auto* filter = std::get_if<dialogue::FilterRequest>(&act.content);
+    if (filter && isSightingQuery(filter->templates))
+      return answerSightingQuery(act, from);
+    return manager_.handle(act, from);
+  }
+  if (auto shared = shareSightings(act, from))
+    return shared;
+  // Rules taught through the dialogue manager (access control, consistency, guards).
+  auto reply = manager_.handle(act, from);
+  const auto* status = std::get_if<dialogue::Status>(&reply.content);
+  if (status && status->accepted) {
+    knowledge_.refresh();
+    if (usesTeaching(options_.config))
+      frontier_.setPriorities(knowledge_.priorities());
+  } else {
+    ++teachingErrors_;
+  }
+  return reply;
+}
+
+std::optional<dialogue::SpeechAct> RobotAgent::shareSightings(const dialogue::SpeechAct& act,
+                                                              const dialogue::Peer& from) {
+  const auto* program = std::get_if<dialogue::Program>(&act.content);
+  if (act.performative != dialogue::Performative::Inform || !program || program->exception)
+    return std::nullopt;
+  std::vector<Sighting> sightings;
+  std::vector<kb::Signature> heads;
+  std::size_t start = 0;
+  const std::string& text = program->text;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos)
+      end = text.size();
+    const auto line = std::string_view(text).substr(start, end - start);
+    start = end + 1;
+    if (line.empty())
+      continue;
+    const auto s = parseSighting(line);
+    if (!s)
+      return std::nullopt;  // other rules: for the dialogue manager
+    sightings.push_back(*s);
+    heads.push_back(s->cell ? kb::Signature::of(
+                                  Clingo::Function("cupAt", {Clingo::Number(0), Clingo::Number(0),
+                                                             Clingo::Number(0), Clingo::Number(0)}))
+                            : kb::Signature::of(goneLiteral(0)));
+  }
+  if (sightings.empty())
+    return std::nullopt;
+  const AgentId self = robotAgentId(options_.robotId);
+  // Sightings change no knowledge base (clingo keeps every fact it was ever given, and they
+  // change every second): the access policy decides, the BeliefStore merges.
+  if (auto reason = policy_.checkInform(from, heads)) {
+    ++teachingErrors_;
+    return replyTo(act, self, nextActId_++, dialogue::Status{false, *reason});
+  }
+  for (const auto& s : sightings)
+    mergeTold(s, tick_, from.id);
+  return replyTo(act, self, nextActId_++, dialogue::Status{true, "shared"});
+}
+
+void RobotAgent::mergeTold(const Sighting& sighting, std::uint64_t tick, AgentId source) {
+  const Clingo::Symbol literal =
+      sighting.cell ? seenLiteral(sighting.cupId, sighting.colour, *sighting.cell, tick)
+                    : goneLiteral(sighting.cupId);
+  const TimePoint now = timeOfTick(tick_);
+  beliefs_.told(literal, source, timeOfTick(tick));
+  // Taken when the told belief is now the freshest about the cup (a fresher own perception wins)
+  // and not too old.
+  for (const auto& b : beliefs_.current(now)) {
+    if (cupSubject(b.literal) != cupSubject(literal))
+      continue;
+    if (!b.perceived && b.source == source && b.literal == literal)
+      model_.tell(sighting, tick);
+  }
   if (targetCup_ && !model_.cup(*targetCup_))
     targetCup_.reset();
+}
+
+dialogue::SpeechAct RobotAgent::answerSightingQuery(const dialogue::SpeechAct& act,
+                                                    const dialogue::Peer& from) {
+  // Its own sightings as the temporary rules of an extension query: the dialogue manager answers
+  // on the knowledge base, which keeps nothing of them afterwards.
+  std::string facts;
+  for (const auto& [id, cup] : model_.cups())
+    if (!cup.told)
+      facts += seenLiteral(id, cup.colour, cup.cell, cup.tick).to_string() + ".\n";
+  if (facts.empty()) {
+    return replyTo(act, robotAgentId(options_.robotId), nextActId_++, dialogue::Answer{{}, {}, 1});
+  }
+  dialogue::SpeechAct extension = act;
+  extension.content =
+      dialogue::ExtensionRequest{facts, std::get<dialogue::FilterRequest>(act.content).templates};
+  return manager_.handle(extension, from);
+}
+
+void RobotAgent::askTeammates() {
+  if (!usesSharing(options_.config) || options_.teammates.empty() || !task_)
+    return;
+  for (int t : options_.teammates) {
+    auto query = newAct({robotAgentId(t)}, dialogue::Performative::Query,
+                        dialogue::FilterRequest{sightingQuery(task_->colour)});
+    openQueries_.push_back(query.id);
+    outbox_.push_back(std::move(query));
+  }
+  if (openQueries_.size() > 64)
+    openQueries_.erase(openQueries_.begin(), openQueries_.end() - 64);
 }
 
 std::vector<dialogue::SpeechAct> RobotAgent::takeOutbox() {
@@ -193,6 +413,8 @@ void RobotAgent::beginSearch() {
   goal_.reset();
   path_.clear();
   frontier_.restart(tick_);
+  if (!nearestKnownCup())
+    askTeammates();  // where did the teammates last see a cup of this colour?
 }
 
 void RobotAgent::searchStep() {

@@ -1,6 +1,7 @@
 #include "knowteam/servicerobots/agent/WorldModel.hpp"
 
 #include <cstdio>
+#include <iterator>
 #include <string>
 
 namespace knowteam::servicerobots::agent {
@@ -122,29 +123,21 @@ std::vector<Sighting> WorldModel::addPerception(TimePoint time, std::uint64_t ti
   return out;
 }
 
-void WorldModel::addSpeechAct(TimePoint time, std::uint64_t tick, dialogue::SpeechAct act) {
+void WorldModel::addSpeechAct(TimePoint time, dialogue::SpeechAct act) {
   speechActs_.add(time, std::move(act));
-  const auto* program = std::get_if<dialogue::Program>(&speechActs_.at(0).value.content);
-  if (speechActs_.at(0).value.performative != dialogue::Performative::Inform || !program)
-    return;
-  std::size_t start = 0;
-  const std::string& text = program->text;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos)
-      end = text.size();
-    if (const auto s = parseSighting(std::string_view(text).substr(start, end - start))) {
-      if (!s->cell) {
-        cups_.erase(s->cupId);
-      } else if (!carrying_ || *carrying_ != s->cupId) {
-        const auto it = cups_.find(s->cupId);
-        // Own, newer sightings win over what a teammate tells.
-        if (it == cups_.end() || it->second.tick <= tick)
-          cups_[s->cupId] = KnownCup{s->cupId, s->colour, *s->cell, tick, true};
-      }
-    }
-    start = end + 1;
+}
+
+void WorldModel::tell(const Sighting& sighting, std::uint64_t tick) {
+  if (!sighting.cell) {
+    cups_.erase(sighting.cupId);
+  } else if (!carrying_ || *carrying_ != sighting.cupId) {
+    cups_[sighting.cupId] = KnownCup{sighting.cupId, sighting.colour, *sighting.cell, tick, true};
   }
+}
+
+void WorldModel::forgetToldBefore(std::uint64_t tick) {
+  for (auto it = cups_.begin(); it != cups_.end();)
+    it = it->second.told && it->second.tick < tick ? cups_.erase(it) : std::next(it);
 }
 
 void WorldModel::addTask(TimePoint time, TransportTask task) {

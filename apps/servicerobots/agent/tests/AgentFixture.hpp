@@ -13,6 +13,7 @@
 #include "knowteam/servicerobots/Simulator.hpp"
 #include "knowteam/servicerobots/TmxLoader.hpp"
 #include "knowteam/servicerobots/agent/RobotAgent.hpp"
+#include "knowteam/servicerobots/agent/RobotSpeechActs.hpp"
 
 namespace knowteam::servicerobots::agent::test {
 
@@ -86,7 +87,38 @@ class AgentFixture : public ::testing::Test {
     return t;
   }
 
+  // A speech act from `from` to the robot, as its Cap'n Proto bytes; the robot's reply.
+  std::optional<dialogue::SpeechAct> say(const dialogue::Peer& from, dialogue::Performative p,
+                                         dialogue::Content content) {
+    dialogue::SpeechAct act;
+    act.id = nextAct++;
+    act.sender = from.id;
+    act.receivers = {robotAgentId(robot->id())};
+    act.performative = p;
+    act.content = std::move(content);
+    auto reply = robot->receive(dialogue::decode(dialogue::encode(act)), from);
+    if (reply)
+      reply = dialogue::decode(dialogue::encode(*reply));
+    return reply;
+  }
+  // The reply's Status (accepted false and the content's kind when it is none).
+  static dialogue::Status statusOf(const std::optional<dialogue::SpeechAct>& reply) {
+    if (!reply)
+      return {false, "no reply"};
+    if (const auto* s = std::get_if<dialogue::Status>(&reply->content))
+      return *s;
+    return {false, "no status"};
+  }
+  dialogue::Status teach(const std::string& asp, int humanId = 0) {
+    return statusOf(
+        say(humanPeer(humanId), dialogue::Performative::Inform, dialogue::Program{asp, false}));
+  }
+  dialogue::Status command(const TransportTask& t, int humanId = 0) {
+    return statusOf(say(humanPeer(humanId), dialogue::Performative::Command, transportCommand(t)));
+  }
+
   std::unique_ptr<engine::model::Model> plans;
+  std::uint64_t nextAct = 1;
   SimulatedClock clock;
   std::unique_ptr<Simulator> sim;
   std::unique_ptr<RobotAgent> robot;

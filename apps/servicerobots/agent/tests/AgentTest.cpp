@@ -90,7 +90,8 @@ class SearchStart : public AgentFixture {
  protected:
   RoomType firstSearchRoom(KnowledgeConfig config) {
     start({7, 6}, config);
-    sim->submit({0, 0, Teach{kDefaultLesson}});
+    // The department teaches by Inform; only the configurations with human knowledge use it.
+    EXPECT_TRUE(teach(kDefaultLesson).accepted) << toString(config);
     tick();
     // Blue: its only cup lies behind the office's closed door, out of sight.
     robot->assign(task(CupColour::Blue, {1, 6}));
@@ -120,12 +121,12 @@ TEST_F(SearchStart, SharedSightingsLeadStraightToTheCup) {
   start({1, 6}, KnowledgeConfig::Shared);
   tick();
   robot->assign(task(CupColour::Blue, {1, 5}));
-  dialogue::SpeechAct act;
-  act.sender = AgentId(2);
-  act.receivers = {AgentId(1)};
-  act.performative = dialogue::Performative::Inform;
-  act.content = dialogue::Program{"cupAt(1001,blue,8,2).\n", false};
-  robot->receive(act);
+  // Teammate 2 saw the blue cup in the office (a shared predicate: no knowledge base changes).
+  const auto shared = statusOf(say(robotPeer(2), dialogue::Performative::Inform,
+                                   dialogue::Program{"cupAt(1001,blue,8,2).\n", false}));
+  EXPECT_TRUE(shared.accepted) << shared.reason;
+  ASSERT_TRUE(robot->worldModel().cup(1001));
+  EXPECT_TRUE(robot->worldModel().cup(1001)->told);
   tick();
   tick();
   EXPECT_EQ(robot->targetCup(), std::optional<int>(1001));

@@ -58,16 +58,23 @@ TEST(WorldModel, TeammatesInformsAndBoundedBuffers) {
     act.performative = dialogue::Performative::Inform;
     act.content =
         dialogue::Program{"cupAt(1001,blue,8," + std::to_string(1 + i % 3) + ").\n", false};
-    model.addSpeechAct({}, static_cast<std::uint64_t>(i), act);
+    model.addSpeechAct({}, act);
+    model.tell(*parseSighting(
+                   std::get<dialogue::Program>(act.content)
+                       .text.substr(0, std::get<dialogue::Program>(act.content).text.size() - 1)),
+               static_cast<std::uint64_t>(i));
   }
   EXPECT_LE(model.speechActs().size(), model.speechActs().capacity());
   ASSERT_TRUE(model.cup(1001));
   EXPECT_TRUE(model.cup(1001)->told);
   EXPECT_EQ(model.cup(1001)->cell, (Cell{8, 1 + 99 % 3}));
-  dialogue::SpeechAct gone;
-  gone.performative = dialogue::Performative::Inform;
-  gone.content = dialogue::Program{"gone(1001).", false};
-  model.addSpeechAct({}, 100, gone);
+  model.tell(*parseSighting("gone(1001)."), 100);
+  EXPECT_FALSE(model.cup(1001));
+  // Told cups age; the robot's own sightings do not.
+  model.tell(*parseSighting("cupAt(1001,blue,8,2)."), 100);
+  model.forgetToldBefore(100);
+  EXPECT_TRUE(model.cup(1001));
+  model.forgetToldBefore(101);
   EXPECT_FALSE(model.cup(1001));
 }
 

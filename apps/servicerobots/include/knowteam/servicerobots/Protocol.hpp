@@ -13,6 +13,7 @@ namespace knowteam::servicerobots {
 // The topics of schemas/ServiceRobots.capnp.
 inline constexpr std::string_view kCommandTopic = "srsim/commands";
 inline constexpr std::string_view kEventTopic = "srsim/events";
+inline constexpr std::string_view kSnapshotTopic = "srsim/snapshot";
 std::string agentTopic(int agentId);  // "srsim/agent/<id>"
 
 // Between the C++ values and their Cap'n Proto messages. fromWire throws InputError for a
@@ -29,5 +30,17 @@ CommandDone fromWire(schema::CommandResult::Reader in);
 // Every event but CommandDone (which goes to its agent as a CommandResult).
 void toWire(const Event& event, schema::WorldEvent::Builder out);
 Event fromWire(schema::WorldEvent::Reader in);
+
+// The moving world as a whole (schema WorldSnapshot): for whoever joins late.
+struct WorldState {
+  std::uint64_t tick = 0;
+  std::vector<Agent> agents;
+  std::vector<Cup> cups;
+  std::vector<Door> doors;
+  std::vector<TransportTask> tasks;
+};
+WorldState worldState(const Simulator& simulator);
+void toWire(const WorldState& state, schema::WorldSnapshot::Builder out);
+WorldState fromWire(schema::WorldSnapshot::Reader in);
 
 }  // namespace knowteam::servicerobots

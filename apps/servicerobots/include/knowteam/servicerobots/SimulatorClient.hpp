@@ -9,6 +9,7 @@
 #include "knowteam/net/Context.hpp"
 #include "knowteam/net/Publisher.hpp"
 #include "knowteam/net/Subscriber.hpp"
+#include "knowteam/servicerobots/Protocol.hpp"
 #include "knowteam/servicerobots/Simulator.hpp"
 
 namespace knowteam::servicerobots {
@@ -34,6 +35,8 @@ class SimulatorClient {
   const std::optional<Perception>& perception() const { return perception_; }
   std::uint64_t perceptionTick() const { return perceptionTick_; }
   std::uint64_t perceptionsReceived() const { return perceptions_; }
+  // The latest WorldSnapshot (the simulator publishes one a simulated second), nullopt: none yet.
+  const std::optional<WorldState>& snapshot() const { return snapshot_; }
   // Results and events since the last take.
   std::vector<CommandDone> takeResults();
   std::vector<Event> takeEvents();
@@ -46,6 +49,7 @@ class SimulatorClient {
   net::Publisher publisher_;
   net::Subscriber subscriber_;
   std::optional<Perception> perception_;
+  std::optional<WorldState> snapshot_;
   std::uint64_t perceptionTick_ = 0, perceptions_ = 0;
   std::vector<CommandDone> results_;
   std::vector<Event> events_;

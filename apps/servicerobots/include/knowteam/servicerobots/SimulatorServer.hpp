@@ -16,7 +16,10 @@ struct SimulatorServerOptions {
   std::string publishAddress = "tcp://127.0.0.1:*";  // where agents hear the simulator
   std::string commandAddress = "tcp://127.0.0.1:*";  // where agents send commands
   bool publishPerceptions = true;                    // every robot's Perception every tick
-  std::function<void(const Event&)> onEvent;         // sees every event after it is published
+  // A WorldSnapshot on srsim/snapshot at the first tick and then every this many ticks (30: once
+  // a simulated second), for panels and agents that join late; 0: never.
+  std::uint64_t snapshotPeriodTicks = 30;
+  std::function<void(const Event&)> onEvent;  // sees every event after it is published
   Logger log;
 };
 
@@ -35,6 +38,7 @@ class SimulatorServer {
 
   std::uint64_t commandsReceived() const { return received_; }
   std::uint64_t commandsMalformed() const { return malformed_; }
+  std::uint64_t snapshotsPublished() const { return snapshots_; }
 
  private:
   void publish(const std::vector<Event>& events);
@@ -44,7 +48,7 @@ class SimulatorServer {
   net::Publisher publisher_;
   net::Subscriber subscriber_;
   std::string publishEndpoint_, commandEndpoint_;
-  std::uint64_t received_ = 0, malformed_ = 0;
+  std::uint64_t received_ = 0, malformed_ = 0, snapshots_ = 0;
 };
 
 }  // namespace knowteam::servicerobots

@@ -44,6 +44,7 @@ struct TaskRecord {
 struct ExperimentResult {
   std::vector<TaskRecord> tasks;
   std::uint64_t ticks = 0;
+  std::uint64_t speechActs = 0;  // requests carried: Commands, Informs, Queries
   double wallSeconds = 0.0;
   bool hitTickLimit = false;
 };
@@ -56,8 +57,11 @@ struct Summary {
 
 // The experiment of thesis §12.2 in one process: the simulator stepped tick by tick on a
 // SimulatedClock (as fast as the machine goes), `robots` RobotAgents spawned on random cells,
-// the humans keeping one task open per robot, tasks dispatched to idle robots in id order, and
-// in configuration shared the robots' Informs delivered to their teammates within the tick.
+// the humans keeping one task open per robot. The department (human 0) teaches the lesson by
+// Inform and gives each task to an idle robot (in id order) by Command; in configuration shared
+// the robots' Informs of sightings and Queries reach their teammates within the tick. Every
+// speech act travels as its Cap'n Proto bytes through the robots' dialogue managers, in a fixed
+// order, so the run stays deterministic.
 // Same options, same records. `progress` is called after each completed task.
 ExperimentResult runExperiment(const ExperimentOptions& options, const engine::model::Model& plans,
                                const std::function<void(std::size_t)>& progress = {});

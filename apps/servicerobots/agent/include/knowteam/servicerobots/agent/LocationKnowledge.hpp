@@ -44,6 +44,11 @@ class LocationKnowledge {
   // that does not parse; the knowledge is then as it was.
   void teach(const std::string& asp, const std::string& origin = "<human>");
 
+  // The knowledge base, for the robot's DialogueManager: what people teach reaches it as Informs
+  // (sections of the manager's own); refresh() then recomputes the priorities.
+  kb::KnowledgeBase& kb() { return *kb_; }
+  void refresh() { update(); }
+
   // Room type -> weight (> 0) of every likely room type; empty: no prior.
   const std::map<RoomType, long>& priorities() const { return priorities_; }
   std::size_t lessons() const { return lessons_; }

@@ -8,7 +8,11 @@
 #include <vector>
 
 #include "knowteam/core/Clock.hpp"
+#include "knowteam/dialogue/AccessPolicy.hpp"
+#include "knowteam/dialogue/BeliefStore.hpp"
+#include "knowteam/dialogue/DialogueManager.hpp"
 #include "knowteam/dialogue/SpeechAct.hpp"
+#include "knowteam/dialogue/TaskQueue.hpp"
 #include "knowteam/servicerobots/Event.hpp"
 #include "knowteam/servicerobots/Perception.hpp"
 #include "knowteam/servicerobots/agent/KnowledgeConfig.hpp"
@@ -26,17 +30,23 @@ class Model;
 
 namespace knowteam::servicerobots::agent {
 
-// The plans shipped with the agent (apps/servicerobots/agent/plans).
-std::filesystem::path defaultPlansDir();
-// Loads the ALICA program; InputError listing every diagnostic (file, element) when it is broken.
-std::unique_ptr<engine::model::Model> loadTransportPlans(
-    const std::filesystem::path& dir = defaultPlansDir());
+// The ALICA program the agents run (ServeMaster -> Serve -> Transport), compiled into the
+// library from apps/servicerobots/agent/plans: no path to find at run time.
+std::unique_ptr<engine::model::Model> loadTransportPlans();
+// The same from a folder of plan files (e.g. an edited copy). InputError naming the folder when
+// it does not exist or holds no plan files, and listing every diagnostic (file, element) when
+// the program is broken.
+std::unique_ptr<engine::model::Model> loadTransportPlans(const std::filesystem::path& dir);
 
 struct RobotAgentOptions {
   int robotId = 1;
   KnowledgeConfig config = KnowledgeConfig::Sensors;
   std::vector<CommonsenseLocation> commonsense;  // taken when the configuration uses commonsense
   std::vector<int> teammates;                    // who hears its Informs (configuration shared)
+  // Humans who may teach it (Inform rules) and give it tasks (Command); 0: the department.
+  std::vector<int> teachers = {0};
+  // How long a teammate's sighting counts (BeliefStore ageing), on the simulator's clock.
+  Duration sightingMaxAge = std::chrono::seconds(60);
 };
 
 // One service robot (thesis §5.2): a world model of information buffers, a knowledge base saying
@@ -56,17 +66,31 @@ class RobotAgent {
 
   // Integrates the perception, runs one engine iteration; the action to send, if any.
   std::optional<Action> step(std::uint64_t tick, const Perception& perception);
-  // A human's transport task for this robot (the Command of the department's dispatcher).
+  // Gives it a transport task directly, bypassing the dialogue (tests, hand driving); the
+  // department's tasks arrive as Commands through receive().
   void assign(const TransportTask& task);
-  // CommandDone of its own commands, TaskCompleted, Taught (taken when the configuration uses
-  // teaching); other events are ignored.
+  // CommandDone of its own commands and TaskCompleted; other events are ignored (people teach
+  // by Inform, through receive()).
   void onEvent(const Event& event);
-  // A teammate's speech act (Informs of cup sightings).
-  void receive(const dialogue::SpeechAct& act);
-  // Informs to send since the last take.
+  // A speech act from `from` (whose identity the transport proved), on the thread that steps:
+  //  - Command of a transport task: checked, queued by the DialogueManager, acknowledged; the
+  //    robot takes it when idle;
+  //  - Inform of cup sightings (cupAt/4, gone/1) from a teammate: checked against the access
+  //    policy, merged into the BeliefStore and, when fresher than what it saw itself, into the
+  //    world model;
+  //  - Inform of other rules: taught through the DialogueManager (teachers only; in the
+  //    configurations with teaching it changes where the search starts);
+  //  - Query for seen/5: answered through the DialogueManager with its own sightings (as the
+  //    temporary rules of an extension query); other Queries on its knowledge base;
+  //  - a reply (an Answer to its own Query): merged as sightings told by the teammate.
+  // Returns the reply to send back, nullopt for replies.
+  std::optional<dialogue::SpeechAct> receive(const dialogue::SpeechAct& act,
+                                             const dialogue::Peer& from);
+  // Speech acts to send since the last take: Informs of its sightings and Queries to teammates
+  // (configuration shared).
   std::vector<dialogue::SpeechAct> takeOutbox();
 
-  bool idle() const { return !task_ || taskDone_; }
+  bool idle() const { return (!task_ || taskDone_) && tasks_.size() == 0; }
   const std::optional<TransportTask>& task() const { return task_; }
   const WorldModel& worldModel() const { return model_; }
   const LocationKnowledge& knowledge() const { return knowledge_; }
@@ -81,7 +105,13 @@ class RobotAgent {
   const std::string& activity() const { return activity_; }
   // The innermost plan state, from the engine's snapshot (for monitors and tests).
   std::string planState() const;
+  // Informs and Commands its DialogueManager or access policy refused.
   std::size_t teachingErrors() const { return teachingErrors_; }
+  std::size_t queuedTasks() const { return tasks_.size(); }
+  const dialogue::BeliefStore& beliefs() const { return beliefs_; }
+  const dialogue::DialogueManager& dialogueManager() const { return manager_; }
+  // On the simulator's clock: tick * period.
+  TimePoint timeOfTick(std::uint64_t tick) const;
 
   // --- for the behaviours and conditions (TransportBehaviours.cpp) ---------------------------
   void setActivity(std::string activity) { activity_ = std::move(activity); }
@@ -103,12 +133,26 @@ class RobotAgent {
  private:
   void goTo(Cell goal, bool withinReachGoal);
   std::optional<int> nearestKnownCup() const;
+  dialogue::SpeechAct newAct(std::vector<AgentId> to, dialogue::Performative performative,
+                             dialogue::Content content);
+  std::optional<dialogue::SpeechAct> shareSightings(const dialogue::SpeechAct& act,
+                                                    const dialogue::Peer& from);
+  dialogue::SpeechAct answerSightingQuery(const dialogue::SpeechAct& act,
+                                          const dialogue::Peer& from);
+  void mergeTold(const Sighting& sighting, std::uint64_t tick, AgentId source);
+  void takeQueuedTask();
+  void askTeammates();
 
   RobotAgentOptions options_;
   Clock& clock_;
   const GridMap& map_;
   WorldModel model_;
   LocationKnowledge knowledge_;
+  dialogue::TaskQueue tasks_;
+  dialogue::DialogueManager manager_;
+  dialogue::AccessPolicy policy_;
+  dialogue::BeliefStore beliefs_;
+  std::vector<std::uint64_t> openQueries_;
   SearchFrontier frontier_;
   PathPlanner planner_;
   std::unique_ptr<engine::Engine> engine_;

@@ -43,7 +43,12 @@ class WorldModel {
   // Each adds to its buffer and integrates the new entry. Returns what changed about cups, for
   // sharing.
   std::vector<Sighting> addPerception(TimePoint time, std::uint64_t tick, Perception perception);
-  void addSpeechAct(TimePoint time, std::uint64_t tick, dialogue::SpeechAct act);
+  void addSpeechAct(TimePoint time, dialogue::SpeechAct act);
+  // A sighting a teammate told about (the robot's BeliefStore decided it is the freshest), as of
+  // `tick`: the cup lies there (unless this robot carries it), or is gone.
+  void tell(const Sighting& sighting, std::uint64_t tick);
+  // Forgets told cups last told about before `tick` (ageing); the robot's own sightings stay.
+  void forgetToldBefore(std::uint64_t tick);
   void addTask(TimePoint time, TransportTask task);
 
   const RingBuffer<Perception>& perceptions() const { return perceptions_; }
