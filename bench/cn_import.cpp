@@ -3,6 +3,7 @@
 //   build/bin/bench/cn_import [OUTDIR] [EDGES]
 // The dump is generated from real ConceptNet lines (the official test fixture, with dataset,
 // license and sources; mixed languages), each start concept renamed so that every edge is new.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -96,110 +97,135 @@ int main(int argc, char** argv) {
   std::printf("dump: %zu edges (%zu English-English), %.1f MiB gzip\n", edges, english,
               static_cast<double>(std::filesystem::file_size(gz)) / (1 << 20));
 
-  // Ours: everything.
+  const double n = static_cast<double>(edges);
   const auto db = out / "cn_import.db";
-  std::filesystem::remove(db);
-  auto start = Clock::now();
-  double cpu = cpuSeconds(RUSAGE_SELF);
-  cs::ImportReport all;
-  {
-    cs::ConceptStore store(db);
-    all = cs::importDump(store, gz);
-  }
-  const double ours = secondsSince(start);
-  const double oursCpu = cpuSeconds(RUSAGE_SELF) - cpu;
+  const auto peerDb = out / "cn_import_peer.db";
+  struct Timing {
+    double seconds = 0, cpu = 0;
+  };
+  enum Case { kAll, kEnglish, kAgain, kFloor, kShell, kCases };
+  std::vector<Timing> runs[kCases];
+  std::vector<std::string> loads;
+  std::uint64_t added = 0;
+  constexpr int kRounds = 3;
+  for (int round = 0; round < kRounds; ++round) {
+    // Ours with the language filter most users want (--lang en).
+    std::filesystem::remove(db);
+    auto start = Clock::now();
+    double cpu = cpuSeconds(RUSAGE_SELF);
+    {
+      cs::ConceptStore store(db);
+      cs::ImportOptions options;
+      options.languages = {"en"};
+      cs::importDump(store, gz, options);
+    }
+    runs[kEnglish].push_back({secondsSince(start), cpuSeconds(RUSAGE_SELF) - cpu});
 
-  // Ours with the language filter most users want (--lang en).
-  std::filesystem::remove(db);
-  start = Clock::now();
-  cpu = cpuSeconds(RUSAGE_SELF);
-  cs::ImportReport en;
-  {
-    cs::ConceptStore store(db);
-    cs::ImportOptions options;
-    options.languages = {"en"};
-    en = cs::importDump(store, gz, options);
-  }
-  const double oursEn = secondsSince(start);
-  const double oursEnCpu = cpuSeconds(RUSAGE_SELF) - cpu;
+    // Ours: everything, into an empty store.
+    std::filesystem::remove(db);
+    start = Clock::now();
+    cpu = cpuSeconds(RUSAGE_SELF);
+    {
+      cs::ConceptStore store(db);
+      added = cs::importDump(store, gz).added;
+    }
+    runs[kAll].push_back({secondsSince(start), cpuSeconds(RUSAGE_SELF) - cpu});
 
-  // Re-import into the full store: every edge is a duplicate.
-  std::filesystem::remove(db);
-  {
-    cs::ConceptStore store(db);
-    cs::importDump(store, gz);
-  }
-  start = Clock::now();
-  cpu = cpuSeconds(RUSAGE_SELF);
-  {
-    cs::ConceptStore store(db);
-    cs::importDump(store, gz);
-  }
-  const double again = secondsSince(start);
-  const double againCpu = cpuSeconds(RUSAGE_SELF) - cpu;
+    // Re-import into that store: every edge is a duplicate.
+    start = Clock::now();
+    cpu = cpuSeconds(RUSAGE_SELF);
+    {
+      cs::ConceptStore store(db);
+      cs::importDump(store, gz);
+    }
+    runs[kAgain].push_back({secondsSince(start), cpuSeconds(RUSAGE_SELF) - cpu});
 
-  // Floor 1: decompress and split lines, nothing else.
-  start = Clock::now();
-  {
-    gzFile in = gzopen(gz.c_str(), "rb");
-    gzbuffer(in, 1 << 18);
-    std::vector<char> buffer(1 << 20);
-    std::size_t lines = 0;
-    for (int n; (n = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0;) {
-      for (int i = 0; i < n; ++i) {
-        lines += buffer[static_cast<std::size_t>(i)] == '\n' ? 1 : 0;
+    // Floor: decompress and split lines, nothing else.
+    start = Clock::now();
+    cpu = cpuSeconds(RUSAGE_SELF);
+    {
+      gzFile in = gzopen(gz.c_str(), "rb");
+      gzbuffer(in, 1 << 18);
+      std::vector<char> buffer(1 << 20);
+      std::size_t lines = 0;
+      for (int k; (k = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0;) {
+        for (int i = 0; i < k; ++i) {
+          lines += buffer[static_cast<std::size_t>(i)] == '\n' ? 1 : 0;
+        }
+      }
+      gzclose(in);
+      if (lines != edges) {
+        std::fprintf(stderr, "line count mismatch\n");
       }
     }
-    gzclose(in);
-    if (lines != edges) {
-      std::fprintf(stderr, "line count mismatch\n");
+    runs[kFloor].push_back({secondsSince(start), cpuSeconds(RUSAGE_SELF) - cpu});
+
+    // Peer: the sqlite3 shell's .import of the plain lines into one table with a UNIQUE edge
+    // URI (no JSON parsing, no concept table, no secondary indexes), default settings.
+    std::filesystem::remove(peerDb);
+    const std::string command =
+        "sqlite3 " + peerDb.string() +
+        " 'CREATE TABLE edges(uri TEXT UNIQUE, rel, start, end, json);' '.mode tabs' '.import " +
+        plain.string() + " edges' > /dev/null 2>&1";
+    start = Clock::now();
+    cpu = cpuSeconds(RUSAGE_CHILDREN);
+    const int rc = std::system(command.c_str());
+    runs[kShell].push_back({secondsSince(start), cpuSeconds(RUSAGE_CHILDREN) - cpu});
+    if (rc != 0) {
+      std::fprintf(stderr, "sqlite3 shell failed (is the sqlite3 package installed?)\n");
     }
-  }
-  const double floorGz = secondsSince(start);
-
-  // Floor 2: the sqlite3 shell's .import of the plain lines into one table with a UNIQUE edge
-  // URI (no JSON parsing, no concept table, no secondary indexes).
-  const auto peerDb = out / "cn_import_peer.db";
-  std::filesystem::remove(peerDb);
-  const std::string command =
-      "sqlite3 " + peerDb.string() +
-      " 'CREATE TABLE edges(uri TEXT UNIQUE, rel, start, end, json);' '.mode tabs' '.import " +
-      plain.string() + " edges' > /dev/null 2>&1";
-  start = Clock::now();
-  cpu = cpuSeconds(RUSAGE_CHILDREN);
-  const int rc = std::system(command.c_str());
-  const double sqliteShell = secondsSince(start);
-  const double sqliteShellCpu = cpuSeconds(RUSAGE_CHILDREN) - cpu;
-  if (rc != 0) {
-    std::fprintf(stderr, "sqlite3 shell failed (is the sqlite3 package installed?)\n");
+    std::string load;
+    std::getline(std::ifstream("/proc/loadavg"), load);
+    loads.push_back(load);
   }
 
-  const double n = static_cast<double>(edges);
-  std::string load;
-  std::getline(std::ifstream("/proc/loadavg"), load);
-  std::printf("\nload average (1, 5, 15 min): %s\n", load.c_str());
-  std::printf("\n%-52s %9s %12s %9s %14s\n", "import", "seconds", "edges/s", "CPU s", "per CPU-s");
-  auto row = [&](const char* name, double s, double count, double cpuS) {
-    std::printf("%-52s %9.2f %12.0f %9.2f %14.0f\n", name, s, count / s, cpuS,
-                cpuS > 0 ? count / cpuS : 0.0);
+  auto sorted = [&](Case c, double Timing::*f) {
+    std::vector<double> v;
+    for (const auto& t : runs[c]) {
+      v.push_back(t.*f);
+    }
+    std::sort(v.begin(), v.end());
+    return v;
   };
-  row("ours: .csv.gz, all languages", ours, static_cast<double>(all.added), oursCpu);
-  row("ours: .csv.gz, --lang en (lines/s)", oursEn, n, oursEnCpu);
-  row("ours: re-import, all duplicates (lines/s)", again, n, againCpu);
-  row("floor: gzread + split lines", floorGz, n, 0);
-  row("peer: sqlite3 shell .import (plain TSV)", sqliteShell, n, sqliteShellCpu);
-  std::printf("full dump (34M lines) at our all-languages rate: %.0f s\n\n", 34.0e6 / (n / ours));
+  auto best = [&](Case c, double Timing::*f) { return sorted(c, f).front(); };
+  auto median = [&](Case c, double Timing::*f) { return sorted(c, f)[kRounds / 2]; };
+  std::printf("\n");
+  for (int round = 0; round < kRounds; ++round) {
+    std::printf("load average after round %d (1, 5, 15 min): %s\n", round + 1,
+                loads[static_cast<std::size_t>(round)].c_str());
+  }
+  std::printf("\n%-44s %17s %21s %15s %19s\n", "import, 3 rounds", "s best / median",
+              "per s best / median", "CPU s best/med", "per CPU-s best");
+  const char* names[kCases] = {"ours: .csv.gz, all languages (edges)",
+                               "ours: .csv.gz, --lang en (lines)",
+                               "ours: re-import, all duplicates (lines)",
+                               "floor: gzread + split lines", "peer: sqlite3 shell .import (TSV)"};
+  for (int c = 0; c < kCases; ++c) {
+    const auto k = static_cast<Case>(c);
+    const double count = k == kAll ? static_cast<double>(added) : n;
+    std::printf("%-44s %8.2f / %6.2f %10.0f / %8.0f %6.2f / %6.2f %19.0f\n", names[c],
+                best(k, &Timing::seconds), median(k, &Timing::seconds),
+                count / best(k, &Timing::seconds), count / median(k, &Timing::seconds),
+                best(k, &Timing::cpu), median(k, &Timing::cpu),
+                best(k, &Timing::cpu) > 0 ? count / best(k, &Timing::cpu) : 0.0);
+  }
+  std::printf("full dump (34M lines) at our median all-languages rate: %.0f s, best %.0f s\n\n",
+              34.0e6 / (n / median(kAll, &Timing::seconds)),
+              34.0e6 / (n / best(kAll, &Timing::seconds)));
 
   bench::Table table("cn_import");
-  table.add({"import .csv.gz all languages (per edge)", "sqlite3 shell .import (plain TSV)",
-             ours / n * 1e9, sqliteShell / n * 1e9});
-  table.add({"import .csv.gz --lang en (per line)", "gzread + split lines", oursEn / n * 1e9,
-             floorGz / n * 1e9});
-  table.add({"re-import, all duplicates (per line)", "sqlite3 shell .import (plain TSV)",
-             again / n * 1e9, sqliteShell / n * 1e9});
+  auto ns = [&](Case c) { return median(c, &Timing::seconds) / n * 1e9; };
+  table.add({"import .csv.gz all languages (median, per edge)", "sqlite3 shell .import (TSV)",
+             ns(kAll), ns(kShell)});
+  table.add({"import all languages, CPU (median, per edge)", "sqlite3 shell .import CPU",
+             median(kAll, &Timing::cpu) / n * 1e9, median(kShell, &Timing::cpu) / n * 1e9});
+  table.add({"import .csv.gz --lang en (median, per line)", "gzread + split lines", ns(kEnglish),
+             ns(kFloor)});
+  table.add({"re-import, all duplicates (median, per line)", "sqlite3 shell .import (TSV)",
+             ns(kAgain), ns(kShell)});
   table.report(out);
   std::filesystem::remove(plain);
   std::filesystem::remove(peerDb);
   std::filesystem::remove(db);
-  return all.added == edges ? 0 : 1;
+  return added == edges ? 0 : 1;
 }

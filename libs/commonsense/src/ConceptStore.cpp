@@ -88,15 +88,18 @@ constexpr const char* kRankFromStart =
 constexpr const char* kRankFromEnd =
     "SELECT id, weight FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
     "LIMIT ?";
-// Full rows with the far concept's URI, in the same order.
+// Full rows with the far concept's id, in the same order; its URI comes from conceptUriOf().
 constexpr const char* kRowsFromStart =
-    "SELECT e.id, e.weight, e.uri, e.dataset_id, e.license, e.sources, e.surface_text, "
-    "e.surface_start, e.surface_end, c.uri FROM edges e CROSS JOIN concepts c ON c.id = e.end_id "
-    "WHERE e.start_id = ? AND e.rel_id = ? ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?";
+    "SELECT id, weight, uri, dataset_id, license, sources, surface_text, surface_start, "
+    "surface_end, end_id FROM edges WHERE start_id = ? AND rel_id = ? ORDER BY weight DESC, id "
+    "LIMIT ? OFFSET ?";
 constexpr const char* kRowsFromEnd =
-    "SELECT e.id, e.weight, e.uri, e.dataset_id, e.license, e.sources, e.surface_text, "
-    "e.surface_start, e.surface_end, c.uri FROM edges e CROSS JOIN concepts c ON c.id = "
-    "e.start_id WHERE e.end_id = ? AND e.rel_id = ? ORDER BY e.weight DESC, e.id LIMIT ? OFFSET ?";
+    "SELECT id, weight, uri, dataset_id, license, sources, surface_text, surface_start, "
+    "surface_end, start_id FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
+    "LIMIT ? OFFSET ?";
+constexpr const char* kConceptUri = "SELECT uri FROM concepts WHERE id = ?";
+// Concept URIs by id kept from earlier queries: a concept's row never changes once committed.
+constexpr std::size_t kMaxRememberedUris = 1 << 16;
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
 constexpr const char* kInsertConcept =
@@ -182,6 +185,7 @@ struct ConceptStore::Impl {
     relationNames.clear();
     datasetNames.clear();
     relationByUri.clear();
+    uriById.clear();
     lastRelation = {"", 0};
     lastDataset = {"", 0};
   }
@@ -209,11 +213,8 @@ struct ConceptStore::Impl {
     sqlite::Statement tables(db.get(), "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
     tables.step();
     const bool empty = tables.integer(0) == 0;
-    tables.reset();  // ends its read transaction: page_size is set outside one
+    tables.reset();  // ends its read transaction before the schema is written
     if (empty && mode == Mode::ReadWrite) {
-      // 16 KiB pages (SQLite's default is 4 KiB): a quarter of the page allocations, splits and
-      // B-tree levels while an import fills the store, and shallower trees for the queries.
-      db.exec("PRAGMA page_size = 16384");
       db.exec(kSchema);
       db.exec(std::string("INSERT INTO meta VALUES ('schema', '") + kSchemaName +
               "'), ('version', '" + kSchemaVersion + "')");
@@ -419,7 +420,7 @@ struct ConceptStore::Impl {
         e.rel = relUri;
         e.weight = rows.real(1);
         (fromStart ? e.start : e.end) = resolved[i].second;
-        rows.text(9, fromStart ? e.end : e.start);
+        (fromStart ? e.end : e.start) = conceptUriOf(rows.integer(9));
         if (rows.isNull(2)) {
           e.uri = assertionUri(e.rel, e.start, e.end);
         } else {
@@ -454,6 +455,29 @@ struct ConceptStore::Impl {
     }
     return edges;
   }
+
+  // The URI of a concept id, remembered (ids of rows a writer rolled back are forgotten).
+  const std::string& conceptUriOf(std::int64_t id) {
+    if (auto it = uriById.find(id); it != uriById.end()) {
+      return it->second;
+    }
+    if (uriById.size() >= kMaxRememberedUris) {
+      uriById.clear();
+    }
+    auto& find = hot(kConceptUri);
+    find.bind(1, id);
+    if (!find.step()) {
+      find.rewind();
+      throw InputError("the store is damaged: no concept " + std::to_string(id),
+                       Location(file.string()));
+    }
+    auto& uri = uriById[id];
+    find.text(0, uri);
+    find.rewind();
+    return uri;
+  }
+
+  std::unordered_map<std::int64_t, std::string> uriById;
 
   struct Ranked {
     double weight;
