@@ -151,6 +151,10 @@ ServiceRobotView::ServiceRobotView(ServiceRobotViewOptions options)
       [this](const net::MessageInfo&, sr::schema::WorldEvent::Reader r) {
         apply(sr::fromWire(r));
       });
+  subscriber_->on<sr::schema::WorldSnapshot>(
+      [this](const net::MessageInfo&, sr::schema::WorldSnapshot::Reader r) {
+        apply(sr::fromWire(r));
+      });
   subscriber_->on<sr::schema::CommandResult>(
       [this](const net::MessageInfo&, sr::schema::CommandResult::Reader r) {
         apply(sr::Event{r.getTick(), sr::fromWire(r)});
@@ -276,6 +280,26 @@ void ServiceRobotView::apply(const sr::Event& e) {
         }
       },
       e.body);
+  changed();
+}
+
+void ServiceRobotView::apply(const sr::WorldState& s) {
+  std::lock_guard lock(mutex_);
+  if (s.tick < tick_)
+    return;  // older than what the panel has seen since
+  tick_ = s.tick;
+  agents_.clear();
+  for (const auto& a : s.agents)
+    agents_[a.id] = a;
+  cups_.clear();
+  for (const auto& c : s.cups)
+    cups_[c.id] = c;
+  doors_.clear();
+  for (const auto& d : s.doors)
+    doors_[d.id] = d;
+  tasks_.clear();
+  for (const auto& t : s.tasks)
+    tasks_[t.id] = t;
   changed();
 }
 

@@ -40,6 +40,32 @@ TEST(ServiceRobotViewTest, ServesTheMapAndTheObjectsFilesState) {
   EXPECT_EQ((*byId(s["doors"], 1011))["open"], false);
 }
 
+// A panel that joined late: the simulator's snapshot replaces the objects file's stale state.
+TEST(ServiceRobotViewTest, ASnapshotReplacesWhatThePanelPiecedTogether) {
+  auto view = smallMap();
+  sr::WorldState w;
+  w.tick = 300;
+  w.agents = {{1, sr::AgentKind::Robot, {7, 5}, 1000}, {2000, sr::AgentKind::Human, {12, 6}, {}}};
+  w.cups = {{1000, sr::CupColour::Red, std::nullopt, 1},
+            {1001, sr::CupColour::Blue, sr::Cell{9, 1}, std::nullopt},
+            {1002, sr::CupColour::Yellow, sr::Cell{3, 6}, std::nullopt}};
+  w.doors = {{1010, {2, 4}, true}, {1011, {7, 4}, true}};
+  w.tasks = {{4, 0, sr::CupColour::Yellow, {12, 2}, sr::Area::Elsewhere, 250}};
+  view.apply(w);
+  json s = view.snapshot();
+  EXPECT_EQ(s["tick"], 300);
+  EXPECT_EQ((*byId(s["cups"], 1000))["carrier"], 1);
+  EXPECT_EQ((*byId(s["cups"], 1001))["x"], 9);
+  EXPECT_EQ((*byId(s["doors"], 1011))["open"], true);
+  EXPECT_EQ((*byId(s["agents"], 1))["carrying"], 1000);
+  ASSERT_EQ(s["tasks"].size(), 1u);
+  // An older snapshot (delayed on the way) changes nothing.
+  w.tick = 200;
+  w.doors = {{1010, {2, 4}, false}, {1011, {7, 4}, false}};
+  view.apply(w);
+  EXPECT_EQ((*byId(view.snapshot()["doors"], 1011))["open"], true);
+}
+
 TEST(ServiceRobotViewTest, FollowsSpawnsPerceptionsBeamsAndTasks) {
   auto view = smallMap();
   const auto v0 = view.snapshot()["version"].get<std::uint64_t>();

@@ -15,6 +15,7 @@
 
 #include "knowteam/servicerobots/Event.hpp"
 #include "knowteam/servicerobots/Perception.hpp"
+#include "knowteam/servicerobots/Protocol.hpp"
 #include "knowteam/servicerobots/World.hpp"
 
 namespace knowteam::net {
@@ -66,6 +67,9 @@ class ServiceRobotView {
   // Applied by the subscriber; public for tests.
   void apply(const servicerobots::Perception& p, std::uint64_t tick);
   void apply(const servicerobots::Event& e);
+  // The simulator's WorldSnapshot (once a simulated second): robots, humans, cups, doors and open
+  // tasks as they are, replacing what the panel pieced together (a panel that joined late).
+  void apply(const servicerobots::WorldState& s);
 
  private:
   void changed();
