@@ -1,5 +1,6 @@
 add_executable(knowteam
   src/main.cpp
+  src/AgentConsole.cpp
   src/CnAspCommand.cpp
   src/CnCommands.cpp
   src/CnOutput.cpp

@@ -2,6 +2,7 @@
 # and the web front end in web/ (TypeScript, built by npm from scripts/setup.sh).
 knowteam_add_library(studio
   SOURCES
+    src/AgentKbConsole.cpp
     src/CodeGenerator.cpp
     src/EmbeddedSimulator.cpp
     src/JsonIds.cpp
@@ -11,7 +12,8 @@ knowteam_add_library(studio
     src/ServiceRobotView.cpp
     src/StudioServer.cpp
     src/WumpusView.cpp
-  DEPS knowteam::core knowteam::engine knowteam::net knowteam::commonsense knowteam::servicerobots
+  DEPS knowteam::core knowteam::engine knowteam::net knowteam::commonsense knowteam::dialogue
+       knowteam::servicerobots
        knowteam::wumpus nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::httplib Threads::Threads)
 
@@ -29,7 +31,8 @@ knowteam_add_test(studio_tests LABEL studio
     tests/WumpusViewTest.cpp
   DEPS knowteam::studio)
 target_compile_definitions(studio_tests PRIVATE
-  KNOWTEAM_SMALL_MAP="${CMAKE_SOURCE_DIR}/apps/servicerobots/examples/maps/small/Small.tmx")
+  KNOWTEAM_SMALL_MAP="${CMAKE_SOURCE_DIR}/apps/servicerobots/examples/maps/small/Small.tmx"
+  KNOWTEAM_FORMALISMS_PLANS="${CMAKE_CURRENT_SOURCE_DIR}/tests/data/formalisms")
 
 if(KNOWTEAM_BUILD_TESTS)
   add_executable(studio_team_publisher tests/TeamPublisher.cpp)
@@ -41,7 +44,11 @@ if(KNOWTEAM_BUILD_TESTS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen-compiles.sh
             $<TARGET_FILE:knowteam> ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/studio-codegen
             ${CMAKE_SOURCE_DIR} $<TARGET_FILE:knowteam_engine> $<TARGET_FILE:knowteam_core>
-            ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen/main.cpp)
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/codegen/main.cpp
+            $<TARGET_FILE:knowteam_solvers_engine> $<TARGET_FILE:knowteam_solvers>
+            $<TARGET_FILE:knowteam_solvers_asp>
+            $<TARGET_FILE:knowteam_kb> ${Clingo_INCLUDE_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/formalisms)
   set_tests_properties(studio.codegen_compiles PROPERTIES LABELS studio TIMEOUT 300)
 
   # The web app in Debian's chromium, driven by playwright-core (screenshots in build/.../studio-screenshots).

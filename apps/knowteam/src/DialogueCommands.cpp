@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "AgentConsole.hpp"
 #include "Commands.hpp"
 #include "TextFile.hpp"
 #include "knowteam/core/Error.hpp"
@@ -160,8 +161,14 @@ void runAgent(const std::string& configFile) {
   net::Context context(log.child("net"));
   DialogueAgentOptions options;
   options.teamKey = config.teamKey;
+  // The knowledge-base console for the teachers (knowteam studio --kb-connect, knowteam teach
+  // console ...), on the same sockets as the speech acts.
+  AgentConsole console(kb, config.identity.name, config.policy.teachers);
   DialogueAgent agent(context, config.identity, config.peers, clock, &manager, options,
                       log.child("dialogue"));
+  agent.serveConsole([&console](const SpeechAct& request, const Peer& from) {
+    return console.handle(request, from);
+  });
   const std::string inbox = agent.bindInbox(config.inbox);
   const std::string outbox = agent.bind(config.outbox);
   agent.start();
@@ -225,6 +232,12 @@ std::optional<std::pair<Performative, Content>> parseAction(const std::vector<st
         Content{ExtensionRequest{all.substr(0, bar),
                                  bar == std::string::npos ? "" : all.substr(bar + 3)}});
   }
+  if (verb == "console") {
+    return std::make_pair(Performative::Command, Content{ConsoleRequest{ConsoleOp::Run, rest(1)}});
+  }
+  if (verb == "undo") {
+    return std::make_pair(Performative::Command, Content{ConsoleRequest{ConsoleOp::Undo, ""}});
+  }
   if (verb == "command" && words.size() >= 2) {
     Task task{words[1], {}};
     for (std::size_t i = 2; i < words.size(); ++i) {
@@ -238,7 +251,7 @@ std::optional<std::pair<Performative, Content>> parseAction(const std::vector<st
   }
   throw InputError("unknown action '" + verb +
                    "': inform TEXT | exception TEXT | query TEMPLATES | extend RULES [| TEMPLATES]"
-                   " | command NAME [key=value...]");
+                   " | command NAME [key=value...] | console KB-COMMAND | undo");
 }
 
 std::vector<std::string> splitWords(const std::string& line) {
@@ -268,6 +281,18 @@ bool printReply(const SpeechAct& reply) {
       std::cout << " " << l;
     }
     std::cout << std::endl;
+    return true;
+  }
+  if (const auto* console = std::get_if<ConsoleReply>(&reply.content)) {
+    if (!console->ok) {
+      std::cout << "console: " << console->error << std::endl;
+      return false;
+    }
+    std::cout << "console: ok\n" << console->output;
+    if (!console->output.empty() && console->output.back() != '\n') {
+      std::cout << "\n";
+    }
+    std::cout << std::flush;
     return true;
   }
   std::cout << "unexpected reply" << std::endl;
@@ -377,9 +402,12 @@ void addDialogueCommands(CLI::App& app) {
   t->add_option("--team", teach->team, "Team key to encrypt the transport with");
   t->add_option("--timeout", teach->timeoutSeconds, "Seconds to wait for each reply")
       ->capture_default_str();
-  t->add_option("action", teach->action,
-                "inform TEXT | exception TEXT | query TEMPLATES | extend RULES [| TEMPLATES] | "
-                "command NAME [key=value...]; none: one action a line from standard input");
+  t->add_option(
+      "action", teach->action,
+      "inform TEXT | exception TEXT | query TEMPLATES | extend RULES [| TEMPLATES] | "
+      "command NAME [key=value...] | console KB-COMMAND (a command of `knowteam kb` on the "
+      "agent's knowledge base, teachers only) | undo (the console's last change); none: "
+      "one action a line from standard input");
   t->callback([teach] {
     if (teach->to.empty() && teach->agentId.empty()) {
       throw InputError("say which agent: --to NAME.pub, or --agent-id ID --agent-key KEY");

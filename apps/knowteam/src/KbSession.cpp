@@ -132,6 +132,7 @@ std::string KbSession::help() {
   query ID on|off                turn an extension query on or off
   register TEMPLATE... [--solves N]  register a filter query; changes are printed after solves
   unregister ID                  remove a filter or extension query (releases its section)
+  queries                        the registered queries, with what registered them
   config KEY VALUE               set a clingo configuration entry, e.g. config configuration handy
   stats                          statistics of the knowledge base
   compact                        rebuild clingo from what is live, freeing released sections
@@ -175,9 +176,29 @@ KbSession::Status KbSession::feed(const std::string& rawLine) {
   return Status::Ready;
 }
 
+void KbSession::run(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  auto status = Status::Ready;
+  while (std::getline(lines, line)) {
+    status = feed(line);
+  }
+  if (status == Status::NeedMore) {
+    pending_.clear();
+    text_.clear();
+    throw InputError("the command's text has no end line (CMD <<END ... END)");
+  }
+}
+
 void KbSession::execute(const std::string& command, const std::string& text) {
   const auto w = words(command);
   const auto& name = w.at(0);
+  KbSessionObserver none;
+  KbSessionObserver& observer = observer_ != nullptr ? *observer_ : none;
+  if ((name == "load" || name == "journal") && !observer.filesAllowed()) {
+    throw InputError("'" + name +
+                     "' names files, which this console cannot reach; send the rules with add");
+  }
   // The rest of the line after the command's first `skip` words: inline rules or templates.
   const auto rest = [&](std::size_t skip) {
     std::size_t pos = 0;
@@ -199,9 +220,10 @@ void KbSession::execute(const std::string& command, const std::string& text) {
       const auto path = std::filesystem::path(w[2]).is_relative() && !directory_.empty()
                             ? directory_ / w[2]
                             : std::filesystem::path(w[2]);
-      kb_.add(section, names, readTextFile(path.string()), w[2]);
+      kb_.add(section, names, observer.adding(section, names, readTextFile(path.string())), w[2]);
     } else {
-      kb_.add(section, names, text.empty() ? rest(2) : text, "<" + section + ">");
+      kb_.add(section, names, observer.adding(section, names, text.empty() ? rest(2) : text),
+              "<" + section + ">");
     }
   } else if (name == "ground") {
     needWords(w, 2, "ground SECTION[(args)]...");
@@ -211,21 +233,24 @@ void KbSession::execute(const std::string& command, const std::string& text) {
       parts.push_back({std::move(section), std::move(args)});
     }
     kb_.ground(parts);
+    observer.grounded(parts);
   } else if (name == "external") {
     needWords(w, 3, "external ATOM true|false|free");
     const auto atom = symbol(w[1], "atom");
+    Clingo::TruthValue value = Clingo::TruthValue::Free;
     if (w[2] == "true") {
-      kb_.assignExternal(atom, Clingo::TruthValue::True);
+      value = Clingo::TruthValue::True;
     } else if (w[2] == "false") {
-      kb_.assignExternal(atom, Clingo::TruthValue::False);
-    } else if (w[2] == "free") {
-      kb_.assignExternal(atom, Clingo::TruthValue::Free);
-    } else {
+      value = Clingo::TruthValue::False;
+    } else if (w[2] != "free") {
       throw InputError("truth value must be true, false or free, not '" + w[2] + "'");
     }
+    kb_.assignExternal(atom, value);
+    observer.assigned(atom, value);
   } else if (name == "release") {
     needWords(w, 2, "release ATOM");
     kb_.releaseExternal(symbol(w[1], "atom"));
+    observer.irreversible(command);
   } else if (name == "solve") {
     solve(w);
   } else if (name == "models") {
@@ -257,6 +282,7 @@ void KbSession::execute(const std::string& command, const std::string& text) {
       throw InputError("query ID on|off, not '" + w[2] + "'");
     }
     kb_.setQueryActive(number(w[1], "query id"), w[2] == "on");
+    observer.queryActive(number(w[1], "query id"), w[2] == "on");
   } else if (name == "register") {
     needWords(w, 2, "register TEMPLATE... [--solves N]");
     kb::Lifetime lifetime;
@@ -268,23 +294,37 @@ void KbSession::execute(const std::string& command, const std::string& text) {
     }
     const auto id = kb_.registerFilter(kb::FilterQuery::parse(templates), lifetime,
                                        [this](const kb::QueryUpdate& u) { printUpdate(u); });
+    queryOrigins_[id] = command;
+    observer.queryAdded(id);
     out_ << "query " << id << "\n";
   } else if (name == "unregister") {
     needWords(w, 2, "unregister ID");
     kb_.unregister(number(w[1], "query id"));
+    observer.irreversible(command);
+  } else if (name == "queries") {
+    for (const auto id : kb_.registeredQueries()) {
+      const auto origin = queryOrigins_.find(id);
+      std::string what =
+          origin != queryOrigins_.end() ? origin->second : std::string("(not from here)");
+      std::replace(what.begin(), what.end(), '\n', ' ');
+      out_ << id << ": " << what << "\n";
+    }
   } else if (name == "config") {
     needWords(w, 3, "config KEY VALUE");
     kb_.configure(w[1], w[2]);
+    observer.irreversible(command);
   } else if (name == "stats") {
     out_ << kb_.statistics().toString();
   } else if (name == "compact") {
     kb_.compact();
+    observer.irreversible(command);
   } else if (name == "journal") {
     needWords(w, 3, "journal save FILE | journal load FILE");
     if (w[1] == "save") {
       kb_.saveJournal(w[2]);
     } else if (w[1] == "load") {
       kb_.loadJournal(w[2]);
+      observer.irreversible(command);
     } else {
       throw InputError("journal save FILE | journal load FILE, not '" + w[1] + "'");
     }
@@ -330,6 +370,10 @@ void KbSession::extend(const std::vector<std::string>& w, const std::string& rul
   const auto id = kb_.extend(
       rules, kb::FilterQuery::parse(templates), kb::Lifetime{},
       [this](const kb::QueryUpdate& u) { printUpdate(u); }, "<extend>");
+  queryOrigins_[id] = "extend " + templates + "<< " + rules;
+  if (observer_ != nullptr) {
+    observer_->queryAdded(id);
+  }
   out_ << "query " << id << "\n";
 }
 

@@ -26,16 +26,7 @@ class SessionBackend final : public studio::KbBackend {
   std::string execute(const std::string& command) override {
     out_.str("");
     out_.clear();
-    std::istringstream lines(command);
-    std::string line;
-    auto status = KbSession::Status::Ready;
-    while (std::getline(lines, line)) {
-      status = session_->feed(line);
-    }
-    if (status == KbSession::Status::NeedMore) {
-      session_ = std::make_unique<KbSession>(kb_, out_);
-      throw InputError("the command's text has no end line (CMD <<END ... END)");
-    }
+    session_->run(command);
     return out_.str();
   }
 
@@ -52,6 +43,7 @@ struct StudioCliOptions {
   std::string codegenDir;
   std::string codegenOut;
   bool includeStandard = false;
+  std::vector<std::string> kbConnect;  // the agent's inbox and outbox
 };
 
 void runStudio(StudioCliOptions& o) {
@@ -70,6 +62,9 @@ void runStudio(StudioCliOptions& o) {
   std::cout << "studio: http://" << o.server.host << ":" << port << "/\n";
   if (!server.monitorEndpoint().empty()) {
     std::cout << "monitor: " << server.monitorEndpoint() << "\n";
+  }
+  if (!o.server.kbAgent.inbox.empty()) {
+    std::cout << "console: agent at " << o.server.kbAgent.inbox << "\n";
   }
   std::cout << "plans: " << std::filesystem::weakly_canonical(o.server.plans).string() << "\n"
             << std::flush;
@@ -101,8 +96,9 @@ void runCodegen(const StudioCliOptions& o) {
   for (const auto& f : r.removed)
     std::cout << "removed " << f << "\n";
   std::cout << "generated " << r.behaviours << " behaviour(s), " << r.conditions
-            << " condition(s), " << r.utilities << " utility function(s) in " << o.codegenOut
-            << " (" << r.written.size() << " generated files)\n";
+            << " condition(s), " << r.constraints << " C++ constraint(s), " << r.utilities
+            << " utility function(s) in " << o.codegenOut << " (" << r.written.size()
+            << " generated files)\n";
 }
 
 }  // namespace
@@ -140,10 +136,39 @@ void addStudioCommands(CLI::App& app) {
                         "Wumpus live view: the server's publish address (wumpus serve --publish)");
   studioCmd->add_option("--wumpus-world", o->server.wumpusWorld,
                         "Its world file, to show traps, wumpi and gold");
-  studioCmd->callback([o] { runStudio(*o); });
+  auto* kbConnect =
+      studioCmd
+          ->add_option("--kb-connect", o->kbConnect,
+                       "Knowledge-base console on a running agent (knowteam agent): its inbox "
+                       "and outbox addresses")
+          ->expected(2);
+  auto* kbAgent =
+      studioCmd->add_option("--kb-agent", o->server.kbAgent.agent,
+                            "With --kb-connect: the agent's public identity (NAME.pub)");
+  auto* kbIdentity = studioCmd->add_option(
+      "--kb-identity", o->server.kbAgent.identity,
+      "With --kb-connect: your identity (NAME.id), one of the agent's teachers");
+  studioCmd->add_option("--kb-team", o->server.kbAgent.team,
+                        "With --kb-connect: team key to encrypt the transport with");
+  studioCmd
+      ->add_option("--kb-timeout", o->server.kbAgent.timeoutSeconds,
+                   "With --kb-connect: seconds to wait for each reply of the agent")
+      ->capture_default_str();
+  kbConnect->needs(kbAgent)->needs(kbIdentity);
+  kbAgent->needs(kbConnect);
+  kbIdentity->needs(kbConnect);
+  studioCmd->callback([o] {
+    if (o->kbConnect.size() == 2) {
+      o->server.kbAgent.inbox = o->kbConnect[0];
+      o->server.kbAgent.outbox = o->kbConnect[1];
+    }
+    runStudio(*o);
+  });
 
   auto* codegen = app.add_subcommand(
-      "codegen", "Generate C++ for the behaviours, conditions and utility functions of plans");
+      "codegen",
+      "Generate C++ for the behaviours, conditions, constraints (C++, ASP, CSP) and utility "
+      "functions of plans");
   codegen->add_option("dir", o->codegenDir, "Plan folder")->required();
   codegen->add_option("--out", o->codegenOut, "Output folder")->required();
   codegen->add_flag("--include-standard", o->includeStandard,

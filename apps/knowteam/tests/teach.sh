@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # knowteam agent + knowteam teach as separate processes over ipc:// sockets: teach a rule, query
 # it, have a syntax error refused, restart the agent and find the rule still taught, send a
-# command, and see a stranger go unanswered. Every wait is bounded by --timeout.
+# command, and see a stranger go unanswered; the knowledge-base console: a teacher's commands and
+# undo, a peer who is no teacher and a stranger refused. Every wait is bounded by --timeout.
 set -euo pipefail
 knowteam=$1
 work=$(mktemp -d)
@@ -22,7 +23,7 @@ expect() {  # expect <exit code> <regex> <command...>
   grep -Eq "$pattern" <<<"$out" || fail "output does not match '$pattern'"
 }
 
-for who in alice leonardo mallory; do
+for who in alice bob leonardo mallory; do
   "$knowteam" identity make "$who" --dir "$work" >/dev/null
 done
 cat > "$work/cups.lp" <<'LP'
@@ -35,7 +36,7 @@ cat > "$work/agent.json" <<JSON
   "outbox": "ipc://$work/outbox",
   "journal": "leonardo.journal",
   "programs": ["cups.lp"],
-  "peers": [ { "identity": "alice.pub", "role": "human" } ],
+  "peers": [ { "identity": "alice.pub", "role": "human" }, { "identity": "bob.pub", "role": "human" } ],
   "teachers": ["alice"],
   "sharedPredicates": ["at/2"]
 }
@@ -81,4 +82,18 @@ grep -q "in all models: graspable2(c2)" <<<"$out" || fail "script mode did not q
 # Unknown to the agent: dropped unread, so no reply.
 TIMEOUT=1 expect 1 'no reply from leonardo' teach mallory inform 'owner(c1, mallory).'
 grep -q "unknown key" "$work/agent.log" || fail "the agent did not log the unknown key"
+# The knowledge-base console (what `knowteam studio --kb-connect` sends): the teacher's commands
+# in the `knowteam kb` language, and undo, which takes back the ground and then the rules.
+expect 0 'graspable\(c1\)' teach alice console solve
+expect 0 '^console: ok' teach alice console 'add mine reachable(X) :- cup(X).'
+expect 0 '^console: ok' teach alice console 'ground mine'
+expect 0 'reachable\(c1\)' teach alice console solve
+expect 0 'undone: ground mine' teach alice undo
+out=$(teach alice console models); echo "$out"
+grep -q 'cup(c1)' <<<"$out" || fail "the models are gone after undo"
+grep -q 'reachable' <<<"$out" && fail "undo left the rule in force"
+expect 0 'undone: add mine' teach alice undo
+expect 1 "console: 'load' names files" teach alice console 'load base /etc/hostname'
+expect 1 'refused: bob is not a teacher of leonardo' teach bob console solve
+TIMEOUT=5 expect 1 'refused: your key .* is not known to leonardo' teach mallory console solve
 echo "teach: all good"

@@ -20,7 +20,7 @@ using nlohmann::json;
 namespace {
 
 struct Unit {
-  std::string kind;  // behaviour, condition, utility
+  std::string kind;  // behaviour, condition, constraint, utility
   ElementId id = 0;
   std::string className;
   std::string key;  // the registry key
@@ -32,7 +32,27 @@ const char* folderOf(const std::string& kind) {
     return "behaviours";
   if (kind == "condition")
     return "conditions";
+  if (kind == "constraint")
+    return "constraints";
   return "utilities";
+}
+
+// A condition written as text in a formalism a solver reads (ASP, CSP).
+struct TextConstraint {
+  ElementId id = 0;
+  std::string name, file, plugin, text;
+};
+
+bool isCppFormalism(const std::string& plugin) {
+  return plugin.empty() || plugin == "DefaultPlugin";
+}
+
+// A raw string literal that no text can end early.
+std::string rawLiteral(const std::string& text) {
+  std::string delimiter = "KT";
+  while (text.find(")" + delimiter + "\"") != std::string::npos)
+    delimiter += "_";
+  return "R\"" + delimiter + "(" + text + ")" + delimiter + "\"";
 }
 
 std::string identifier(const std::string& name, const std::string& fallback) {
@@ -107,8 +127,19 @@ std::string baseHeader(const Unit& u, const std::string& ns) {
     h << "#include \"knowteam/engine/runtime/Behaviour.hpp\"\n";
   } else if (u.kind == "condition") {
     h << "#include \"knowteam/engine/runtime/Condition.hpp\"\n";
+  } else if (u.kind == "constraint") {
+    h << "#include <memory>\n\n#include \"knowteam/engine/constraints/Solver.hpp\"\n";
   } else {
     h << "#include \"knowteam/engine/runtime/UtilityFunction.hpp\"\n";
+  }
+  if (u.kind == "constraint") {
+    // Not a subclass of engine::Constraint: each solver has its own (CspConstraint,
+    // AspConstraint), and the user file says which one this is.
+    h << "\nnamespace " << ns << " {\n\n// " << u.summary << "\nclass " << u.className
+      << "Base {\n public:\n  static constexpr long long kElementId = " << u.id
+      << "LL;\n  static constexpr const char* kRegistryKey = " << quoted(u.key)
+      << ";\n};\n\n}  // namespace " << ns << "\n";
+    return h.str();
   }
   const char* base = u.kind == "behaviour"   ? "knowteam::engine::Behaviour"
                      : u.kind == "condition" ? "knowteam::engine::Condition"
@@ -132,6 +163,10 @@ std::string userHeader(const Unit& u, const std::string& ns) {
       << "  void run(knowteam::engine::BehaviourContext& context) override;\n";
   } else if (u.kind == "condition") {
     h << "  bool evaluate(const knowteam::engine::ConditionContext& context) override;\n";
+  } else if (u.kind == "constraint") {
+    h << "  // The condition's constraint for the solver that answers the query; registered with\n"
+      << "  // ImplementationRegistry::addConstraint in place of the condition's text.\n"
+      << "  static std::shared_ptr<const knowteam::engine::Constraint> make();\n";
   } else {
     h << "  double evaluate(const knowteam::engine::UtilityContext& context) override;\n";
   }
@@ -142,8 +177,10 @@ std::string userHeader(const Unit& u, const std::string& ns) {
 std::string userSource(const Unit& u, const std::string& ns) {
   std::ostringstream c;
   c << "// Hand-written: `knowteam codegen` created this file once and never overwrites it.\n"
-    << "#include \"" << folderOf(u.kind) << "/" << u.className << ".hpp\"\n\nnamespace " << ns
-    << " {\n\n";
+    << "#include \"" << folderOf(u.kind) << "/" << u.className << ".hpp\"\n";
+  if (u.kind == "constraint")
+    c << "\n#include \"knowteam/solvers/csp/CspConstraint.hpp\"\n";
+  c << "\nnamespace " << ns << " {\n\n";
   if (u.kind == "behaviour") {
     c << "void " << u.className
       << "::initialise(knowteam::engine::BehaviourContext& /*context*/) {}\n\n"
@@ -155,6 +192,17 @@ std::string userSource(const Unit& u, const std::string& ns) {
     c << "bool " << u.className
       << "::evaluate(const knowteam::engine::ConditionContext& /*context*/) {\n"
       << "  // When the condition holds.\n  return false;\n}\n";
+  } else if (u.kind == "constraint") {
+    c << "std::shared_ptr<const knowteam::engine::Constraint> " << u.className << "::make() {\n"
+      << "  // For the CSP solver (CspEngineSolver); for the ASP solver return a\n"
+      << "  // knowteam::solvers::asp::AspConstraint instead.\n"
+      << "  return std::make_shared<knowteam::solvers::csp::CspConstraint>(\n"
+      << "      [](knowteam::solvers::csp::CspBuilder& builder,\n"
+      << "         const knowteam::engine::ConstraintPart& part) {\n"
+      << "        // What the condition's variables (part.variables, part.names) must satisfy, "
+         "e.g.\n"
+      << "        //   builder.require(builder.term(part.variables.at(0)) >= 0.0);\n"
+      << "        (void)builder;\n        (void)part;\n      });\n}\n";
   } else {
     c << "double " << u.className
       << "::evaluate(const knowteam::engine::UtilityContext& /*context*/) {\n"
@@ -164,6 +212,106 @@ std::string userSource(const Unit& u, const std::string& ns) {
   }
   c << "\n}  // namespace " << ns << "\n";
   return c.str();
+}
+
+// Formalisms.hpp/.cpp: per formalism what makes its conditions work. C++ constraints are the
+// user files (registered in Registration.cpp); ASP conditions become AspConditions on the
+// agent's knowledge base (registerAspConditions) and the ASP solver reads their text; CSP text is
+// read by the CSP solver (CspEngineSolver, plugin "CSP"). The texts are copied in, so that a model
+// edited after generating is reported instead of silently running other constraints.
+template <typename Emit>
+void emitFormalisms(const std::vector<TextConstraint>& texts, bool cppConstraints,
+                    const std::string& ns, Emit&& emit) {
+  bool asp = false, csp = cppConstraints;
+  for (const auto& t : texts) {
+    asp = asp || t.plugin == "ASP";
+    csp = csp || t.plugin == "CSP";
+  }
+  std::ostringstream h;
+  h << kHeaderNote << "#pragma once\n\n"
+    << "#include \"knowteam/engine/model/Model.hpp\"\n"
+    << "#include \"knowteam/engine/runtime/Engine.hpp\"\n"
+    << "#include \"knowteam/engine/runtime/ImplementationRegistry.hpp\"\n\n"
+    << "namespace knowteam::kb {\nclass KnowledgeBase;\n}\n\nnamespace " << ns << " {\n\n"
+    << "// Checks that the model's ASP and CSP conditions are those generated from; throws\n"
+    << "// knowteam::InputError naming the condition (file, id) when one changed or is gone.\n"
+    << "void checkFormalisms(const knowteam::engine::model::Model& model);\n\n"
+    << "// Checks, then binds the conditions written in ASP to AspConditions on `kb` (needed when\n"
+    << "// there are any).\n"
+    << "void registerFormalisms(knowteam::engine::ImplementationRegistry& registry,\n"
+    << "                        const knowteam::engine::model::Model& model, "
+       "knowteam::kb::KnowledgeBase* "
+       "kb);\n\n"
+    << "// Registers the solvers the constraints are written for: \"csp\" (CspEngineSolver: CSP "
+       "text\n"
+    << "// and C++ CspConstraints) and \"asp\" (AspSolver on `kb`), as far as the model uses "
+       "them.\n"
+    << "void registerSolvers(knowteam::engine::Engine& engine, knowteam::kb::KnowledgeBase* "
+       "kb);\n\n"
+    << "}  // namespace " << ns << "\n";
+  emit("Formalisms.hpp", h.str());
+
+  std::ostringstream c;
+  c << kHeaderNote << "#include \"Formalisms.hpp\"\n\n#include <memory>\n#include <string>\n"
+    << "#include <vector>\n\n#include \"knowteam/core/Error.hpp\"\n";
+  if (asp)
+    c << "#include \"knowteam/solvers/asp/AspCondition.hpp\"\n"
+      << "#include \"knowteam/solvers/asp/AspSolver.hpp\"\n";
+  if (csp)
+    c << "#include \"knowteam/solvers/csp/CspEngineSolver.hpp\"\n";
+  c << "\nnamespace " << ns << " {\n\nnamespace {\n\nstruct TextConstraint {\n"
+    << "  long long id;\n  const char* plugin;\n  const char* text;\n};\n\n"
+    << "// Condition id, formalism and text, as generated.\n"
+    << "const std::vector<TextConstraint> kTextConstraints = {\n";
+  for (const auto& t : texts) {
+    c << "    {" << t.id << "LL, " << quoted(t.plugin) << ", " << rawLiteral(t.text) << "},  // "
+      << identifier(t.name, "condition") << " (" << t.file << ")\n";
+  }
+  c << "};\n\n}  // namespace\n\n"
+    << "void checkFormalisms(const knowteam::engine::model::Model& model) {\n"
+    << "  for (const auto& expected : kTextConstraints) {\n"
+    << "    const knowteam::engine::model::Condition* found = nullptr;\n"
+    << "    for (const auto* condition : model.conditions()) {\n"
+    << "      if (condition->id == static_cast<knowteam::engine::model::ElementId>(expected.id))\n"
+    << "        found = condition;\n    }\n"
+    << "    if (found == nullptr || found->pluginName != expected.plugin ||\n"
+    << "        found->conditionString != expected.text) {\n"
+    << "      throw knowteam::InputError(\n"
+    << "          std::string(expected.plugin) + \" condition \" + std::to_string(expected.id) +\n"
+    << "              (found == nullptr ? \" is gone\" : \" changed\") +\n"
+    << "              \" since `knowteam codegen` ran: generate the code again\",\n"
+    << "          knowteam::Location(found == nullptr ? std::string() : found->file, 0, 0,\n"
+    << "                             std::to_string(expected.id)));\n    }\n  }\n}\n\n"
+    << "void registerFormalisms(knowteam::engine::ImplementationRegistry& registry,\n"
+    << "                        const knowteam::engine::model::Model& model, "
+       "knowteam::kb::KnowledgeBase* "
+       "kb) {\n"
+    << "  checkFormalisms(model);\n";
+  if (asp) {
+    c << "  if (kb == nullptr)\n"
+      << "    throw knowteam::InputError(\"the ASP conditions need the agent's knowledge base\");\n"
+      << "  knowteam::solvers::asp::registerAspConditions(registry, model, *kb);\n";
+  } else {
+    c << "  (void)registry;\n  (void)kb;\n";
+  }
+  c << "}\n\nvoid registerSolvers(knowteam::engine::Engine& engine, knowteam::kb::KnowledgeBase* "
+       "kb) "
+       "{\n";
+  if (csp)
+    c << "  engine.registerSolver(\"csp\", "
+         "std::make_shared<knowteam::solvers::csp::CspEngineSolver>());\n";
+  if (asp) {
+    c << "  if (kb == nullptr)\n"
+      << "    throw knowteam::InputError(\"the ASP solver needs the agent's knowledge base\");\n"
+      << "  engine.registerSolver(\"asp\", "
+         "std::make_shared<knowteam::solvers::asp::AspSolver>(*kb));\n";
+  } else {
+    c << "  (void)kb;\n";
+  }
+  if (!csp && !asp)
+    c << "  (void)engine;\n";
+  c << "}\n\n}  // namespace " << ns << "\n";
+  emit("Formalisms.cpp", c.str());
 }
 
 }  // namespace
@@ -207,11 +355,29 @@ CodegenReport CodeGenerator::generate(const engine::model::Model& model,
   std::map<std::string, int> conditionNames;
   for (const auto* c : conditions)
     ++conditionNames[c->name];
+  std::vector<TextConstraint> texts;
+  std::size_t constraintUnits = 0;
   for (const auto* c : conditions) {
     const std::string id = std::to_string(c->id);
     if (!options_.includeStandard && standard.findCondition({c->name, id}) != nullptr)
       continue;
     const bool unique = !c->name.empty() && conditionNames[c->name] == 1;
+    const bool hasText = c->conditionString.find_first_not_of(" \t\r\n") != std::string::npos;
+    if (!isCppFormalism(c->pluginName) && hasText)
+      texts.push_back({c->id, c->name, c->file, c->pluginName, c->conditionString});
+    // C++ constraints: a condition of the Default plugin over variables gets hand-written code.
+    if (isCppFormalism(c->pluginName) && (!c->variables.empty() || !c->quantifiers.empty())) {
+      std::string cls = identifier(unique ? c->name : "", "Condition" + id);
+      if (cls.ends_with("Condition"))
+        cls.resize(cls.size() - std::string("Condition").size());
+      add(Unit{"constraint", c->id, "", unique ? c->name : id,
+               "The C++ constraint of condition '" + c->name + "' (" + id + ", " + c->file + ")"},
+          (cls.empty() ? "Condition" + id : cls) + "Constraint");
+      ++constraintUnits;
+    }
+    // An ASP condition is evaluated by an AspCondition on the knowledge base (Formalisms.cpp).
+    if (c->pluginName == "ASP")
+      continue;
     std::string cls = identifier(unique ? c->name : "", "Condition" + id);
     if (unique && !cls.ends_with("Condition"))
       cls += "Condition";
@@ -298,6 +464,8 @@ CodegenReport CodeGenerator::generate(const engine::model::Model& model,
       ++report.behaviours;
     if (u.kind == "condition")
       ++report.conditions;
+    if (u.kind == "constraint")
+      ++report.constraints;
     if (u.kind == "utility")
       ++report.utilities;
   }
@@ -330,6 +498,11 @@ CodegenReport CodeGenerator::generate(const engine::model::Model& model,
   if (units.empty())
     reg << "  (void)registry;\n";
   for (const auto& u : units) {
+    if (u.kind == "constraint") {
+      reg << "  registry.addConstraint(" << quoted(u.key) << ", [] { return " << u.className
+          << "::make(); });\n";
+      continue;
+    }
     const char* method = u.kind == "behaviour"   ? "addBehaviour"
                          : u.kind == "condition" ? "addCondition"
                                                  : "addUtility";
@@ -343,17 +516,21 @@ CodegenReport CodeGenerator::generate(const engine::model::Model& model,
            "#pragma once\n\n#include "
            "\"knowteam/engine/runtime/ImplementationRegistry.hpp\"\n\nnamespace " +
            ns +
-           " {\n\n// Adds every generated behaviour, condition and utility function to the "
-           "registry.\n"
+           " {\n\n// Adds every generated behaviour, condition, C++ constraint and utility "
+           "function to "
+           "the registry\n// (conditions written in ASP: registerFormalisms in Formalisms.hpp).\n"
            "void registerImplementations(knowteam::engine::ImplementationRegistry& registry);\n\n} "
            " // namespace " +
            ns + "\n");
+
+  emitFormalisms(texts, constraintUnits > 0, ns, emit);
 
   std::ostringstream cmake;
   cmake
       << "# Generated by `knowteam codegen`: the sources and include folders of the generated "
          "code.\n"
-      << "set(KNOWTEAM_GENERATED_SOURCES\n  ${CMAKE_CURRENT_LIST_DIR}/generated/Registration.cpp\n";
+      << "set(KNOWTEAM_GENERATED_SOURCES\n  ${CMAKE_CURRENT_LIST_DIR}/generated/Registration.cpp\n"
+      << "  ${CMAKE_CURRENT_LIST_DIR}/generated/Formalisms.cpp\n";
   for (const auto& u : units) {
     cmake << "  ${CMAKE_CURRENT_LIST_DIR}/user/" << folderOf(u.kind) << "/" << u.className
           << ".cpp\n";

@@ -1,15 +1,17 @@
 #include "knowteam/studio/KbConsole.hpp"
 
+#include <sstream>
+
 #include "knowteam/core/Error.hpp"
 
 namespace knowteam::studio {
 
 using nlohmann::json;
 
-KbConsole::KbConsole(KbBackendFactory factory)
+LocalKbConsole::LocalKbConsole(KbBackendFactory factory)
     : factory_(std::move(factory)), backend_(factory_()) {}
 
-std::string KbConsole::quietly(const std::string& command) {
+std::string LocalKbConsole::quietly(const std::string& command) {
   try {
     return backend_->execute(command);
   } catch (const Error& e) {
@@ -17,16 +19,24 @@ std::string KbConsole::quietly(const std::string& command) {
   }
 }
 
-json KbConsole::describe(bool ok, const std::string& output, const std::string& error) {
+json LocalKbConsole::describe(bool ok, const std::string& output, const std::string& error) {
+  json queries = json::array();
+  std::istringstream lines(quietly("queries"));
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty())
+      queries.push_back(line);
+  }
   return {{"ok", ok},
           {"output", output},
           {"error", error},
           {"history", history_},
           {"statistics", quietly("stats")},
-          {"models", lastModels_}};
+          {"models", lastModels_},
+          {"queries", queries},
+          {"target", "a knowledge base in the Studio"}};
 }
 
-json KbConsole::run(const std::string& command) {
+json LocalKbConsole::run(const std::string& command) {
   std::lock_guard lock(mutex_);
   try {
     std::string output = backend_->execute(command);
@@ -40,7 +50,7 @@ json KbConsole::run(const std::string& command) {
   }
 }
 
-json KbConsole::undo() {
+json LocalKbConsole::undo() {
   std::lock_guard lock(mutex_);
   if (history_.empty())
     return describe(false, "", "nothing to undo");
@@ -59,7 +69,7 @@ json KbConsole::undo() {
   return describe(true, "undone", "");
 }
 
-json KbConsole::state() {
+json LocalKbConsole::state() {
   std::lock_guard lock(mutex_);
   return describe(true, "", "");
 }

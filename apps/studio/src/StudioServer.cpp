@@ -11,6 +11,7 @@
 #include "knowteam/commonsense/EdgeQuery.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/engine/io/PlanLoader.hpp"
+#include "knowteam/studio/AgentKbConsole.hpp"
 #include "knowteam/studio/CodeGenerator.hpp"
 #include "knowteam/studio/EmbeddedSimulator.hpp"
 #include "knowteam/studio/JsonIds.hpp"
@@ -28,7 +29,7 @@ struct StudioServer::State {
   StudioOptions options;
   KbBackendFactory kbFactory;
   PlanFolder folder;
-  KbConsole console;
+  std::unique_ptr<KbConsole> console;
   LiveMonitor monitor;
   std::optional<EmbeddedSimulator> embedded;  // --srsim-run
   std::optional<ServiceRobotView> srsim;
@@ -42,7 +43,12 @@ struct StudioServer::State {
   int port = 0;
 
   State(StudioOptions o, KbBackendFactory kb)
-      : options(std::move(o)), kbFactory(kb), folder(options.plans), console(std::move(kb)) {}
+      : options(std::move(o)), kbFactory(kb), folder(options.plans) {
+    if (options.kbAgent.inbox.empty())
+      console = std::make_unique<LocalKbConsole>(std::move(kb));
+    else
+      console = std::make_unique<AgentKbConsole>(options.kbAgent);
+  }
 };
 
 namespace {
@@ -99,9 +105,10 @@ json usesJson(const std::vector<ElementUse>& uses) {
 }
 
 json reportJson(const CodegenReport& r) {
-  return {{"written", r.written},       {"created", r.created},    {"renamed", r.renamed},
-          {"retired", r.retired},       {"removed", r.removed},    {"behaviours", r.behaviours},
-          {"conditions", r.conditions}, {"utilities", r.utilities}};
+  return {
+      {"written", r.written},       {"created", r.created},         {"renamed", r.renamed},
+      {"retired", r.retired},       {"removed", r.removed},         {"behaviours", r.behaviours},
+      {"conditions", r.conditions}, {"constraints", r.constraints}, {"utilities", r.utilities}};
 }
 
 // Server-sent events: one `data:` line with the whole snapshot of `source` per change, a ping
@@ -259,13 +266,13 @@ void routes(StudioServer::State& s) {
             }));
 
   http.Get("/api/kb", api([&s](const httplib::Request&, httplib::Response& res) {
-             reply(res, s.console.state());
+             reply(res, s.console->state());
            }));
   http.Post("/api/kb", api([&s](const httplib::Request& req, httplib::Response& res) {
-              reply(res, s.console.run(bodyOf(req).at("command").get<std::string>()));
+              reply(res, s.console->run(bodyOf(req).at("command").get<std::string>()));
             }));
   http.Post("/api/kb/undo", api([&s](const httplib::Request&, httplib::Response& res) {
-              reply(res, s.console.undo());
+              reply(res, s.console->undo());
             }));
 
   http.Get("/api/monitor", api([&s](const httplib::Request&, httplib::Response& res) {

@@ -105,3 +105,32 @@ TEST_F(CodeGeneratorTest, StandardLibraryElementsAreLeftOut) {
 
 }  // namespace
 }  // namespace knowteam::studio
+
+namespace knowteam::studio {
+namespace {
+
+// One condition per formalism (tests/data/formalisms): C++ over a variable, CSP text, ASP.
+TEST(CodeGeneratorFormalisms, GeneratesConstraintCodePerFormalism) {
+  auto loaded = engine::io::PlanLoader().load({KNOWTEAM_FORMALISMS_PLANS});
+  ASSERT_TRUE(loaded.ok());
+  const auto out = fs::temp_directory_path() / "studio-codegen-formalisms";
+  fs::remove_all(out);
+  const auto report = CodeGenerator().generate(*loaded.model, out);
+  EXPECT_EQ(report.constraints, 1u);
+  EXPECT_TRUE(fs::exists(out / "user/constraints/ReachableConstraint.cpp"));
+  EXPECT_TRUE(fs::exists(out / "user/conditions/NearCondition.cpp"));  // CSP: evaluated in C++
+  EXPECT_FALSE(fs::exists(out / "user/conditions/CupSeenCondition.cpp"));  // ASP: AspCondition
+  const auto registration = read(out / "generated/Registration.cpp");
+  EXPECT_NE(registration.find("registry.addConstraint(\"Reachable\""), std::string::npos);
+  const auto formalisms = read(out / "generated/Formalisms.cpp");
+  EXPECT_NE(formalisms.find("{511LL, \"CSP\", R\"KT(X in [0, 10]"), std::string::npos);
+  EXPECT_NE(formalisms.find("{540LL, \"ASP\", R\"KT(cupSeen(C), not broken(C))KT\"}"),
+            std::string::npos);
+  EXPECT_NE(formalisms.find("registerAspConditions(registry, model, *kb)"), std::string::npos);
+  EXPECT_NE(formalisms.find("CspEngineSolver"), std::string::npos);
+  EXPECT_NE(read(out / "sources.cmake").find("generated/Formalisms.cpp"), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace knowteam::studio

@@ -23,6 +23,8 @@ struct SpeechAct {
     task @9 :Task;             # Command
     answer @10 :Answer;        # Inform answering a Query
     status @11 :Status;        # Inform acknowledging or refusing an Inform or a Command
+    console @12 :ConsoleRequest;       # Command: the knowledge-base console (teachers only)
+    consoleReply @13 :ConsoleReply;    # Inform answering a console request
   }
 }
 
@@ -55,6 +57,29 @@ struct Answer {
 struct Status {
   accepted @0 :Bool;
   reason @1 :Text;             # clingo's message, or why access was refused
+}
+
+# The knowledge-base console of `knowteam studio --kb-connect` (docs/USER_GUIDE.md): one command
+# of the `knowteam kb` language, undo of the last change, or the console's state.
+enum ConsoleOp {
+  run @0;
+  undo @1;
+  state @2;
+}
+
+struct ConsoleRequest {
+  op @0 :ConsoleOp;
+  command @1 :Text;            # with run: the command, possibly `CMD <<END ... END`
+}
+
+struct ConsoleReply {
+  ok @0 :Bool;                 # false: refused (error says why), nothing changed
+  output @1 :Text;             # what the command printed
+  error @2 :Text;
+  history @3 :List(Text);      # the console's commands in force, oldest first
+  statistics @4 :Text;         # `stats`: sizes of the ground program, queries, ...
+  models @5 :Text;             # the answer sets of the latest solve, one a line
+  queries @6 :List(Text);      # registered queries: "ID: what registered it"
 }
 
 # What travels over the middleware: one speech act sealed for one receiver with the sender's

@@ -91,6 +91,17 @@ std::uint64_t DialogueAgent::nextId() {
   return id;
 }
 
+void DialogueAgent::serveConsole(ConsoleHandler handler) {
+  console_ = std::move(handler);
+}
+
+void DialogueAgent::publishSealed(const SpeechAct& act, AgentId receiver,
+                                  const std::string& publicKey) {
+  capnp::MallocMessageBuilder message;
+  seal(act, self_, publicKey, message);
+  publisher_.publish<schema::SealedAct>(topicOf(receiver), message);
+}
+
 void DialogueAgent::send(const SpeechAct& act) {
   for (AgentId receiver : act.receivers) {
     const Peer* peer = peers_.find(receiver);
@@ -98,10 +109,20 @@ void DialogueAgent::send(const SpeechAct& act) {
       throw InputError("no peer with id " + receiver.toString() + " is known",
                        Location::ofElement(self_.name));
     }
-    capnp::MallocMessageBuilder message;
-    seal(act, self_, peer->publicKey, message);
-    publisher_.publish<schema::SealedAct>(topicOf(receiver), message);
+    publishSealed(act, receiver, peer->publicKey);
   }
+}
+
+SpeechAct DialogueAgent::consoleReply(const SpeechAct& request, ConsoleReply reply) {
+  SpeechAct act;
+  act.id = nextId();
+  act.answers = request.id;
+  act.sender = self_.id;
+  act.receivers = {request.sender};
+  act.performative = Performative::Inform;
+  act.timeNs = wallClockNs();
+  act.content = std::move(reply);
+  return act;
 }
 
 SpeechAct DialogueAgent::makeAct(AgentId to, Performative performative, Content content) {
@@ -151,6 +172,18 @@ void DialogueAgent::receive(const net::MessageInfo&, schema::SealedAct::Reader s
     return;
   }
   const Peer* from = peers_.findByKey(opened.senderKey);
+  const bool consoleRequest =
+      opened.act.answers == 0 && std::holds_alternative<ConsoleRequest>(opened.act.content);
+  if (from == nullptr && consoleRequest) {
+    ++dropped_;
+    log_.warn("refused a console request sealed by the unknown key {}", opened.senderKey);
+    ConsoleReply refusal;
+    refusal.error = "refused: your key " + opened.senderKey + " is not known to " + self_.name +
+                    "; only its teachers may use its console";
+    publishSealed(consoleReply(opened.act, std::move(refusal)), opened.act.sender,
+                  opened.senderKey);
+    return;
+  }
   if (from == nullptr) {
     ++dropped_;
     log_.warn("dropped a speech act sealed by the unknown key {}", opened.senderKey);
@@ -167,6 +200,20 @@ void DialogueAgent::receive(const net::MessageInfo&, schema::SealedAct::Reader s
   }
   if (act.answers != 0 && std::holds_alternative<Status>(act.content)) {
     log_.debug("late or unknown reply {} to {} from {}", act.id, act.answers, from->name);
+    return;
+  }
+  if (consoleRequest) {
+    ConsoleReply reply;
+    if (console_) {
+      try {
+        reply = console_(act, *from);
+      } catch (const Error& e) {
+        reply.error = e.what();
+      }
+    } else {
+      reply.error = "refused: " + self_.name + " serves no knowledge-base console";
+    }
+    send(consoleReply(act, std::move(reply)));
     return;
   }
   if (manager_ == nullptr) {

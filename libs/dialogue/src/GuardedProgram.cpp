@@ -44,6 +44,11 @@ const char* refusedKind(const ast::Statement& s) {
 }  // namespace
 
 GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin) {
+  return guardProgram(rules, guard, origin, GuardOptions{});
+}
+
+GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin,
+                            const GuardOptions& options) {
   kb::MessageLog messages;
   std::vector<ast::Statement> statements;
   const std::string text(rules);
@@ -67,7 +72,10 @@ GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::s
       continue;
     }
     first = false;
-    if (const char* kind = refusedKind(s)) {
+    const bool allowed =
+        (options.allowExternals && s.data.is<ast::External>()) ||
+        (options.allowShow && (s.data.is<ast::ShowSignature>() || s.data.is<ast::ShowTerm>()));
+    if (const char* kind = allowed ? nullptr : refusedKind(s)) {
       throw InputError(
           std::string(kind) +
               " cannot be taught: only rules, facts, constraints "

@@ -36,7 +36,7 @@ void checkShape(const SpeechAct& act) {
       [&](const auto& c) {
         using C = std::decay_t<decltype(c)>;
         if constexpr (std::is_same_v<C, Program> || std::is_same_v<C, Answer> ||
-                      std::is_same_v<C, Status>) {
+                      std::is_same_v<C, Status> || std::is_same_v<C, ConsoleReply>) {
           return act.performative == Performative::Inform;
         } else if constexpr (std::is_same_v<C, FilterRequest> ||
                              std::is_same_v<C, ExtensionRequest>) {
@@ -98,10 +98,30 @@ std::vector<std::byte> encode(const SpeechAct& act) {
             some.set(i, c.inSome[i]);
           }
           a.setModels(c.models);
-        } else {
+        } else if constexpr (std::is_same_v<C, Status>) {
           auto st = content.initStatus();
           st.setAccepted(c.accepted);
           st.setReason(c.reason);
+        } else if constexpr (std::is_same_v<C, ConsoleRequest>) {
+          auto r = content.initConsole();
+          r.setOp(static_cast<s::ConsoleOp>(c.op));
+          r.setCommand(c.command);
+        } else {
+          static_assert(std::is_same_v<C, ConsoleReply>);
+          auto r = content.initConsoleReply();
+          r.setOk(c.ok);
+          r.setOutput(c.output);
+          r.setError(c.error);
+          auto history = r.initHistory(static_cast<unsigned>(c.history.size()));
+          for (unsigned i = 0; i < history.size(); ++i) {
+            history.set(i, c.history[i]);
+          }
+          r.setStatistics(c.statistics);
+          r.setModels(c.models);
+          auto queries = r.initQueries(static_cast<unsigned>(c.queries.size()));
+          for (unsigned i = 0; i < queries.size(); ++i) {
+            queries.set(i, c.queries[i]);
+          }
         }
       },
       act.content);
@@ -171,6 +191,27 @@ SpeechAct decode(std::span<const std::byte> bytes) {
       case s::SpeechAct::Content::STATUS:
         act.content = Status{content.getStatus().getAccepted(), content.getStatus().getReason()};
         break;
+      case s::SpeechAct::Content::CONSOLE: {
+        const auto op = static_cast<unsigned>(content.getConsole().getOp());
+        if (op > 2) {
+          throw InputError("unknown console operation " + std::to_string(op));
+        }
+        act.content = ConsoleRequest{static_cast<ConsoleOp>(op), content.getConsole().getCommand()};
+        break;
+      }
+      case s::SpeechAct::Content::CONSOLE_REPLY: {
+        const auto r = content.getConsoleReply();
+        ConsoleReply reply{
+            r.getOk(), r.getOutput(), r.getError(), {}, r.getStatistics(), r.getModels(), {}};
+        for (auto h : r.getHistory()) {
+          reply.history.emplace_back(h);
+        }
+        for (auto q : r.getQueries()) {
+          reply.queries.emplace_back(q);
+        }
+        act.content = std::move(reply);
+        break;
+      }
       default:
         throw InputError("speech act with unknown content");
     }

@@ -1,5 +1,6 @@
 // The knowledge-base console (the thesis's Knowledge Base Creator): commands of `knowteam kb`
-// against the Studio's knowledge base, its models, statistics, history and undo.
+// against the Studio's own knowledge base, or a running agent's (`knowteam studio --kb-connect`),
+// its models, statistics, registered queries, history and undo.
 import { api, el, say, type Json } from "./api";
 
 const EXAMPLES = [
@@ -18,6 +19,8 @@ export class Console {
   private readonly models = el("pre", { id: "kb-models" });
   private readonly stats = el("pre", { id: "kb-stats" });
   private readonly history = el("ol", { id: "kb-history" });
+  private readonly queries = el("ul", { id: "kb-queries" });
+  private readonly target = el("p", { id: "kb-target", class: "hint" });
 
   constructor(host: HTMLElement) {
     const run = el("button", { id: "kb-run", text: "Run (Ctrl+Enter)" });
@@ -32,9 +35,10 @@ export class Console {
     EXAMPLES.forEach((x, i) => examples.append(el("option", { value: String(i), text: x.split("\n")[0] })));
     examples.addEventListener("change", () => { if (examples.value !== "") this.input.value = EXAMPLES[Number(examples.value)]; });
     host.append(el("div", { class: "console" },
-      el("section", {}, el("h3", { text: "Command" }), el("p", { class: "hint", text: "The language of `knowteam kb` (help lists it): add, ground, external, solve, filter, truth, extend, answer, register, stats …" }),
+      el("section", {}, el("h3", { text: "Command" }), this.target, el("p", { class: "hint", text: "The language of `knowteam kb` (help lists it): add, ground, external, solve, filter, truth, extend, answer, register, stats …" }),
         this.input, el("div", {}, run, undo, examples), el("h3", { text: "Output" }), this.output),
-      el("section", {}, el("h3", { text: "Models of the last solve" }), this.models, el("h3", { text: "Ground program and queries" }), this.stats),
+      el("section", {}, el("h3", { text: "Models of the last solve" }), this.models, el("h3", { text: "Ground program and queries" }), this.stats,
+        el("h3", { text: "Registered queries" }), this.queries),
       el("section", {}, el("h3", { text: "History" }), this.history)));
   }
 
@@ -56,6 +60,8 @@ export class Console {
     this.models.textContent = r.models || "(not solved yet)";
     this.stats.textContent = r.statistics;
     this.history.replaceChildren(...r.history.map((c: string) => el("li", { class: "kb-history-entry", text: c })));
+    this.queries.replaceChildren(...(r.queries ?? []).map((q: string) => el("li", { class: "kb-query", text: q })));
+    this.target.textContent = `Knowledge base: ${r.target ?? "?"}`;
     if (!r.ok) say(r.error, true);
   }
 }

@@ -454,6 +454,84 @@ if (haveCn) {
   });
 }
 
+// The console on a running agent's knowledge base: `knowteam agent` with alice as its teacher
+// and mallory as a peer who is no teacher, each Studio started with --kb-connect as one of them.
+const agentDir = path.join(args.work, "agent");
+fs.mkdirSync(agentDir, { recursive: true });
+for (const who of ["alice", "leonardo", "mallory"]) {
+  const made = spawnSync(args.knowteam, ["identity", "make", who, "--dir", agentDir], { encoding: "utf8" });
+  if (made.status !== 0) throw new Error(`identity make ${who} failed: ${made.stdout}${made.stderr}`);
+}
+fs.writeFileSync(path.join(agentDir, "cups.lp"), "cup(c1). cup(c2).\n");
+fs.writeFileSync(path.join(agentDir, "agent.json"), JSON.stringify({
+  identity: "leonardo.id", inbox: `ipc://${agentDir}/inbox`, outbox: `ipc://${agentDir}/outbox`,
+  journal: "leonardo.journal", programs: ["cups.lp"],
+  peers: [{ identity: "alice.pub", role: "human" }, { identity: "mallory.pub", role: "human" }],
+  teachers: ["alice"],
+}));
+const agentAt = await startAndRead(["agent", "--config", path.join(agentDir, "agent.json")],
+  /listening: inbox (\S+), outbox (\S+);/, "knowteam agent");
+function startConsoleStudio(who) {
+  const child = spawn(args.knowteam, ["studio", "--plans", plans, "--port", "0", "--web", args.web,
+    "--kb-connect", agentAt[1], agentAt[2], "--kb-agent", path.join(agentDir, "leonardo.pub"),
+    "--kb-identity", path.join(agentDir, `${who}.id`), "--kb-timeout", "10"], { stdio: ["ignore", "pipe", "inherit"] });
+  children.push(child);
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error("the console studio did not start within 20 s")), 20000);
+    child.on("exit", (code) => reject(new Error(`the console studio exited with ${code}`)));
+    readline.createInterface({ input: child.stdout }).on("line", (line) => {
+      const m = line.match(/^studio: (\S+)/);
+      if (m) { clearTimeout(timer); resolve(m[1]); }
+    });
+  });
+}
+
+await test("the console on a running agent adds a rule, the model changes, and undo takes it back", async () => {
+  await page.goto(await startConsoleStudio("alice"));
+  await page.click("#tab-console");
+  await page.waitForSelector("#kb-target:has-text('agent leonardo')");
+  const run = async (command, count) => {
+    await page.fill("#kb-command", command);
+    await page.click("#kb-run");
+    await page.waitForFunction((n) => document.querySelectorAll("#kb-history li").length === n, count);
+  };
+  await run("solve", 1);
+  await page.waitForSelector("#kb-models:has-text('cup(c1)')");
+  expect(!(await page.textContent("#kb-models")).includes("graspable"), "nothing graspable yet");
+  await run("add taught <<END\ngraspable(X) :- cup(X).\nEND", 2);
+  await run("ground taught", 3);
+  await run("solve", 4);
+  await page.waitForSelector("#kb-models:has-text('graspable(c1) graspable(c2)')");
+  await run("register graspable(wildcard)", 5);
+  await page.waitForSelector("#kb-queries li:has-text('register graspable(wildcard)')");
+  await shot("console-agent");
+  // Undo the registration, then the ground: the rule's guard is false again, the model as before.
+  await page.click("#kb-undo");
+  await page.waitForFunction(() => document.querySelectorAll("#kb-history li").length === 4);
+  await page.click("#kb-undo");
+  await page.waitForFunction(() => document.querySelectorAll("#kb-history li").length === 2);
+  await page.waitForSelector("#kb-output:has-text('undone: ground taught')");
+  await page.waitForSelector("#kb-models:has-text('cup(c1)')");
+  expect(!(await page.textContent("#kb-models")).includes("graspable"), "the undone rule is gone from the model");
+  // And the add itself: its guard released.
+  await page.click("#kb-undo");
+  await page.waitForFunction(() => document.querySelectorAll("#kb-history li").length === 1);
+  await page.waitForSelector("#kb-output:has-text('undone: add taught')");
+  await run("ground nosuch(", 1).catch(() => {});
+  await page.waitForSelector("#kb-output.error");
+});
+
+await test("an identity that is no teacher of the agent is refused by its console", async () => {
+  await page.goto(await startConsoleStudio("mallory"));
+  await page.click("#tab-console");
+  await page.waitForSelector("#kb-output.error:has-text('mallory is not a teacher of leonardo')");
+  await page.fill("#kb-command", "add base <<END\nowner(c1, mallory).\nEND");
+  await page.click("#kb-run");
+  await page.waitForSelector("#kb-output.error:has-text('mallory is not a teacher of leonardo')");
+  expect((await page.$$("#kb-history li")).length === 0, "nothing in mallory's history");
+  await shot("console-refused");
+});
+
 await browser.close();
 team.stdin.end();
 stopAll();

@@ -14,15 +14,18 @@ struct CodegenReport {
   std::vector<std::string> renamed;  // "old -> new" user files that followed a rename
   std::vector<std::string> retired;  // user files of deleted elements, moved to user/retired/
   std::vector<std::string> removed;  // stale generated files deleted
-  std::size_t behaviours = 0, conditions = 0, utilities = 0;
+  std::size_t behaviours = 0, conditions = 0, constraints = 0, utilities = 0;
 };
 
-// C++ for the behaviours, conditions and utility functions of a plan model, registered against
-// engine::ImplementationRegistry. Generated bases (out/generated/, rewritten every run) hold what
-// the model says; user files (out/user/, created once, never overwritten) hold the hand-written
-// code. A manifest (out/generated/manifest.json) maps element ids to names, so that renaming an
-// element renames its user files and classes, and deleting one retires its user files.
-// Elements the engine's standard library implements are left out unless `includeStandard`.
+// C++ for the behaviours, conditions, constraints and utility functions of a plan model,
+// registered against engine::ImplementationRegistry. Constraints per formalism (a condition's
+// pluginName): C++ (DefaultPlugin, over variables) as user code registered with addConstraint;
+// ASP as AspConditions and the ASP solver, CSP text for the CSP solver (generated/Formalisms.*).
+// Generated bases (out/generated/, rewritten every run) hold what the model says; user files
+// (out/user/, created once, never overwritten) hold the hand-written code. A manifest
+// (out/generated/manifest.json) maps element ids to names, so that renaming an element renames its
+// user files and classes, and deleting one retires its user files. Elements the engine's standard
+// library implements are left out unless `includeStandard`.
 class CodeGenerator {
  public:
   struct Options {

@@ -22,16 +22,26 @@ class KbBackend {
 };
 using KbBackendFactory = std::function<std::unique_ptr<KbBackend>()>;
 
-// The Studio's knowledge-base console: a history of the commands that succeeded, and undo, which
-// replays the history without its last entry into a fresh knowledge base. Thread-safe.
+// The Studio's knowledge-base console (the thesis's Knowledge Base Creator). Every call answers
+// {ok, output, error, history, statistics, models, queries, target}.
 class KbConsole {
  public:
-  explicit KbConsole(KbBackendFactory factory);
+  virtual ~KbConsole() = default;
+  virtual nlohmann::json run(const std::string& command) = 0;
+  // Takes back the last command that changed the knowledge base.
+  virtual nlohmann::json undo() = 0;
+  virtual nlohmann::json state() = 0;
+};
 
-  // {ok, output, error, history, statistics, models}
-  nlohmann::json run(const std::string& command);
-  nlohmann::json undo();
-  nlohmann::json state();
+// A knowledge base of the Studio's own: a history of the commands that succeeded, and undo, which
+// replays the history without its last entry into a fresh knowledge base. Thread-safe.
+class LocalKbConsole final : public KbConsole {
+ public:
+  explicit LocalKbConsole(KbBackendFactory factory);
+
+  nlohmann::json run(const std::string& command) override;
+  nlohmann::json undo() override;
+  nlohmann::json state() override;
 
  private:
   nlohmann::json describe(bool ok, const std::string& output, const std::string& error);

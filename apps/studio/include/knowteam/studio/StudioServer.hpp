@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "knowteam/studio/AgentConsoleOptions.hpp"
 #include "knowteam/studio/KbConsole.hpp"
 
 namespace knowteam::studio {
@@ -35,6 +36,9 @@ struct StudioOptions {
   // cannot see, its world file.
   std::string wumpusConnect;
   std::filesystem::path wumpusWorld;
+  // The knowledge-base console on a running agent (`knowteam agent`) instead of a knowledge base
+  // in the Studio's process: when kbAgent.inbox is set.
+  AgentConsoleOptions kbAgent;
 };
 
 // The web app this build serves by default (apps/studio/web/dist in the source tree).

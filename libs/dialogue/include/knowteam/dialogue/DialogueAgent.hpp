@@ -1,8 +1,10 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <future>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -53,6 +55,14 @@ class DialogueAgent {
   void start();
   void stop();
 
+  // The knowledge-base console: ConsoleRequests from known peers go to `handler` (which decides
+  // who may use it, and answers a resent request as it did the first time), not to the manager.
+  // Without a handler they are refused. A console request sealed by an unknown key is refused
+  // with that reason too (sealed for that key), so a console learns why it gets nowhere; every
+  // other act from an unknown key is still dropped unread. Call before start().
+  using ConsoleHandler = std::function<ConsoleReply(const SpeechAct& request, const Peer& from)>;
+  void serveConsole(ConsoleHandler handler);
+
   // Opens a dialogue with `to`; the future holds its reply or throws DialogueTimeout.
   std::future<SpeechAct> request(AgentId to, Performative performative, Content content,
                                  std::optional<Duration> timeout = {});
@@ -75,6 +85,8 @@ class DialogueAgent {
 
  private:
   void receive(const net::MessageInfo& info, schema::SealedAct::Reader sealed);
+  void publishSealed(const SpeechAct& act, AgentId receiver, const std::string& publicKey);
+  SpeechAct consoleReply(const SpeechAct& request, ConsoleReply reply);
   std::uint64_t nextId();
   SpeechAct makeAct(AgentId to, Performative performative, Content content);
 
@@ -82,6 +94,7 @@ class DialogueAgent {
   Directory peers_;
   Clock& clock_;
   DialogueManager* manager_;
+  ConsoleHandler console_;
   DialogueAgentOptions options_;
   Logger log_;
   OpenDialogues open_;

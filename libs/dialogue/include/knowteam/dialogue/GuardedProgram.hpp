@@ -24,4 +24,13 @@ struct GuardedProgram {
 // definitions, heuristics, edges and projections.
 GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin);
 
+// What a caller may allow beyond rules: the knowledge-base console (a teacher's own session) keeps
+// #external and #show statements as written; they declare atoms rather than make them true.
+struct GuardOptions {
+  bool allowExternals = false;
+  bool allowShow = false;
+};
+GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin,
+                            const GuardOptions& options);
+
 }  // namespace knowteam::dialogue

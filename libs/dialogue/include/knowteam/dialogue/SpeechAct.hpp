@@ -40,7 +40,25 @@ struct Status {  // Inform acknowledging or refusing
   std::string reason;
 };
 
-using Content = std::variant<Program, FilterRequest, ExtensionRequest, Task, Answer, Status>;
+// The knowledge-base console (Command / Inform): a teacher runs commands of the `knowteam kb`
+// language on the agent's knowledge base and undoes them (apps/knowteam AgentConsole).
+enum class ConsoleOp { Run, Undo, State };
+struct ConsoleRequest {  // Command
+  ConsoleOp op = ConsoleOp::State;
+  std::string command;  // with Run
+};
+struct ConsoleReply {  // Inform answering a ConsoleRequest
+  bool ok = false;     // false: refused, `error` says why, nothing changed
+  std::string output;
+  std::string error;
+  std::vector<std::string> history;  // the console's commands in force, oldest first
+  std::string statistics;
+  std::string models;                // the latest solve's answer sets, one a line
+  std::vector<std::string> queries;  // "ID: what registered it"
+};
+
+using Content = std::variant<Program, FilterRequest, ExtensionRequest, Task, Answer, Status,
+                             ConsoleRequest, ConsoleReply>;
 
 // A speech act (thesis §9.2): who says what to whom, and which earlier act it answers, so that
 // many dialogues can run at once.
@@ -62,8 +80,9 @@ std::int64_t wallClockNs();
 std::vector<std::byte> encode(const SpeechAct& act);
 SpeechAct decode(std::span<const std::byte> bytes);
 
-// Checks that performative and content fit: Inform carries Program, Answer or Status; Query a
-// filter or an extension; Command a Task. Throws InputError otherwise.
+// Checks that performative and content fit: Inform carries Program, Answer, Status or
+// ConsoleReply; Query a filter or an extension; Command a Task or ConsoleRequest. Throws InputError
+// otherwise.
 void checkShape(const SpeechAct& act);
 
 }  // namespace knowteam::dialogue
