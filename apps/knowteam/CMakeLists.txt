@@ -39,7 +39,7 @@ knowteam_target_options(knowteam)
 set(_asp ${CMAKE_SOURCE_DIR}/examples/asp)
 knowteam_add_cli_test(cli.version LABEL core EXIT 0 MATCH "^knowteam ${PROJECT_VERSION}"
   COMMAND --version)
-knowteam_add_cli_test(cli.help LABEL core EXIT 0 MATCH "kb" COMMAND help)
+knowteam_add_cli_test(cli.help LABEL core EXIT 0 MATCH "Subcommands:.*studio" COMMAND help)
 knowteam_add_cli_test(cli.help_kb_solve LABEL core EXIT 0 MATCH "--models" COMMAND help kb solve)
 knowteam_add_cli_test(cli.help_unknown LABEL core EXIT 1 MATCH "no command 'frob'"
   COMMAND help frob)

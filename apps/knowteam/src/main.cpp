@@ -15,6 +15,7 @@ void addHelpCommand(CLI::App& app) {
   help->add_option("command", *topic, "Command to explain, e.g. 'kb solve'");
   help->callback([&app, topic] {
     CLI::App* target = &app;
+    std::string usage = "knowteam";
     for (const auto& name : *topic) {
       CLI::App* sub = nullptr;
       try {
@@ -23,8 +24,10 @@ void addHelpCommand(CLI::App& app) {
         throw knowteam::InputError("no command '" + name + "'; see 'knowteam help'");
       }
       target = sub;
+      usage += " " + name;
     }
-    std::cout << target->help();
+    // Not App::help(): on the top-level app it shows the help of the subcommand that ran (this one).
+    std::cout << target->get_formatter()->make_help(target, usage, CLI::AppFormatMode::Normal);
   });
 }
 
