@@ -173,3 +173,24 @@ TEST(DialogueOverNetwork, AskingTheTeamMergesAnswersWithProvenance) {
   EXPECT_EQ(current[0].literal.to_string(), "at(c1,office)");
   EXPECT_TRUE(current[0].perceived);
 }
+
+TEST(DialogueOverNetwork, ConsoleRequestsAreRefusedWithTheReason) {
+  Team team;
+  const auto before = models(team.kb);
+  // The robot serves no console (DialogueAgent::serveConsole): its teacher hears why.
+  const SpeechAct refused = team.alice->requestReliably(
+      team.robotId.id, Performative::Command,
+      ConsoleRequest{ConsoleOp::Run, "add base owner(c1, alice)."}, 10s, 100ms);
+  ASSERT_TRUE(std::holds_alternative<ConsoleReply>(refused.content));
+  EXPECT_FALSE(std::get<ConsoleReply>(refused.content).ok);
+  EXPECT_NE(std::get<ConsoleReply>(refused.content).error.find("serves no knowledge-base console"),
+            std::string::npos);
+  // A key the robot does not know gets a refusal too (sealed for that key), unlike other acts.
+  const SpeechAct stranger = team.stranger->requestReliably(
+      team.robotId.id, Performative::Command, ConsoleRequest{ConsoleOp::State, ""}, 10s, 100ms);
+  ASSERT_TRUE(std::holds_alternative<ConsoleReply>(stranger.content));
+  EXPECT_NE(std::get<ConsoleReply>(stranger.content).error.find("is not known to leonardo"),
+            std::string::npos)
+      << std::get<ConsoleReply>(stranger.content).error;
+  EXPECT_EQ(models(team.kb), before);
+}

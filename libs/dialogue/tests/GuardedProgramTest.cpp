@@ -32,3 +32,14 @@ TEST(GuardedProgram, SyntaxErrorsNameTheOrigin) {
     EXPECT_NE(std::string(e.what()).find("inform 9 from alice:2:"), std::string::npos) << e.what();
   }
 }
+
+TEST(GuardedProgram, TheConsoleMayDeclareExternalsAndShow) {
+  const auto guard = Clingo::Function("kt_console", {Clingo::Number(0)});
+  EXPECT_THROW(guardProgram("#external busy(r1). p :- busy(r1).", guard, "t"), InputError);
+  const auto g = guardProgram("#external busy(r1). p :- busy(r1). #show p/0.", guard, "t",
+                              GuardOptions{true, true});
+  EXPECT_NE(g.text.find("#external busy(r1)."), std::string::npos) << g.text;
+  EXPECT_NE(g.text.find("kt_console(0)"), g.text.rfind("kt_console(0)")) << g.text;
+  EXPECT_NE(g.text.find("#show p/0."), std::string::npos) << g.text;
+  EXPECT_THROW(guardProgram("#program other.", guard, "t", GuardOptions{true, true}), InputError);
+}

@@ -43,6 +43,29 @@ TEST(SpeechAct, RoundTripsThroughCapnProto) {
   EXPECT_EQ(a.models, 2u);
 }
 
+TEST(SpeechAct, ConsoleRequestsAndRepliesRoundTrip) {
+  SpeechAct request = sample();
+  request.content = ConsoleRequest{ConsoleOp::Undo, "add base <<END\np.\nEND"};
+  const auto r = std::get<ConsoleRequest>(decode(encode(request)).content);
+  EXPECT_EQ(r.op, ConsoleOp::Undo);
+  EXPECT_EQ(r.command, "add base <<END\np.\nEND");
+
+  SpeechAct reply = sample();
+  reply.performative = Performative::Inform;
+  reply.content =
+      ConsoleReply{true, "out", "", {"solve", "ground base"}, "atoms 3", "p q", {"1: x"}};
+  const auto back = std::get<ConsoleReply>(decode(encode(reply)).content);
+  EXPECT_TRUE(back.ok);
+  EXPECT_EQ(back.output, "out");
+  EXPECT_EQ(back.history, (std::vector<std::string>{"solve", "ground base"}));
+  EXPECT_EQ(back.statistics, "atoms 3");
+  EXPECT_EQ(back.models, "p q");
+  EXPECT_EQ(back.queries, (std::vector<std::string>{"1: x"}));
+
+  request.performative = Performative::Query;  // a console request is a Command
+  EXPECT_THROW(encode(request), InputError);
+}
+
 TEST(SpeechAct, PerformativeAndContentMustFit) {
   SpeechAct act = sample();
   act.performative = Performative::Query;  // a Query cannot carry a task
