@@ -237,6 +237,7 @@ int main(int argc, char** argv) {
   constexpr int kRounds = 3;
   std::vector<Percentiles> results[kCases];
   std::vector<std::string> loads;
+  std::vector<double> sessionCpu;  // the last round's, per query, to explain the tail
   for (int round = 0; round < kRounds; ++round) {
     results[kEvery].push_back(percentiles(timeEach(n, everyEdge)));
     results[kDefault].push_back(percentiles(timeEach(n, defaultQuery)));
@@ -244,7 +245,8 @@ int main(int argc, char** argv) {
     {
       const auto session = store.readSession();
       results[kSession].push_back(percentiles(timeEach(n, defaultQuery)));
-      results[kSessionCpu].push_back(percentiles(cpuEach(n, defaultQuery)));
+      sessionCpu = cpuEach(n, defaultQuery);
+      results[kSessionCpu].push_back(percentiles(sessionCpu));
     }
     results[kBare].push_back(percentiles(timeEach(n, bareQuery)));
     results[kBareCpu].push_back(percentiles(cpuEach(n, bareQuery)));
@@ -280,6 +282,36 @@ int main(int argc, char** argv) {
   std::printf("Rel(c,_) answers: %zu of %zu fill a page of 20; the largest has %zu edges\n",
               pageFull, n, largest);
   std::printf("Algorithm 2 found %zu rooms, Algorithm 3 %zu assists\n", rooms, assists);
+  {
+    // The tail: the slowest 1 % of the queries in a ReadSession (thread CPU time, last round).
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      order[i] = i;
+    }
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return sessionCpu[a] > sessionCpu[b]; });
+    const std::size_t tail = std::max<std::size_t>(1, n / 100);
+    double tailSize = 0, allSize = 0;
+    std::size_t tailFull = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      allSize += static_cast<double>(std::min(sizes[i], cs::EdgeQuery::kDefaultLimit));
+    }
+    for (std::size_t k = 0; k < tail; ++k) {
+      const auto i = order[k];
+      tailSize += static_cast<double>(std::min(sizes[i], cs::EdgeQuery::kDefaultLimit));
+      tailFull += sizes[i] >= cs::EdgeQuery::kDefaultLimit ? 1 : 0;
+    }
+    std::printf(
+        "slowest 1 %% (%zu queries, ReadSession CPU): %.1f edges per page on average "
+        "(all queries: %.1f), %zu full pages; slowest:",
+        tail, tailSize / static_cast<double>(tail), allSize / static_cast<double>(n), tailFull);
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, tail); ++k) {
+      const auto i = order[k];
+      std::printf(" %s(%s) %zu edges %.0f us;", pairs[i].first.c_str(), pairs[i].second.c_str(),
+                  sizes[i], sessionCpu[i] / 1e3);
+    }
+    std::printf("\n");
+  }
   std::printf("\n%-46s %6s %21s %21s %10s\n", "latency in us, 3 rounds", "n", "p50 best / median",
               "p99 best / median", "mean med");
   // Best and median of each percentile over the rounds.
