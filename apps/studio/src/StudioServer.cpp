@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 
+#include "knowteam/commonsense/AspTranslator.hpp"
 #include "knowteam/commonsense/ConceptStore.hpp"
 #include "knowteam/commonsense/EdgeQuery.hpp"
 #include "knowteam/core/Error.hpp"
@@ -337,11 +338,18 @@ void routes(StudioServer::State& s) {
                query.limit = 50;
              json edges = json::array();
              std::lock_guard lock(s.conceptNetMutex);
-             for (const auto& e : s.conceptNet->query(query)) {
-               edges.push_back(
-                   {{"rel", e.rel}, {"start", e.start}, {"end", e.end}, {"weight", e.weight}});
+             const auto found = s.conceptNet->query(query);
+             // The same edges as ASP facts (thesis Listing 8.1), for the console to add.
+             commonsense::AspTranslator translator(*s.conceptNet);
+             for (const auto& e : found) {
+               edges.push_back({{"rel", e.rel},
+                                {"start", e.start},
+                                {"end", e.end},
+                                {"weight", e.weight},
+                                {"atom", translator.atom(e)}});
              }
-             reply(res, {{"edges", std::move(edges)}});
+             const auto asp = translator.translate(found);
+             reply(res, {{"edges", std::move(edges)}, {"asp", asp.program}, {"facts", asp.facts}});
            }));
 
   if (!s.options.web.empty() && fs::is_regular_file(s.options.web / "index.html")) {

@@ -450,7 +450,14 @@ if (haveCn) {
     await page.fill("#cn-query", "AtLocation(cup, _)");
     await page.click("#cn-run");
     await page.waitForSelector("#cn-results .cn-edge");
+    await page.waitForSelector("#cn-results .cn-edge td:has-text('cs_AtLocation(cup,')");
     await shot("conceptnet");
+    // The edges as facts into the console's knowledge base (add + ground, two history entries).
+    await page.click("#cn-teach");
+    await page.waitForSelector("#message:has-text('commonsense fact(s)')");
+    await page.click("#tab-console");
+    await page.waitForSelector("#kb-history li:has-text('add commonsense')");
+    await page.waitForSelector("#kb-history li:has-text('ground commonsense')");
   });
 }
 
