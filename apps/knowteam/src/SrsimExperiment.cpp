@@ -1,5 +1,6 @@
 // knowteam srsim experiment: the four knowledge configurations of thesis §12.2 on the service-robot
-// simulator, in process and faster than real time (apps/servicerobots/agent).
+// simulator, in process and faster than real time; knowteam srsim agent: one robot agent live
+// over the middleware (apps/servicerobots/agent).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -14,9 +15,16 @@
 #include "knowteam/commonsense/DumpImporter.hpp"
 #include "knowteam/commonsense/WordNetImporter.hpp"
 #include "knowteam/core/Error.hpp"
+#include "knowteam/core/SystemClock.hpp"
+#include "knowteam/dialogue/IdentityFile.hpp"
 #include "knowteam/engine/model/Model.hpp"
+#include "knowteam/net/Context.hpp"
+#include "knowteam/servicerobots/ObjectsFile.hpp"
+#include "knowteam/servicerobots/TmxLoader.hpp"
 #include "knowteam/servicerobots/agent/Experiment.hpp"
+#include "knowteam/servicerobots/agent/LiveRobot.hpp"
 #include "knowteam/servicerobots/agent/RobotAgent.hpp"
+#include "knowteam/servicerobots/agent/RobotSpeechActs.hpp"
 #include "knowteam/servicerobots/agent/SummaryPlot.hpp"
 
 namespace knowteam::cli {
@@ -162,9 +170,120 @@ void runExperimentCommand(const ExperimentCliOptions& o) {
   }
 }
 
+struct AgentCliOptions {
+  std::string map;
+  int id = 1;
+  std::string config = "all";
+  std::string connect = "tcp://127.0.0.1:5801";
+  std::string commands = "tcp://127.0.0.1:5802";
+  std::string identity;                // NAME.id; empty: a fresh one named robot<id>
+  std::vector<std::string> humans;     // NAME.pub of humans who may teach and command it
+  std::vector<std::string> teammates;  // NAME.pub of teammates
+  std::string inbox = "tcp://127.0.0.1:*";
+  std::string outbox = "tcp://127.0.0.1:*";
+  std::vector<std::string> teammateInboxes, teammateOutboxes;
+  std::string monitor = "tcp://127.0.0.1:*";
+  std::string conceptnet;
+  std::vector<int> spawn;  // X Y
+  double seconds = 600;
+};
+
+void runAgentCommand(const AgentCliOptions& o) {
+  const auto config = parseKnowledgeConfig(o.config);
+  if (!config)
+    throw InputError("--config '" + o.config +
+                     "': expected sensors, commonsense, human, shared or all");
+  if (o.seconds <= 0)
+    throw InputError("--seconds must be positive");
+  if (!o.spawn.empty() && o.spawn.size() != 2)
+    throw InputError("--spawn takes X Y");
+  // The plans are compiled in; the map is the simulator's (walls, rooms, doors).
+  const auto plans = loadTransportPlans();
+  const servicerobots::GridMap map = servicerobots::loadTmxMap(o.map);
+  dialogue::Identity self;
+  if (o.identity.empty()) {
+    self = dialogue::Identity::generate("robot" + std::to_string(o.id));
+    self.id = robotAgentId(o.id);  // as in the experiment
+  } else {
+    self = dialogue::loadIdentity(o.identity);
+  }
+  dialogue::Directory peers;
+  LiveRobotOptions lo;
+  lo.robot.robotId = o.id;
+  lo.robot.config = *config;
+  lo.robot.teachers.clear();
+  for (const auto& f : o.humans) {
+    const auto peer = dialogue::loadPeer(f, dialogue::PeerRole::Human);
+    lo.robot.teacherIds.push_back(peer.id);
+    peers.add(peer);
+  }
+  for (const auto& f : o.teammates) {
+    const auto peer = dialogue::loadPeer(f, dialogue::PeerRole::Teammate);
+    lo.robot.teammateIds.push_back(peer.id);
+    peers.add(peer);
+  }
+  if (usesCommonsense(*config) && !o.conceptnet.empty()) {
+    commonsense::ConceptStore store(o.conceptnet, commonsense::ConceptStore::Mode::ReadOnly);
+    lo.robot.commonsense = typicalCupLocations(store);
+  }
+  lo.simulator = o.connect;
+  lo.commands = o.commands;
+  if (!o.spawn.empty())
+    lo.spawnAt = servicerobots::Cell{o.spawn[0], o.spawn[1]};
+  lo.dialogue.inbox = o.inbox;
+  lo.dialogue.outbox = o.outbox;
+  lo.dialogue.peerInboxes = o.teammateInboxes;
+  lo.dialogue.peerOutboxes = o.teammateOutboxes;
+  lo.monitor = o.monitor;
+  net::Context context;
+  SystemClock clock;
+  LiveRobot robot(context, map, *plans, clock, self, peers, lo);
+  std::cout << "robot " << o.id << " (" << self.name << ", id " << self.id.toString() << ", key "
+            << self.keys.publicKey << "), " << toString(*config) << ": speech acts to inbox "
+            << robot.dialogue().inboxEndpoint() << ", replies from outbox "
+            << robot.dialogue().outboxEndpoint();
+  if (!robot.monitorEndpoint().empty())
+    std::cout << "; monitor (studio --connect) " << robot.monitorEndpoint();
+  std::cout << std::endl;
+  const TimePoint end = clock.now() + fromSeconds(o.seconds);
+  std::uint64_t completed = 0;
+  while (clock.now() < end) {
+    robot.poll(std::chrono::milliseconds(5));
+    if (robot.tasksCompleted() != completed) {
+      completed = robot.tasksCompleted();
+      std::cout << "completed task " << completed << std::endl;
+    }
+  }
+  std::cout << robot.tasksCompleted() << " tasks completed, " << robot.actionsSent() << " actions, "
+            << robot.robot().teachingErrors() << " acts refused\n";
+}
+
 }  // namespace
 
 void addSrsimExperimentCommand(CLI::App& srsim) {
+  auto a = std::make_shared<AgentCliOptions>();
+  auto* ag = srsim.add_subcommand(
+      "agent",
+      "One robot agent live on a running simulator (srsim serve or studio --srsim-run): "
+      "speech acts over the middleware (knowteam teach), its engine for the Studio's monitor");
+  ag->add_option("map", a->map, "The simulator's Tiled map (.tmx)")->required();
+  ag->add_option("--id", a->id, "Robot id");
+  ag->add_option("--config", a->config, "sensors, commonsense, human, shared or all");
+  ag->add_option("--connect", a->connect, "The simulator's publish address");
+  ag->add_option("--commands", a->commands, "The simulator's command address");
+  ag->add_option("--identity", a->identity, "Its identity (NAME.id); default: a fresh robot<id>");
+  ag->add_option("--human", a->humans, "A human who may teach and command it (NAME.pub)");
+  ag->add_option("--teammate", a->teammates, "A teammate (NAME.pub)");
+  ag->add_option("--inbox", a->inbox, "Where speech acts reach it (bound)");
+  ag->add_option("--outbox", a->outbox, "Where its replies and Informs go out (bound)");
+  ag->add_option("--teammate-inbox", a->teammateInboxes, "A teammate's inbox");
+  ag->add_option("--teammate-outbox", a->teammateOutboxes, "A teammate's outbox");
+  ag->add_option("--monitor", a->monitor, "Where its engine publishes for the Studio ('' none)");
+  ag->add_option("--conceptnet", a->conceptnet, "ConceptNet store (configurations with it)");
+  ag->add_option("--spawn", a->spawn, "Spawn cell X Y (default: a random free cell)")->expected(2);
+  ag->add_option("--seconds", a->seconds, "How long to run (wall clock)");
+  ag->callback([a] { runAgentCommand(*a); });
+
   auto o = std::make_shared<ExperimentCliOptions>();
   auto* e = srsim.add_subcommand(
       "experiment",

@@ -21,6 +21,7 @@ knowteam_add_library(srsim_agent
     src/DialogueLink.cpp
     src/Experiment.cpp
     src/KnowledgeConfig.cpp
+    src/LiveRobot.cpp
     src/LocationKnowledge.cpp
     src/PathPlanner.cpp
     src/RobotAgent.cpp
@@ -29,8 +30,8 @@ knowteam_add_library(srsim_agent
     src/SummaryPlot.cpp
     src/TransportBehaviours.cpp
     src/WorldModel.cpp
-  DEPS knowteam::servicerobots knowteam::engine knowteam::kb knowteam::commonsense
-       knowteam::dialogue knowteam::core)
+  DEPS knowteam::servicerobots knowteam::engine knowteam::engine_net knowteam::kb
+       knowteam::commonsense knowteam::dialogue knowteam::core)
 target_include_directories(knowteam_srsim_agent PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 knowteam_add_test(srsim_agent_tests LABEL servicerobots
@@ -39,6 +40,7 @@ knowteam_add_test(srsim_agent_tests LABEL servicerobots
     tests/DialogueTest.cpp
     tests/ExperimentTest.cpp
     tests/KnowledgeTest.cpp
+    tests/LiveRobotTest.cpp
     tests/MiddlewareTest.cpp
     tests/PathPlannerTest.cpp
     tests/WorldModelTest.cpp
@@ -54,3 +56,12 @@ knowteam_add_cli_test(cli.srsim_experiment_small LABEL servicerobots EXIT 0
 knowteam_add_cli_test(cli.srsim_experiment_bad_config LABEL servicerobots EXIT 1
   MATCH "--config 'maybe': expected sensors, commonsense, human, shared or all"
   COMMAND srsim experiment --config maybe)
+# knowteam srsim agent: a robot live, here without a simulator to hear (it only waits).
+knowteam_add_cli_test(cli.srsim_agent_alone LABEL servicerobots EXIT 0
+  MATCH "robot 2 \\(robot2, id 2, key .*inbox tcp://127.0.0.1:[0-9]+.*\n0 tasks completed"
+  COMMAND srsim agent ${CMAKE_CURRENT_SOURCE_DIR}/../examples/maps/small/Small.tmx --id 2
+          --seconds 0.2 --connect tcp://127.0.0.1:9 --commands tcp://127.0.0.1:9)
+knowteam_add_cli_test(cli.srsim_agent_missing_identity LABEL servicerobots EXIT 1
+  MATCH "no-such.id"
+  COMMAND srsim agent ${CMAKE_CURRENT_SOURCE_DIR}/../examples/maps/small/Small.tmx
+          --identity ${CMAKE_CURRENT_BINARY_DIR}/no-such.id)

@@ -51,6 +51,8 @@ dialogue::AccessPolicy policyOf(const RobotAgentOptions& o) {
   dialogue::AccessPolicy p;
   for (int h : o.teachers)
     p.teachers.insert(humanAgentId(h));
+  for (AgentId h : o.teacherIds)
+    p.teachers.insert(h);
   for (const auto& s : sharedSightingPredicates())
     p.sharedPredicates.insert(s);
   return p;
@@ -68,6 +70,14 @@ dialogue::SpeechAct replyTo(const dialogue::SpeechAct& request, AgentId self, st
   reply.timeNs = request.timeNs;
   reply.content = std::move(content);
   return reply;
+}
+
+std::vector<AgentId> teammatesOf(const RobotAgentOptions& o) {
+  std::vector<AgentId> out;
+  for (int t : o.teammates)
+    out.push_back(robotAgentId(t));
+  out.insert(out.end(), o.teammateIds.begin(), o.teammateIds.end());
+  return out;
 }
 
 }  // namespace
@@ -94,7 +104,8 @@ RobotAgent::RobotAgent(const GridMap& map, const engine::model::Model& plans, Cl
       map_(map),
       model_(map),
       knowledge_(map),
-      manager_(robotAgentId(options_.robotId), knowledge_.kb(), policyOf(options_), tasks_, clock),
+      manager_(options_.selfId.value_or(robotAgentId(options_.robotId)), knowledge_.kb(),
+               policyOf(options_), tasks_, clock),
       policy_(policyOf(options_)),
       beliefs_(options_.sightingMaxAge, cupSubject),
       frontier_(map),
@@ -109,7 +120,9 @@ RobotAgent::RobotAgent(const GridMap& map, const engine::model::Model& plans, Cl
   eo.agentName = "robot" + std::to_string(options_.robotId);
   eo.masterPlan = "ServeMaster";
   eo.threading = engine::BehaviourThreading::Inline;
-  engine_ = std::make_unique<engine::Engine>(plans, registry, clock_, eo);
+  engine::EngineSeams seams;
+  seams.teamChannel = options_.teamChannel;
+  engine_ = std::make_unique<engine::Engine>(plans, registry, clock_, eo, Logger{}, seams);
 }
 
 RobotAgent::~RobotAgent() = default;
@@ -133,6 +146,10 @@ std::string RobotAgent::planState() const {
   }
 }
 
+AgentId RobotAgent::dialogueId() const {
+  return options_.selfId.value_or(robotAgentId(options_.robotId));
+}
+
 TimePoint RobotAgent::timeOfTick(std::uint64_t tick) const {
   return TimePoint{} + tick * std::chrono::duration_cast<Duration>(std::chrono::seconds(1)) / 30;
 }
@@ -140,7 +157,7 @@ TimePoint RobotAgent::timeOfTick(std::uint64_t tick) const {
 std::optional<Action> RobotAgent::step(std::uint64_t tick, const Perception& perception) {
   tick_ = tick;
   const auto changes = model_.addPerception(clock_.now(), tick, perception);
-  const AgentId self = robotAgentId(options_.robotId);
+  const AgentId self = dialogueId();
   if (usesSharing(options_.config)) {
     // What it sees itself now: the freshest belief about these cups.
     for (const auto& c : model_.perceptions().at(0).value.cups)
@@ -152,15 +169,12 @@ std::optional<Action> RobotAgent::step(std::uint64_t tick, const Perception& per
     if (tick > maxAgeTicks)
       model_.forgetToldBefore(tick - maxAgeTicks);
   }
-  if (usesSharing(options_.config) && !changes.empty() && !options_.teammates.empty()) {
-    std::vector<AgentId> to;
-    for (int t : options_.teammates)
-      to.push_back(robotAgentId(t));
+  const auto to = teammatesOf(options_);
+  if (usesSharing(options_.config) && !changes.empty() && !to.empty()) {
     std::string text;
     for (const auto& c : changes)
       text += sightingText(c) + "\n";
-    outbox_.push_back(
-        newAct(std::move(to), dialogue::Performative::Inform, dialogue::Program{text, false}));
+    outbox_.push_back(newAct(to, dialogue::Performative::Inform, dialogue::Program{text, false}));
   }
   if (targetCup_ && !model_.cup(*targetCup_))
     targetCup_.reset();  // the cup aimed at is not where it was: lost
@@ -187,7 +201,7 @@ dialogue::SpeechAct RobotAgent::newAct(std::vector<AgentId> to, dialogue::Perfor
                                        dialogue::Content content) {
   dialogue::SpeechAct act;
   act.id = nextActId_++;
-  act.sender = robotAgentId(options_.robotId);
+  act.sender = dialogueId();
   act.receivers = std::move(to);
   act.performative = performative;
   act.timeNs =
@@ -228,7 +242,7 @@ void RobotAgent::onEvent(const Event& event) {
 std::optional<dialogue::SpeechAct> RobotAgent::receive(const dialogue::SpeechAct& act,
                                                        const dialogue::Peer& from) {
   model_.addSpeechAct(clock_.now(), act);
-  const AgentId self = robotAgentId(options_.robotId);
+  const AgentId self = dialogueId();
   if (act.answers != 0) {
     // The answer to one of its Queries: where a teammate saw cups, as of when.
     const auto open = std::find(openQueries_.begin(), openQueries_.end(), act.answers);
@@ -311,7 +325,7 @@ std::optional<dialogue::SpeechAct> RobotAgent::shareSightings(const dialogue::Sp
   }
   if (sightings.empty())
     return std::nullopt;
-  const AgentId self = robotAgentId(options_.robotId);
+  const AgentId self = dialogueId();
   // Sightings change no knowledge base (clingo keeps every fact it was ever given, and they
   // change every second): the access policy decides, the BeliefStore merges.
   if (auto reason = policy_.checkInform(from, heads)) {
@@ -350,7 +364,7 @@ dialogue::SpeechAct RobotAgent::answerSightingQuery(const dialogue::SpeechAct& a
     if (!cup.told)
       facts += seenLiteral(id, cup.colour, cup.cell, cup.tick).to_string() + ".\n";
   if (facts.empty()) {
-    return replyTo(act, robotAgentId(options_.robotId), nextActId_++, dialogue::Answer{{}, {}, 1});
+    return replyTo(act, dialogueId(), nextActId_++, dialogue::Answer{{}, {}, 1});
   }
   dialogue::SpeechAct extension = act;
   extension.content =
@@ -359,10 +373,10 @@ dialogue::SpeechAct RobotAgent::answerSightingQuery(const dialogue::SpeechAct& a
 }
 
 void RobotAgent::askTeammates() {
-  if (!usesSharing(options_.config) || options_.teammates.empty() || !task_)
+  if (!usesSharing(options_.config) || !task_)
     return;
-  for (int t : options_.teammates) {
-    auto query = newAct({robotAgentId(t)}, dialogue::Performative::Query,
+  for (const AgentId t : teammatesOf(options_)) {
+    auto query = newAct({t}, dialogue::Performative::Query,
                         dialogue::FilterRequest{sightingQuery(task_->colour)});
     openQueries_.push_back(query.id);
     outbox_.push_back(std::move(query));

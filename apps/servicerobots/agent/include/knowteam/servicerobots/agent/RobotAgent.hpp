@@ -23,6 +23,7 @@
 
 namespace knowteam::engine {
 class Engine;
+class TeamChannel;
 namespace model {
 class Model;
 }
@@ -47,6 +48,14 @@ struct RobotAgentOptions {
   std::vector<int> teachers = {0};
   // How long a teammate's sighting counts (BeliefStore ageing), on the simulator's clock.
   Duration sightingMaxAge = std::chrono::seconds(60);
+  // Where its engine publishes AgentAnnouncement and EngineInfo (role, plan, state, task) for
+  // monitors such as the Studio's; null: nowhere (the experiment). Must outlive the robot.
+  engine::TeamChannel* teamChannel = nullptr;
+  // Live, with identity files: its own speech-act id (default robotAgentId(robotId)), and more
+  // teammates and teachers by id (beside robotAgentId(teammates), humanAgentId(teachers)).
+  std::optional<AgentId> selfId;
+  std::vector<AgentId> teammateIds;
+  std::vector<AgentId> teacherIds;
 };
 
 // One service robot (thesis §5.2): a world model of information buffers, a knowledge base saying
@@ -62,6 +71,8 @@ class RobotAgent {
   RobotAgent& operator=(const RobotAgent&) = delete;
 
   int id() const { return options_.robotId; }
+  // Who it is in dialogues.
+  AgentId dialogueId() const;
   KnowledgeConfig config() const { return options_.config; }
 
   // Integrates the perception, runs one engine iteration; the action to send, if any.
