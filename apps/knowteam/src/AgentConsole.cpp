@@ -28,6 +28,25 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+// The answer sets as the console shows them: without its own guards (kt_console(...)), which are
+// bookkeeping, not knowledge. Atoms are separated by one space, lines by newlines.
+std::string withoutGuards(const std::string& answerSets, const std::string& sessionKey) {
+  const std::string guard = "kt_console(\"" + sessionKey + "\",";
+  std::istringstream in(answerSets);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream atoms(line);
+    std::string kept;
+    for (std::string atom; std::getline(atoms, atom, ' ');) {
+      if (!atom.starts_with(guard)) {
+        kept += (kept.empty() ? "" : " ") + atom;
+      }
+    }
+    out += kept + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 // One thing a command changed, and what taking it back needs (a plain struct: GCC 12 warns
@@ -239,6 +258,7 @@ dialogue::ConsoleReply AgentConsole::run(const std::string& command) {
   std::string output = out_.str();
   const auto first = firstWord(command);
   if (first == "solve" || first == "models") {
+    output = withoutGuards(output, sessionKey_);
     models_ = output;
   }
   history_.push_back(Entry{command, std::move(changes)});
@@ -266,7 +286,7 @@ dialogue::ConsoleReply AgentConsole::undo() {
   const std::string command = entry.command;
   takeBack(entry.changes);
   history_.resize(last - 1);
-  models_ = quietly("solve");
+  models_ = withoutGuards(quietly("solve"), sessionKey_);
   return describe(true, "undone: " + command, "");
 }
 

@@ -35,7 +35,8 @@ namespace knowteam::cli {
 //    history together with the change before them, then solves again.
 // `release`, `unregister`, `config`, `compact` and `journal load` cannot be taken back: undo stops
 // at them. `load` and `journal` are refused (they would name files on the agent's machine).
-// A command that fails is taken back at once, so the knowledge base is as it was. Thread-safe.
+// A command that fails is taken back at once, so the knowledge base is as it was. The models it
+// shows leave its guards out. Thread-safe.
 class AgentConsole {
  public:
   AgentConsole(kb::KnowledgeBase& kb, std::string agentName, std::set<AgentId> teachers);
