@@ -33,6 +33,9 @@ TEST(Experiment, SameSeedSameResults) {
   writeCsv(cb, b.tasks);
   EXPECT_EQ(ca.str(), cb.str());
   EXPECT_EQ(a.ticks, b.ticks);
+  // The department's lesson and six Commands at least, and the robots' Informs and Queries.
+  EXPECT_GT(a.speechActs, 2u + 6u);
+  EXPECT_EQ(a.speechActs, b.speechActs);
   const auto c = runExperiment(smallExperiment(KnowledgeConfig::Shared, 8), *plans);
   std::ostringstream cc;
   writeCsv(cc, c.tasks);
