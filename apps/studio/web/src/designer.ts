@@ -535,6 +535,11 @@ export class Designer {
         this.field("Master plan", this.check("prop-master", e.masterPlan, (v) => (e.masterPlan = v))),
         this.field("Utility threshold", this.number("prop-threshold", e.utilityThreshold, (v) => (e.utilityThreshold = v))),
         this.whereUsedButton(e.id));
+      // The plan's own conditions, each in a formalism of its choice (C++, ASP, CSP).
+      for (const [key, label] of [["preCondition", "Precondition"], ["runtimeCondition", "Runtime condition"]]) {
+        this.props.append(el("h4", { text: label }),
+          formalismEditor(e[key] ?? null, (next) => this.edit(() => (e[key] = next), key), `plan-${key}-`));
+      }
     }
     if (found.kind === "state") {
       const kind = el("select", { id: "prop-state-type" });

@@ -61,16 +61,18 @@ export const formalisms: Formalism[] = [
   { id: "CSP", label: "CSP expression", placeholder: "distance(x, y) < 0.5 && speed <= 2", check: async (text) => checkCsp(text) },
 ];
 
-// The editor of one condition (inline: a transition's preCondition, a behaviour's conditions).
-export function formalismEditor(condition: Json | null, change: (next: Json | null) => void): HTMLElement {
+// The editor of one condition (inline: a transition's preCondition, a behaviour's or a plan's
+// conditions). `prefix` tells several editors on one view apart ("" for the first: the ids
+// prop-formalism, prop-condition-text, check-condition, formalism-result).
+export function formalismEditor(condition: Json | null, change: (next: Json | null) => void, prefix = ""): HTMLElement {
   const box = el("div", { class: "formalism" });
-  const select = el("select", { id: "prop-formalism" });
+  const select = el("select", { id: `${prefix}prop-formalism` });
   select.append(el("option", { value: "", text: "(no inline condition)" }));
   for (const f of formalisms) select.append(el("option", { value: f.id, text: f.label }));
   select.value = condition ? formalisms.find((f) => f.id === condition.pluginName)?.id ?? "DefaultPlugin" : "";
-  const area = el("textarea", { id: "prop-condition-text", rows: "4" });
-  const result = el("div", { id: "formalism-result" });
-  const checkButton = el("button", { id: "check-condition", text: "Check" });
+  const area = el("textarea", { id: `${prefix}prop-condition-text`, rows: "4" });
+  const result = el("div", { id: `${prefix}formalism-result` });
+  const checkButton = el("button", { id: `${prefix}check-condition`, text: "Check" });
   const current = () => formalisms.find((f) => f.id === select.value);
   const show = () => {
     const f = current();

@@ -247,6 +247,19 @@ await test("an ASP condition is checked by clingo through the server", async () 
   await page.waitForSelector("#formalism-result.ok");
 });
 
+await test("a plan's runtime condition is written as a CSP expression and checked", async () => {
+  await page.click('.tree-file[data-path="Deliver.pml"]');
+  await page.waitForSelector("#open-title:has-text('Deliver.pml')");
+  await page.waitForSelector("#plan-runtimeCondition-prop-formalism");
+  await page.selectOption("#plan-runtimeCondition-prop-formalism", "CSP");
+  await page.fill("#plan-runtimeCondition-prop-condition-text", "distance(x, y) < 0.5 &&");
+  await page.click("#plan-runtimeCondition-check-condition");
+  await page.waitForSelector("#plan-runtimeCondition-formalism-result.error");
+  await page.fill("#plan-runtimeCondition-prop-condition-text", "distance(x, y) < 0.5 && speed <= 2");
+  await page.click("#plan-runtimeCondition-check-condition");
+  await page.waitForSelector("#plan-runtimeCondition-formalism-result.ok");
+});
+
 await test("a behaviour dragged from the repository into a state runs there", async () => {
   await page.click('.tree-file[data-path="Patrol.pml"]');
   await page.waitForSelector("#open-title:has-text('Patrol.pml')");
