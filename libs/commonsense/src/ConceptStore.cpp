@@ -101,8 +101,9 @@ constexpr const char* kRowsFromEnd =
     "surface_end, start_id FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
     "LIMIT ? OFFSET ?";
 constexpr const char* kConceptUri = "SELECT uri FROM concepts WHERE id = ?";
-// Concept URIs by id kept from earlier queries: a concept's row never changes once committed.
-constexpr std::size_t kMaxRememberedUris = 1 << 16;
+// Concept URIs by id kept from earlier queries (a concept's row never changes once committed),
+// at most this many: some 20 MiB.
+constexpr std::size_t kMaxRememberedUris = 1 << 18;
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
 constexpr const char* kInsertConcept =
@@ -423,7 +424,7 @@ struct ConceptStore::Impl {
         e.rel = relUri;
         e.weight = rows.real(1);
         (fromStart ? e.start : e.end) = resolved[i].second;
-        (fromStart ? e.end : e.start) = conceptUriOf(rows.integer(9));
+        conceptUriOf(rows.integer(9), fromStart ? e.end : e.start);
         if (rows.isNull(2)) {
           e.uri = assertionUri(e.rel, e.start, e.end);
         } else {
@@ -459,13 +460,13 @@ struct ConceptStore::Impl {
     return edges;
   }
 
-  // The URI of a concept id, remembered (ids of rows a writer rolled back are forgotten).
-  const std::string& conceptUriOf(std::int64_t id) {
+  // The URI of a concept id into `out`, remembered up to kMaxRememberedUris ids (then the
+  // others are read each time: emptying a full memory would stall one query for milliseconds).
+  // Ids of rows a writer rolled back are forgotten (forgetIds()).
+  void conceptUriOf(std::int64_t id, std::string& out) {
     if (auto it = uriById.find(id); it != uriById.end()) {
-      return it->second;
-    }
-    if (uriById.size() >= kMaxRememberedUris) {
-      uriById.clear();
+      out = it->second;
+      return;
     }
     auto& find = hot(kConceptUri);
     find.bind(1, id);
@@ -474,10 +475,11 @@ struct ConceptStore::Impl {
       throw InputError("the store is damaged: no concept " + std::to_string(id),
                        Location(file.string()));
     }
-    auto& uri = uriById[id];
-    find.text(0, uri);
+    find.text(0, out);
     find.rewind();
-    return uri;
+    if (uriById.size() < kMaxRememberedUris) {
+      uriById.emplace(id, out);
+    }
   }
 
   std::unordered_map<std::int64_t, std::string> uriById;
