@@ -1,6 +1,8 @@
 #include "knowteam/wumpus/Geometry.hpp"
 
 #include <cctype>
+#include <deque>
+#include <map>
 
 #include "knowteam/wumpus/Action.hpp"
 
@@ -136,6 +138,27 @@ std::string toString(const Perceptions& p) {
   add(p.scream, "scream");
   add(p.bump, "bump");
   return out.empty() ? "none" : out;
+}
+
+int fewestActions(Cell from, Heading heading, Cell to, const std::set<Cell>& open) {
+  // Breadth-first over (cave, heading): every action costs one.
+  std::map<std::pair<Cell, Heading>, int> dist{{{from, heading}, 0}};
+  std::deque<std::pair<Cell, Heading>> queue{{from, heading}};
+  while (!queue.empty()) {
+    const auto [c, h] = queue.front();
+    queue.pop_front();
+    const int d = dist.at({c, h});
+    if (c == to)
+      return d;
+    std::vector<std::pair<Cell, Heading>> next{{c, turnedLeft(h)}, {c, turnedRight(h)}};
+    if (open.count(step(c, h)))
+      next.push_back({step(c, h), h});
+    for (const auto& s : next) {
+      if (dist.emplace(s, d + 1).second)
+        queue.push_back(s);
+    }
+  }
+  return -1;
 }
 
 }  // namespace knowteam::wumpus

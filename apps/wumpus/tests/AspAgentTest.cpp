@@ -72,28 +72,6 @@ TEST(AspAgent, NeverMovesIntoACaveItKnowsToBeUnsafe) {
   }
 }
 
-// The fewest actions (turns included, thesis Fig. 12.3) from a cave and heading to a cave, over
-// the caves in `open`: breadth-first over (cave, heading).
-int fewestActions(Cell from, Heading heading, Cell to, const std::set<Cell>& open) {
-  std::map<std::pair<Cell, Heading>, int> dist{{{from, heading}, 0}};
-  std::deque<std::pair<Cell, Heading>> queue{{from, heading}};
-  while (!queue.empty()) {
-    const auto [c, h] = queue.front();
-    queue.pop_front();
-    const int d = dist.at({c, h});
-    if (c == to)
-      return d;
-    std::vector<std::pair<Cell, Heading>> next{{c, turnedLeft(h)}, {c, turnedRight(h)}};
-    if (open.count(step(c, h)))
-      next.push_back({step(c, h), h});
-    for (const auto& s : next) {
-      if (dist.emplace(s, d + 1).second)
-        queue.push_back(s);
-    }
-  }
-  return -1;
-}
-
 // Plays a one-agent world with the agent driven here, so its decisions can be looked at.
 struct OneAgentRun {
   std::vector<Decision> decisions;  // before each action

@@ -29,27 +29,6 @@ using namespace knowteam::wumpus;
 
 namespace {
 
-// The fewest actions (turns included) from (from, heading) until standing in `to`, over `open`.
-int fewest(Cell from, Heading heading, Cell to, const std::set<Cell>& open) {
-  std::map<std::pair<Cell, Heading>, int> dist{{{from, heading}, 0}};
-  std::deque<std::pair<Cell, Heading>> queue{{from, heading}};
-  while (!queue.empty()) {
-    const auto [c, h] = queue.front();
-    queue.pop_front();
-    const int d = dist.at({c, h});
-    if (c == to)
-      return d;
-    std::vector<std::pair<Cell, Heading>> next{{c, turnedLeft(h)}, {c, turnedRight(h)}};
-    if (open.count(step(c, h)))
-      next.push_back({step(c, h), h});
-    for (const auto& s : next) {
-      if (dist.emplace(s, d + 1).second)
-        queue.push_back(s);
-    }
-  }
-  return -1;
-}
-
 // The fewest actions ladder -> gold, grab, -> ladder, climb through `open` (breadth-first over
 // cave, heading and whether the gold is carried).
 int fewestTour(const Spawn& s, Cell gold, const std::set<Cell>& open) {
@@ -199,7 +178,7 @@ int main(int argc, char** argv) {
       }
       if (act == Action::Grab && !grabbed && before.cell == w.gold) {
         grabbed = true;
-        c.homeFewest = fewest(before.cell, before.heading, w.spawns[0].cell, d.safe) + 1;
+        c.homeFewest = fewestActions(before.cell, before.heading, w.spawns[0].cell, d.safe) + 1;
       }
       switch (act) {
         case Action::TurnLeft:

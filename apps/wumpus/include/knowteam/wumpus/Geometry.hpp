@@ -3,6 +3,7 @@
 #include <array>
 #include <compare>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,5 +58,9 @@ std::vector<Cell> neighbours(Cell c, int size);
 std::vector<Cell> lineOfFire(Cell from, Heading h, int size);
 
 std::string toString(Cell c);  // "(x,y)"
+
+// The fewest actions (turns and moves, thesis Fig. 12.3) from `from` facing `heading` until
+// standing in `to`, moving only through the caves in `open`; -1 if `to` cannot be reached.
+int fewestActions(Cell from, Heading heading, Cell to, const std::set<Cell>& open);
 
 }  // namespace knowteam::wumpus
