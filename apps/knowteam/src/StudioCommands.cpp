@@ -127,6 +127,11 @@ void addStudioCommands(CLI::App& app) {
                         "The simulator's publish address (srsim serve --publish)");
   studioCmd->add_option("--srsim-commands", o->server.srsimCommands,
                         "The simulator's command address (srsim serve --commands)");
+  studioCmd->add_option("--srsim-identity", o->server.srsimIdentity,
+                        "Your identity (NAME.id) for speech acts to robot agents (say ...)");
+  studioCmd->add_option(
+      "--srsim-robot", o->server.srsimRobots,
+      "A robot agent to talk to: NAME.pub=INBOX,OUTBOX (srsim agent's addresses)");
   studioCmd->add_flag("--srsim-run", o->server.srsimRun,
                       "Run the simulator of --srsim-map in the Studio, started and stopped there");
   studioCmd->add_option("--srsim-seed", o->server.srsimSeed, "Its seed (with --srsim-run)");

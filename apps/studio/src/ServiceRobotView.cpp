@@ -6,6 +6,10 @@
 #include <vector>
 
 #include "knowteam/core/Error.hpp"
+#include "knowteam/core/SystemClock.hpp"
+#include "knowteam/dialogue/DialogueAgent.hpp"
+#include "knowteam/dialogue/IdentityFile.hpp"
+#include "knowteam/dialogue/OpenDialogues.hpp"
 #include "knowteam/net/Context.hpp"
 #include "knowteam/net/Publisher.hpp"
 #include "knowteam/net/Subscriber.hpp"
@@ -165,6 +169,28 @@ ServiceRobotView::ServiceRobotView(ServiceRobotViewOptions options)
     publisher_ = std::make_unique<net::Publisher>(*context_, viewPublisher());
     publisher_->connect(options_.commands);
   }
+  if (!options_.identity.empty()) {
+    dialogue::Directory peers;
+    std::vector<std::pair<std::string, std::string>> links;  // inbox, outbox
+    for (const auto& spec : options_.robots) {
+      const auto eq = spec.find('=');
+      const auto comma = spec.find(',', eq == std::string::npos ? 0 : eq);
+      if (eq == std::string::npos || comma == std::string::npos)
+        throw InputError("robot '" + spec + "': expected NAME.pub=INBOX,OUTBOX");
+      auto peer = dialogue::loadPeer(spec.substr(0, eq), dialogue::PeerRole::Teammate);
+      robotIds_[peer.name] = peer.id.value();
+      links.emplace_back(spec.substr(eq + 1, comma - eq - 1), spec.substr(comma + 1));
+      peers.add(std::move(peer));
+    }
+    clock_ = std::make_unique<SystemClock>();
+    dialogue_ = std::make_unique<dialogue::DialogueAgent>(
+        *context_, dialogue::loadIdentity(options_.identity), std::move(peers), *clock_);
+    for (const auto& [inbox, outbox] : links) {
+      dialogue_->connectToInbox(inbox);
+      dialogue_->connect(outbox);
+    }
+    dialogue_->start();
+  }
 }
 
 ServiceRobotView::~ServiceRobotView() {
@@ -186,6 +212,8 @@ void ServiceRobotView::close() {
   }
   if (subscriber_ && subscriber_->running())
     subscriber_->stop();
+  if (dialogue_)
+    dialogue_->stop();
 }
 
 void ServiceRobotView::changed() {
@@ -370,7 +398,80 @@ std::uint64_t ServiceRobotView::waitNewer(std::uint64_t seen,
   return version_;
 }
 
+json ServiceRobotView::say(const std::string& line) {
+  std::istringstream in(line);
+  std::string verb, name, kind;
+  in >> verb >> name >> kind;
+  if (!dialogue_)
+    throw InputError(
+        "no speech acts: start the Studio with --srsim-identity NAME.id and "
+        "--srsim-robot NAME.pub=INBOX,OUTBOX");
+  const auto robot = robotIds_.find(name);
+  if (robot == robotIds_.end()) {
+    std::string known;
+    for (const auto& [n, id] : robotIds_)
+      known += (known.empty() ? "" : ", ") + n;
+    throw InputError("say: no robot '" + name + "' (known: " + known + ")");
+  }
+  std::string rest;
+  std::getline(in, rest);
+  const auto start = rest.find_first_not_of(" \t");
+  rest = start == std::string::npos ? "" : rest.substr(start);
+  dialogue::Performative performative = dialogue::Performative::Inform;
+  dialogue::Content content;
+  if (kind == "command") {
+    std::istringstream words(rest);
+    dialogue::Task task;
+    words >> task.name;
+    for (std::string w; words >> w;) {
+      const auto eq = w.find('=');
+      if (eq == std::string::npos)
+        throw InputError("say: command parameter '" + w + "' is no key=value");
+      task.parameters.emplace_back(w.substr(0, eq), w.substr(eq + 1));
+    }
+    if (task.name.empty())
+      throw InputError("say: command needs a task name, e.g. transport task=1 colour=red x=3 y=4");
+    performative = dialogue::Performative::Command;
+    content = task;
+  } else if (kind == "inform" && !rest.empty()) {
+    content = dialogue::Program{rest, false};
+  } else if (kind == "query" && !rest.empty()) {
+    performative = dialogue::Performative::Query;
+    content = dialogue::FilterRequest{rest};
+  } else {
+    throw InputError("say NAME command TASK [key=value...] | inform ASP | query TEMPLATES");
+  }
+  dialogue::SpeechAct reply;
+  try {
+    reply = dialogue_->requestReliably(AgentId(robot->second), performative, content,
+                                       std::chrono::seconds(3), std::chrono::milliseconds(200));
+  } catch (const dialogue::DialogueTimeout&) {
+    throw InputError("say: " + name + " did not answer within 3 s");
+  }
+  json out = {{"sent", line}, {"to", name}};
+  if (const auto* s = std::get_if<dialogue::Status>(&reply.content)) {
+    out["accepted"] = s->accepted;
+    out["reason"] = s->reason;
+  } else if (const auto* a = std::get_if<dialogue::Answer>(&reply.content)) {
+    out["accepted"] = true;
+    out["inAll"] = a->inAll;
+    out["inSome"] = a->inSome;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    keep(results_, {{"tick", tick_},
+                    {"agent", name},
+                    {"command", line},
+                    {"accepted", out.value("accepted", false)},
+                    {"reason", out.value("reason", std::string())}});
+    changed();
+  }
+  return out;
+}
+
 json ServiceRobotView::send(const std::string& line) {
+  if (line.rfind("say", 0) == 0 && (line.size() == 3 || line[3] == ' '))
+    return say(line);
   auto command = parseCommand(line);
   if (!publisher_)
     throw InputError("no simulator command address; start the Studio with --srsim-commands ADDR");

@@ -387,7 +387,8 @@ StudioServer::StudioServer(StudioOptions options, KbBackendFactory kb) {
   }
   if (!s.options.srsimMap.empty()) {
     s.srsim.emplace(ServiceRobotViewOptions{s.options.srsimMap, s.options.srsimObjects,
-                                            s.options.srsimConnect, s.options.srsimCommands});
+                                            s.options.srsimConnect, s.options.srsimCommands,
+                                            s.options.srsimIdentity, s.options.srsimRobots});
   }
   if (!s.options.wumpusConnect.empty() || !s.options.wumpusWorld.empty())
     s.wumpus.emplace(WumpusViewOptions{s.options.wumpusConnect, s.options.wumpusWorld});

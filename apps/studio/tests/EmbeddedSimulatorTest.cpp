@@ -33,7 +33,7 @@ TEST(EmbeddedSimulatorTest, StartsStopsAndGoesOnWhereItStopped) {
   const std::filesystem::path map = KNOWTEAM_SMALL_MAP;
   EmbeddedSimulator sim(EmbeddedSimulatorOptions{map, {}, 1, 0});
   ServiceRobotView view(
-      ServiceRobotViewOptions{map, {}, sim.publishEndpoint(), sim.commandEndpoint()});
+      ServiceRobotViewOptions{map, {}, sim.publishEndpoint(), sim.commandEndpoint(), {}, {}});
   view.start();
   EXPECT_FALSE(sim.running());
   sim.start();

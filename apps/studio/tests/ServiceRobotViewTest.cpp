@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "knowteam/core/Error.hpp"
+#include "knowteam/core/SystemClock.hpp"
+#include "knowteam/dialogue/DialogueAgent.hpp"
+#include "knowteam/dialogue/DialogueManager.hpp"
+#include "knowteam/dialogue/IdentityFile.hpp"
+#include "knowteam/kb/KnowledgeBase.hpp"
 #include "knowteam/net/Context.hpp"
 #include "knowteam/servicerobots/ObjectsFile.hpp"
 #include "knowteam/servicerobots/SimulatorServer.hpp"
@@ -14,7 +19,7 @@ namespace sr = servicerobots;
 using nlohmann::json;
 
 ServiceRobotView smallMap() {
-  return ServiceRobotView(ServiceRobotViewOptions{KNOWTEAM_SMALL_MAP, {}, {}, {}});
+  return ServiceRobotView(ServiceRobotViewOptions{KNOWTEAM_SMALL_MAP, {}, {}, {}, {}, {}});
 }
 
 const json* byId(const json& list, int id) {
@@ -38,6 +43,60 @@ TEST(ServiceRobotViewTest, ServesTheMapAndTheObjectsFilesState) {
   EXPECT_EQ((*byId(s["cups"], 1000))["colour"], "red");
   ASSERT_NE(byId(s["doors"], 1011), nullptr);
   EXPECT_EQ((*byId(s["doors"], 1011))["open"], false);
+}
+
+// The panel's `say` line: sealed speech acts to a robot agent's dialogue manager over loopback
+// TCP (the robot here: a DialogueAgent with a manager, as knowteam srsim agent answers).
+TEST(ServiceRobotViewTest, SaySendsSpeechActsToARobotAgent) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "srsim-view-say";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto alice = dialogue::Identity::generate("alice");
+  const auto robotSelf = dialogue::Identity::generate("robot1");
+  dialogue::saveIdentity(dir / "alice.id", alice);
+  dialogue::savePublicPart(dir / "robot1.pub", robotSelf);
+
+  net::Context context;
+  SystemClock clock;
+  kb::KnowledgeBase kb;
+  dialogue::TaskQueue tasks;
+  dialogue::AccessPolicy policy;
+  policy.teachers = {alice.id};
+  dialogue::DialogueManager manager(robotSelf.id, kb, policy, tasks, clock);
+  dialogue::Directory robotPeers;
+  robotPeers.add({alice.id, alice.name, alice.keys.publicKey, dialogue::PeerRole::Human});
+  dialogue::DialogueAgent robot(context, robotSelf, robotPeers, clock, &manager);
+  const std::string inbox = robot.bindInbox("tcp://127.0.0.1:*");
+  const std::string outbox = robot.bind("tcp://127.0.0.1:*");
+  robot.start();
+
+  ServiceRobotViewOptions o{KNOWTEAM_SMALL_MAP, {}, {}, {}, {}, {}};
+  o.identity = dir / "alice.id";
+  o.robots = {(dir / "robot1.pub").string() + "=" + inbox + "," + outbox};
+  ServiceRobotView view(o);
+  const json command = view.send("say robot1 command transport task=1 colour=red x=3 y=4");
+  EXPECT_EQ(command["accepted"], true) << command.dump();
+  EXPECT_EQ(command["reason"], "queued as task 1");
+  ASSERT_EQ(tasks.size(), 1u);
+  EXPECT_EQ(tasks.tryPop()->task.name, "transport");
+  EXPECT_EQ(view.send("say robot1 inform p(1).")["accepted"], true);
+  const json answer = view.send("say robot1 query p(wildcard)");
+  ASSERT_EQ(answer["inAll"].size(), 1u);
+  EXPECT_EQ(answer["inAll"][0], "p(1)");
+  EXPECT_EQ(view.snapshot()["results"].back()["agent"], "robot1");
+  EXPECT_THROW(view.send("say robot9 inform q."), InputError);
+  EXPECT_THROW(view.send("say robot1 sing"), InputError);
+  // Without an identity the panel says how to get one.
+  auto plain = smallMap();
+  try {
+    plain.send("say robot1 inform q.");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--srsim-identity"), std::string::npos);
+  }
+  view.close();
+  robot.stop();
+  std::filesystem::remove_all(dir);
 }
 
 // A panel that joined late: the simulator's snapshot replaces the objects file's stale state.
@@ -137,7 +196,7 @@ TEST(ServiceRobotViewTest, SendsCommandsToAndFollowsARunningSimulator) {
   net::Context context;
   sr::SimulatorServer server(context, sim);
   ServiceRobotView view(
-      ServiceRobotViewOptions{map, {}, server.publishEndpoint(), server.commandEndpoint()});
+      ServiceRobotViewOptions{map, {}, server.publishEndpoint(), server.commandEndpoint(), {}, {}});
   view.start();
 
   // PUB/SUB drops what is sent before the connections stand: the command is repeated every
@@ -169,8 +228,9 @@ TEST(ServiceRobotViewTest, SendsCommandsToAndFollowsARunningSimulator) {
 }
 
 TEST(ServiceRobotViewTest, AMissingMapIsAClearError) {
-  EXPECT_THROW(ServiceRobotView(ServiceRobotViewOptions{"/nonexistent/Map.tmx", {}, {}, {}}),
-               InputError);
+  EXPECT_THROW(
+      ServiceRobotView(ServiceRobotViewOptions{"/nonexistent/Map.tmx", {}, {}, {}, {}, {}}),
+      InputError);
 }
 
 }  // namespace

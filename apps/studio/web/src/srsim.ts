@@ -17,7 +17,7 @@ export class ServiceRobotPanel {
   private readonly agents = el("table", { id: "sr-agents" });
   private readonly tasks = el("ul", { id: "sr-tasks" });
   private readonly log = el("ul", { id: "sr-log" });
-  private readonly input = el("input", { id: "sr-command", placeholder: "task | teach ASP | spawn 1 [x y] | move 1 up | open 1 DOOR | pickup 1 CUP | putdown 1 x y", size: "60" });
+  private readonly input = el("input", { id: "sr-command", placeholder: "task | teach ASP | spawn 1 [x y] | move 1 up | open 1 DOOR | pickup 1 CUP | putdown 1 x y | say robot1 command|inform|query ...", size: "60" });
   private readonly result = el("div", { id: "sr-result" });
   private readonly startButton = el("button", { id: "sr-start", text: "Start" });
   private readonly stopButton = el("button", { id: "sr-stop", text: "Stop" });
@@ -63,8 +63,15 @@ export class ServiceRobotPanel {
     const line = this.input.value.trim();
     try {
       const r = await api.srsimCommand(line);
-      this.result.textContent = `sent "${r.sent}" (command ${r.commandId})`;
-      this.result.className = "ok";
+      if (r.to !== undefined) {
+        // A speech act to a robot agent (say NAME ...): its reply.
+        const answer = r.inAll !== undefined ? ` in all models: ${(r.inAll as string[]).join(" ") || "(none)"}` : "";
+        this.result.textContent = `${r.to}: ${r.accepted ? "accepted" : "refused"}${r.reason ? ` (${r.reason})` : ""}${answer}`;
+        this.result.className = r.accepted ? "ok" : "error";
+      } else {
+        this.result.textContent = `sent "${r.sent}" (command ${r.commandId})`;
+        this.result.className = "ok";
+      }
     } catch (e) {
       this.result.textContent = String((e as Error).message);
       this.result.className = "error";

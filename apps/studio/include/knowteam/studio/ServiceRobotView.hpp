@@ -12,12 +12,19 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "knowteam/servicerobots/Event.hpp"
 #include "knowteam/servicerobots/Perception.hpp"
 #include "knowteam/servicerobots/Protocol.hpp"
 #include "knowteam/servicerobots/World.hpp"
 
+namespace knowteam {
+class SystemClock;
+}
+namespace knowteam::dialogue {
+class DialogueAgent;
+}
 namespace knowteam::net {
 class Context;
 class Publisher;
@@ -31,6 +38,10 @@ struct ServiceRobotViewOptions {
   std::filesystem::path objects;  // its objects file (default: Objects.conf beside the map)
   std::string connect;            // the simulator's publish address (srsim serve --publish)
   std::string commands;           // the simulator's command address (srsim serve --commands)
+  // Speech acts to robot agents (knowteam srsim agent): the person at the panel (NAME.id) and
+  // each robot as "NAME.pub=INBOX,OUTBOX".
+  std::filesystem::path identity;
+  std::vector<std::string> robots;
 };
 
 // The Studio's control panel over a running service-robot simulator (issue 11, thesis §11.2.1):
@@ -61,6 +72,9 @@ class ServiceRobotView {
   //   teach ASP...         the department teaches the robots ASP text
   //   spawn ROBOT [X Y]    move ROBOT up|down|left|right    open|close ROBOT DOOR
   //   pickup ROBOT CUP     putdown ROBOT X Y
+  //   say NAME command TASK [key=value...] | inform ASP | query TEMPLATES
+  //                        a sealed speech act to the robot agent NAME (options.robots), sent
+  //                        until it replies (at most 3 s); returns its reply
   // Throws InputError naming the problem for text it cannot read; nothing is sent then.
   nlohmann::json send(const std::string& line);
 
@@ -73,12 +87,16 @@ class ServiceRobotView {
 
  private:
   void changed();
+  nlohmann::json say(const std::string& line);
 
   ServiceRobotViewOptions options_;
   servicerobots::World initial_;
   std::unique_ptr<net::Context> context_;
   std::unique_ptr<net::Subscriber> subscriber_;
   std::unique_ptr<net::Publisher> publisher_;
+  std::unique_ptr<SystemClock> clock_;
+  std::unique_ptr<dialogue::DialogueAgent> dialogue_;
+  std::map<std::string, std::uint64_t> robotIds_;  // by name
   mutable std::mutex mutex_;
   mutable std::condition_variable cv_;
   std::map<int, servicerobots::Agent> agents_;

@@ -27,6 +27,9 @@ struct StudioOptions {
   std::filesystem::path srsimObjects;  // default: Objects.conf beside the map
   std::string srsimConnect;
   std::string srsimCommands;
+  // Speech acts from the panel (`say`): the person's identity and the robot agents.
+  std::filesystem::path srsimIdentity;
+  std::vector<std::string> srsimRobots;  // NAME.pub=INBOX,OUTBOX
   // Or run the simulator in the Studio (on loopback ports of its own), started and stopped from
   // the panel; stopped at first.
   bool srsimRun = false;
