@@ -26,7 +26,8 @@ void addHelpCommand(CLI::App& app) {
       target = sub;
       usage += " " + name;
     }
-    // Not App::help(): on the top-level app it shows the help of the subcommand that ran (this one).
+    // Not App::help(): on the top-level app it shows the help of the subcommand that ran (this
+    // one).
     std::cout << target->get_formatter()->make_help(target, usage, CLI::AppFormatMode::Normal);
   });
 }

@@ -118,7 +118,7 @@ TEST(CodeGeneratorFormalisms, GeneratesConstraintCodePerFormalism) {
   const auto report = CodeGenerator().generate(*loaded.model, out);
   EXPECT_EQ(report.constraints, 1u);
   EXPECT_TRUE(fs::exists(out / "user/constraints/ReachableConstraint.cpp"));
-  EXPECT_TRUE(fs::exists(out / "user/conditions/NearCondition.cpp"));  // CSP: evaluated in C++
+  EXPECT_TRUE(fs::exists(out / "user/conditions/NearCondition.cpp"));      // CSP: evaluated in C++
   EXPECT_FALSE(fs::exists(out / "user/conditions/CupSeenCondition.cpp"));  // ASP: AspCondition
   const auto registration = read(out / "generated/Registration.cpp");
   EXPECT_NE(registration.find("registry.addConstraint(\"Reachable\""), std::string::npos);
