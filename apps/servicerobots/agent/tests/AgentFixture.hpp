@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "knowteam/core/SimulatedClock.hpp"
 #include "knowteam/engine/model/Model.hpp"
@@ -52,6 +53,19 @@ class AgentFixture : public ::testing::Test {
     sim->submit({1, 0, SpawnRobot{at}});
     sim->tick();
     deliver();
+  }
+  // The simulator's humans give a task (so that the simulator can complete it); the robot sees
+  // the simulator's events of that tick.
+  std::optional<TransportTask> taskFromTheHumans() {
+    sim->submit({0, 0, GiveTask{}});
+    sim->tick();
+    std::optional<TransportTask> given;
+    for (const auto& e : sim->takeEvents()) {
+      if (const auto* g = std::get_if<TaskGiven>(&e.body))
+        given = g->task;
+      robot->onEvent(e);
+    }
+    return given;
   }
   void deliver() {
     for (const auto& e : sim->takeEvents()) {

@@ -8,14 +8,7 @@ namespace {
 class TransportOnSmallMap : public AgentFixture {
  protected:
   std::optional<TransportTask> giveTask() {
-    sim->submit({0, 0, GiveTask{}});
-    sim->tick();
-    std::optional<TransportTask> given;
-    for (const auto& e : sim->takeEvents()) {
-      if (const auto* g = std::get_if<TaskGiven>(&e.body))
-        given = g->task;
-      robot->onEvent(e);
-    }
+    const auto given = taskFromTheHumans();
     if (given)
       robot->assign(*given);
     return given;

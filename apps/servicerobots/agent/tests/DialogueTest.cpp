@@ -7,16 +7,8 @@ namespace {
 
 class RobotDialogue : public AgentFixture {
  protected:
-  // The simulator's humans give a task (so that the simulator can complete it).
   TransportTask taskFromTheHumans() {
-    sim->submit({0, 0, GiveTask{}});
-    sim->tick();
-    std::optional<TransportTask> given;
-    for (const auto& e : sim->takeEvents()) {
-      if (const auto* g = std::get_if<TaskGiven>(&e.body))
-        given = g->task;
-      robot->onEvent(e);
-    }
+    const auto given = AgentFixture::taskFromTheHumans();
     EXPECT_TRUE(given);
     return given.value_or(TransportTask{});
   }
