@@ -18,6 +18,8 @@ if(KNOWTEAM_SANITIZE)
   string(REPLACE ";" "," _kt_san "${KNOWTEAM_SANITIZE}")
   add_compile_options(-fsanitize=${_kt_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_kt_san})
+  # For tests that compile code against the project's libraries (studio.codegen_compiles).
+  set(KNOWTEAM_SANITIZE_FLAGS "-fsanitize=${_kt_san} -fno-omit-frame-pointer")
 endif()
 
 # The fuzz preset (clang) instruments every library for libFuzzer's coverage feedback.

@@ -49,7 +49,8 @@ if(KNOWTEAM_BUILD_TESTS)
             $<TARGET_FILE:knowteam_solvers_asp>
             $<TARGET_FILE:knowteam_kb> ${Clingo_INCLUDE_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/formalisms)
-  set_tests_properties(studio.codegen_compiles PROPERTIES LABELS studio TIMEOUT 300)
+  set_tests_properties(studio.codegen_compiles PROPERTIES LABELS studio TIMEOUT 300
+    ENVIRONMENT "KNOWTEAM_EXTRA_CXXFLAGS=${KNOWTEAM_SANITIZE_FLAGS}")
 
   # The web app in Debian's chromium, driven by playwright-core (screenshots in build/.../studio-screenshots).
   find_program(KNOWTEAM_NODE node)

@@ -21,7 +21,9 @@ second=$("$knowteam" codegen "$plans" --out "$out")
 grep -q "hand-written: survives regeneration" "$user_file" || { echo "FAIL: user code overwritten"; exit 1; }
 if grep -q '^created' <<<"$second"; then echo "FAIL: second run created files: $second"; exit 1; fi
 
-flags=(-std=c++20 -O0 -Wall -Wextra -Wpedantic -Wshadow -Werror
+# The build's sanitizer flags (asan/tsan presets), since the libraries linked here carry them.
+read -r -a extra <<<"${KNOWTEAM_EXTRA_CXXFLAGS:-}"
+flags=(-std=c++20 -O0 -Wall -Wextra -Wpedantic -Wshadow -Werror "${extra[@]}"
        -I"$out/generated" -I"$out/user" -I"$src/libs/engine/include" -I"$src/libs/core/include"
        -I"$src/libs/solvers/include")
 # One translation unit (a unity build of every generated and user source and the check), so that
@@ -52,7 +54,7 @@ funity="$work/formalisms-unity.cpp"
 while IFS= read -r file; do echo "#include \"$file\"" >> "$funity"; done \
   < <(find "$fout/generated" "$fout/user" -name '*.cpp' -not -path '*/retired/*' | sort)
 echo "#include \"$main\"" >> "$funity"
-fflags=(-std=c++20 -O0 -Wall -Wextra -Wpedantic -Wshadow -Werror -DKNOWTEAM_CODEGEN_FORMALISMS
+fflags=(-std=c++20 -O0 -Wall -Wextra -Wpedantic -Wshadow -Werror "${extra[@]}" -DKNOWTEAM_CODEGEN_FORMALISMS
         -I"$fout/generated" -I"$fout/user" -I"$src/libs/engine/include" -I"$src/libs/core/include"
         -I"$src/libs/solvers/include" -I"$src/libs/solvers/asp/include" -I"$src/libs/kb/include"
         -isystem "$clingo_include")
