@@ -122,7 +122,7 @@ void runServe(const ServeOptions& o) {
   server.onEvent = [&](const Event& e) {
     counts.add(e);
     if (!o.quiet)
-      std::cout << toString(e) << "\n";
+      std::cout << toString(e) << std::endl;  // flushed: people read task ids from a pipe or file
   };
   SimulatorServer srv(context, sim, server);
   std::cout << "srsim: agents hear it at " << srv.publishEndpoint() << " and send commands to "
