@@ -5,6 +5,7 @@
 //   build/bin/bench/kb_externals [OUTDIR]
 // Goal: at N = 5000 a cycle takes at most 5 ms and at least 20 times less than the naive way.
 #include <cstdio>
+#include <functional>
 
 #include "BenchTable.hpp"
 #include "KbReachability.hpp"
@@ -23,8 +24,7 @@ struct Result {
   bench::Medians solveOnly;  // raw clingo: assign and solve, the model not read
 };
 
-// The three cycles in turn (rotating which goes first), so that a busy machine slows all alike;
-// medians of the cycles.
+// Medians of each variant's cycles.
 Result measure(int n, std::size_t cycles) {
   bench::EdgeWorld world(n);
   bench::EdgeWorld naiveWorld(n);
@@ -59,34 +59,27 @@ Result measure(int n, std::size_t cycles) {
     }
     handle.get();
   };
-  std::vector<bench::Sample> kbSamples;
-  std::vector<bench::Sample> rawSamples;
-  std::vector<bench::Sample> naiveSamples;
-  std::vector<bench::Sample> solveOnlySamples;
-  for (std::size_t c = 0; c < cycles + 1; ++c) {
-    for (std::size_t k = 0; k < 4; ++k) {
-      switch ((c + k) % 4) {
-        case 0:
-          kbSamples.push_back(bench::timed(kbCycle));
-          break;
-        case 1:
-          rawSamples.push_back(bench::timed(rawCycle));
-          break;
-        case 2:
-          solveOnlySamples.push_back(bench::timed(solveOnlyCycle));
-          break;
-        default:
-          naiveSamples.push_back(bench::timed(naiveCycle));
-          break;
+  // Blocks of cycles of each variant in turn (rotating which goes first), so that a busy machine
+  // slows all alike. The first cycle of a block is not counted: it follows another variant's
+  // cycles (a naive cycle allocates and frees a whole new Control), so it measures the caches
+  // refilling rather than the variant's own update cycle.
+  constexpr std::size_t kBlock = 6;
+  const std::vector<std::function<void()>> variants = {kbCycle, rawCycle, solveOnlyCycle,
+                                                       naiveCycle};
+  std::vector<std::vector<bench::Sample>> samples(variants.size());
+  for (std::size_t done = 0, round = 0; done < cycles; done += kBlock - 1, ++round) {
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      const std::size_t v = (round + k) % variants.size();
+      for (std::size_t c = 0; c < kBlock; ++c) {
+        const auto sample = bench::timed(variants[v]);
+        if (c > 0) {
+          samples[v].push_back(sample);
+        }
       }
     }
   }
-  // The first cycle of each warms up.
-  for (auto* samples : {&kbSamples, &rawSamples, &naiveSamples, &solveOnlySamples}) {
-    samples->erase(samples->begin());
-  }
-  return {bench::medians(kbSamples), bench::medians(rawSamples), bench::medians(naiveSamples),
-          bench::medians(solveOnlySamples)};
+  return {bench::medians(samples[0]), bench::medians(samples[1]), bench::medians(samples[3]),
+          bench::medians(samples[2])};
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "Worker.hpp"
 
+#include <algorithm>
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -59,7 +61,7 @@ void Worker::handOver(CallBase& call) {
     queued_.store(calls_.size(), std::memory_order_release);
   }
   wake_.notify_one();  // no system call when the worker is spinning rather than waiting
-  if (!spinUntil(spin_, [&] { return call.state.load(std::memory_order_acquire) == 1; })) {
+  if (!spinUntil(resultSpin(), [&] { return call.state.load(std::memory_order_acquire) == 1; })) {
     std::unique_lock lock(call.mutex);
     int expected = 0;
     if (call.state.compare_exchange_strong(expected, 2, std::memory_order_acq_rel)) {
@@ -69,6 +71,17 @@ void Worker::handOver(CallBase& call) {
   if (call.error) {
     std::rethrow_exception(call.error);
   }
+}
+
+std::chrono::nanoseconds Worker::resultSpin() const {
+  if (spin_.count() <= 0) {
+    return spin_;
+  }
+  const auto recent = std::chrono::nanoseconds(recentCallNs_.load(std::memory_order_relaxed));
+  if (recent > kLongCall * spin_) {
+    return spin_;
+  }
+  return std::max(spin_, 2 * recent);
 }
 
 void Worker::finish(CallBase& call) {
@@ -105,11 +118,17 @@ void Worker::loop() {
       calls_.pop_front();
       queued_.store(calls_.size(), std::memory_order_release);
     }
+    const auto start = std::chrono::steady_clock::now();
     try {
       call->invoke();
     } catch (...) {
       call->error = std::current_exception();
     }
+    const std::int64_t took = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::steady_clock::now() - start)
+                                  .count();
+    const std::int64_t recent = recentCallNs_.load(std::memory_order_relaxed);
+    recentCallNs_.store(recent + (took - recent) / 8, std::memory_order_relaxed);
     finish(*call);
   }
 }

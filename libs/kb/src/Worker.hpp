@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -17,15 +18,19 @@ namespace knowteam::kb {
 // (or rethrows the task's exception); a task that calls run() itself, e.g. a query callback that
 // asks the knowledge base again, runs at once instead of deadlocking.
 //
-// Handing a call over costs two thread wake-ups when both sides block (≈10 µs on the benchmark
-// machine, as much as a whole small solve), so both sides spin briefly first: the caller for its
-// result, the worker for the next call. A spin pauses the CPU for a few rounds and then yields
-// it (on a busy machine the thread waited for may need this very core); it is bounded by `spin`
-// and then blocks as before, so an idle knowledge base costs no CPU and a long call wastes at
-// most `spin` of it.
+// Handing a call over costs two thread wake-ups when both sides block (tens of µs on the
+// benchmark machine when its cores were idle, as much as a whole small solve), so both sides
+// spin first: the worker for the next call (for `spin`), the caller for its result. The caller
+// spins long enough for a call like the recent ones when they are short (twice their average,
+// at least `spin`), so a cycle of a few hundred µs never blocks; for calls longer than
+// kLongCall × `spin` it spins only `spin`, since one wake-up is then a small share of the call.
+// A spin pauses the CPU for a few rounds and then yields it (on a busy machine the thread
+// waited for may need this very core); then it blocks as before, so an idle knowledge base costs
+// no CPU.
 class Worker {
  public:
-  static constexpr std::chrono::nanoseconds kSpin = std::chrono::microseconds(50);
+  static constexpr std::chrono::nanoseconds kSpin = std::chrono::microseconds(200);
+  static constexpr int kLongCall = 10;
 
   // spin 0: always block (no spinning).
   explicit Worker(std::chrono::nanoseconds spin = kSpin);
@@ -81,6 +86,8 @@ class Worker {
 
   // Queues the call, waits until the worker has run it, and rethrows its exception.
   void handOver(CallBase& call);
+  // How long a caller spins for its result before blocking (see the class comment).
+  std::chrono::nanoseconds resultSpin() const;
   void loop();
   // Marks a call done and wakes its caller if it blocked; touches nothing of it afterwards.
   static void finish(CallBase& call);
@@ -93,6 +100,9 @@ class Worker {
   std::atomic<std::size_t> queued_{0};  // calls_.size(), readable without the lock while spinning
   std::atomic<bool> stopping_{false};   // set under mutex_; read by the idle spin without it
   std::chrono::nanoseconds spin_;
+  // Average duration of the recent calls (moving, weight 1/8 for the newest), in ns; written by
+  // the worker, read by callers.
+  std::atomic<std::int64_t> recentCallNs_{0};
   std::thread thread_;
 };
 

@@ -36,9 +36,12 @@ struct KnowledgeBaseOptions {
   std::size_t compactionThreshold = 256;
   std::size_t compactionMinAtoms = 1000;
   // How long a caller spins for its result, and the worker for the next call, before blocking:
-  // a hand-off then costs no thread wake-up. 0: always block (e.g. more knowledge bases than
-  // cores, all busy).
-  std::chrono::microseconds handOffSpin{50};
+  // a hand-off then costs no thread wake-up. A wake-up of a thread whose core went idle costs
+  // tens of µs on a virtual machine, as much as a small solve, so the spin covers calls of up to
+  // 200 µs entirely; a longer call wakes its caller once, which is then a small share of it. The
+  // spin yields the core to any other runnable thread; at most this much CPU is spent per call.
+  // 0: always block (e.g. more knowledge bases than cores, all busy).
+  std::chrono::microseconds handOffSpin{200};
   Logger log;
 };
 
