@@ -21,6 +21,7 @@ knowteam_add_library(net
     src/PgmEnvironment.cpp
     src/Publisher.cpp
     src/SchemaNames.cpp
+    src/SegmentFrames.cpp
     src/Sockets.cpp
     src/StatsReporter.cpp
     src/Subscriber.cpp
@@ -56,6 +57,8 @@ if(KNOWTEAM_BUILD_TESTS)
       tests/FuzzCorpusTest.cpp
       tests/MulticastTest.cpp
       tests/PubSubTest.cpp
+      tests/SegmentedTest.cpp
+      tests/ZeroCopyTest.cpp
       tests/StatsTest.cpp
       tests/TeamKeyStoreTest.cpp
       tests/ThreeHostsTest.cpp

@@ -3,6 +3,7 @@
 #include <capnp/pretty-print.h>
 
 #include <cstring>
+#include <span>
 #include <vector>
 
 #include "knowteam/net/Decoder.hpp"
@@ -22,21 +23,7 @@ bool readAs(DecodedMessage& message) {
   return true;
 }
 
-}  // namespace
-
-bool decodeOneFrame(const std::uint8_t* data, std::size_t size) {
-  // Copied into a word-aligned buffer, then decoded both aligned and one byte off, so that the
-  // in-place and the copying paths both run.
-  std::vector<std::uint64_t> words(size / 8 + 2);
-  auto* aligned = reinterpret_cast<std::byte*>(words.data());
-  if (size > 0) {
-    std::memcpy(aligned, data, size);
-  }
-  const Decoder decoder(DecodeLimits{1u << 20});
-  DecodedMessage message;
-  if (decoder.decode(std::span<const std::byte>(aligned, size), message)) {
-    return false;
-  }
+void readEveryField(DecodedMessage& message) {
   namespace s = knowteam::net::schema;
   try {
     readAs<s::PlanTreeInfo>(message) || readAs<s::AllocationAuthorityInfo>(message) ||
@@ -47,13 +34,69 @@ bool decodeOneFrame(const std::uint8_t* data, std::size_t size) {
   } catch (const kj::Exception&) {
     // A Subscriber counts this as corrupt; what matters here is that it is an exception.
   }
-  std::vector<std::byte> shifted(size + 1);
-  if (size > 0) {
-    std::memcpy(shifted.data() + 1, data, size);
+}
+
+// The frames of the input, each in a buffer of its own at `shift` bytes past an 8-aligned start
+// (ZeroMQ gives aligned buffers for large frames and arbitrary ones inside its receive batch).
+struct Frames {
+  std::vector<std::vector<std::uint64_t>> storage;
+  std::vector<std::span<const std::byte>> views;
+
+  Frames(std::span<const std::byte> input, std::size_t shift) {
+    const auto* separator = reinterpret_cast<const std::byte*>(kFrameSeparator.data());
+    std::size_t start = 0;
+    while (true) {
+      std::size_t end = start;
+      while (end + kFrameSeparator.size() <= input.size() &&
+             std::memcmp(input.data() + end, separator, kFrameSeparator.size()) != 0) {
+        ++end;
+      }
+      const bool last = end + kFrameSeparator.size() > input.size();
+      if (last) {
+        end = input.size();
+      }
+      add(input.subspan(start, end - start), views.empty() ? 0 : shift);
+      if (last) {
+        break;
+      }
+      start = end + kFrameSeparator.size();
+    }
+  }
+
+  void add(std::span<const std::byte> bytes, std::size_t shift) {
+    auto& buffer = storage.emplace_back((bytes.size() + shift) / 8 + 2);
+    std::byte* at = reinterpret_cast<std::byte*>(buffer.data()) + shift;
+    if (!bytes.empty()) {
+      std::memcpy(at, bytes.data(), bytes.size());
+    }
+    views.emplace_back(at, bytes.size());
+  }
+};
+
+}  // namespace
+
+bool decodeMessage(const std::uint8_t* data, std::size_t size) {
+  const std::span input(reinterpret_cast<const std::byte*>(data), size);
+  const Decoder decoder(DecodeLimits{1u << 20});
+  // Decoded with every frame aligned, then once more with the frames one byte off (the first
+  // frame too when there is only one), so that the in-place and the copying paths both run.
+  Frames aligned(input, 0);
+  DecodedMessage message;
+  const bool decoded = !decoder.decodeFrames(aligned.views, message).has_value();
+  if (decoded) {
+    readEveryField(message);
+  }
+  Frames shifted(input, 1);
+  if (shifted.views.size() == 1) {
+    shifted.storage.clear();
+    shifted.views.clear();
+    shifted.add(input, 1);
   }
   DecodedMessage unaligned;
-  (void)decoder.decode(std::span<const std::byte>(shifted.data() + 1, size), unaligned);
-  return true;
+  if (!decoder.decodeFrames(shifted.views, unaligned).has_value()) {
+    readEveryField(unaligned);
+  }
+  return decoded;
 }
 
 }  // namespace knowteam::net::fuzz

@@ -5,6 +5,6 @@
 #include "DecoderFuzzBody.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  knowteam::net::fuzz::decodeOneFrame(data, size);
+  knowteam::net::fuzz::decodeMessage(data, size);
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "DecoderFuzzBody.hpp"
 #include "knowteam/net/Envelope.hpp"
 #include "knowteam/net/schemas/EngineMessages.capnp.h"
 #include "knowteam/net/schemas/NetStats.capnp.h"
@@ -25,6 +26,24 @@ void write(const std::filesystem::path& dir, const std::string& name, std::strin
   std::ofstream(dir / name, std::ios::binary)
       .write(reinterpret_cast<const char*>(frame.data()),
              static_cast<std::streamsize>(frame.size()));
+}
+
+// A segmented (version 2) message: the header frame and each segment, joined by the fuzz body's
+// frame separator.
+template <typename T>
+void writeSegmented(const std::filesystem::path& dir, const std::string& name,
+                    std::string_view topic, capnp::MessageBuilder& message) {
+  const auto segments = message.getSegmentsForOutput();
+  std::vector<std::byte> head(knowteam::net::segmentedHeadSize(topic, segments.size()));
+  knowteam::net::encodeSegmentedHead(Envelope{topic, capnp::typeId<T>(), 1, 1}, segments, head);
+  std::ofstream out(dir / name, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  for (const auto& segment : segments) {
+    const auto& separator = knowteam::net::fuzz::kFrameSeparator;
+    out.write(separator.data(), static_cast<std::streamsize>(separator.size()));
+    out.write(reinterpret_cast<const char*>(segment.begin()),
+              static_cast<std::streamsize>(segment.size() * sizeof(capnp::word)));
+  }
 }
 
 }  // namespace
@@ -121,6 +140,26 @@ int main(int argc, char** argv) {
     capnp::MallocMessageBuilder m;
     m.initRoot<s::PlanTreeInfo>();
     write<s::PlanTreeInfo>(dir, "long-topic", std::string(255, 't'), m);
+  }
+  {
+    // Small first segments, so that the lists land in segments of their own (far pointers).
+    capnp::MallocMessageBuilder m(4, capnp::AllocationStrategy::FIXED_SIZE);
+    auto p = m.initRoot<s::PlanTreeInfo>();
+    p.setSenderId(5);
+    auto ids = p.initStateIds(12);
+    for (unsigned i = 0; i < 12; ++i)
+      ids.set(i, 2000 + i);
+    p.initSucceededEps(3).set(2, 78);
+    writeSegmented<s::PlanTreeInfo>(dir, "segmented-plantreeinfo", "team/plantree", m);
+  }
+  {
+    capnp::MallocMessageBuilder m(2, capnp::AllocationStrategy::GROW_HEURISTICALLY);
+    auto a = m.initRoot<s::AgentAnnouncement>();
+    a.setSenderName("michelangelo");
+    auto c = a.initCapabilities(2);
+    c[0].setKey("gripper");
+    c[1].setValue("two fingers");
+    writeSegmented<s::AgentAnnouncement>(dir, "segmented-announcement", "team/discovery", m);
   }
   return 0;
 }

@@ -192,11 +192,34 @@ std::size_t Subscriber::poll(std::chrono::milliseconds timeout, std::size_t maxM
 
 std::size_t Subscriber::drain(std::size_t maxMessages) {
   std::size_t taken = 0;
-  zmq::message_t frame;
-  while (taken < maxMessages) {
+  std::vector<zmq::message_t> frames(1);
+  std::size_t count = 0;
+  bool tooMany = false;
+  while (taken < maxMessages && receive(frames, count, tooMany)) {
+    ++taken;
+    if (tooMany) {
+      drop(DropReason::Corrupt,
+           fmt::format("a message of more than {} frames", Envelope::kMaxSegments + 1));
+      continue;
+    }
+    handle(std::span<const zmq::message_t>(frames.data(), count));
+  }
+  return taken;
+}
+
+// Takes the frames of one message into frames[0..count); false when none waits. A message with
+// more frames than a segmented envelope can have is taken whole (the extra frames discarded) and
+// tooMany set.
+bool Subscriber::receive(std::vector<zmq::message_t>& frames, std::size_t& count, bool& tooMany) {
+  constexpr std::size_t kMaxFrames = Envelope::kMaxSegments + 1;
+  count = 0;
+  tooMany = false;
+  zmq::message_t discarded;
+  while (true) {
+    zmq::message_t& into = count < kMaxFrames ? frames[count] : discarded;
     zmq::recv_result_t got;
     try {
-      got = socket_.recv(frame, zmq::recv_flags::dontwait);
+      got = socket_.recv(into, zmq::recv_flags::dontwait);
     } catch (const zmq::error_t& e) {
       if (e.num() == EINTR) {
         continue;
@@ -204,18 +227,31 @@ std::size_t Subscriber::drain(std::size_t maxMessages) {
       throw;
     }
     if (!got) {
-      break;
+      // Only before the first frame: ZeroMQ delivers every part of a message at once.
+      return count > 0;
     }
-    ++taken;
-    handle(frame);
+    counters_.bytes += into.size();
+    const bool more = into.more();
+    if (count < kMaxFrames) {
+      ++count;
+    } else {
+      tooMany = true;
+    }
+    if (!more) {
+      return true;
+    }
+    if (count < kMaxFrames && frames.size() == count) {
+      frames.emplace_back();
+    }
   }
-  return taken;
 }
 
-void Subscriber::handle(const zmq::message_t& frame) {
-  counters_.bytes += frame.size();
-  const std::span bytes(static_cast<const std::byte*>(frame.data()), frame.size());
-  if (auto failure = decoder_.decode(bytes, decoded_)) {
+void Subscriber::handle(std::span<const zmq::message_t> frames) {
+  frameViews_.clear();
+  for (const auto& frame : frames) {
+    frameViews_.emplace_back(static_cast<const std::byte*>(frame.data()), frame.size());
+  }
+  if (auto failure = decoder_.decodeFrames(frameViews_, decoded_)) {
     drop(failure->reason, failure->detail);
     return;
   }
@@ -232,8 +268,9 @@ void Subscriber::handle(const zmq::message_t& frame) {
                                               envelope.schemaId, envelope.topic));
     return;
   }
-  const MessageInfo info{envelope.topic,    envelope.schemaId, envelope.senderId,
-                         envelope.sequence, frame.size(),      !decoded_.copied()};
+  const MessageInfo info{envelope.topic,    envelope.schemaId,     envelope.senderId,
+                         envelope.sequence, decoded_.frameBytes(), !decoded_.copied(),
+                         frames.size()};
   try {
     (*handler)(info, decoded_.reader());
   } catch (const kj::Exception& e) {
@@ -245,6 +282,7 @@ void Subscriber::handle(const zmq::message_t& frame) {
   }
   ++counters_.received;
   ++(decoded_.copied() ? counters_.copied : counters_.zeroCopy);
+  counters_.copiedBytes += decoded_.copiedBytes();
 }
 
 void Subscriber::drop(DropReason reason, const std::string& detail) {
@@ -283,6 +321,7 @@ SubscriberCounters Subscriber::counters() const {
   c.lost = counters_.lost.load();
   c.zeroCopy = counters_.zeroCopy.load();
   c.copied = counters_.copied.load();
+  c.copiedBytes = counters_.copiedBytes.load();
   for (std::size_t i = 0; i < kDropReasonCount; ++i) {
     c.droppedBy[i] = counters_.droppedBy[i].load();
   }

@@ -177,7 +177,7 @@ TEST(Decoder, SubscriberCountsLogsOnceAndDropsBadMessages) {
     sendFrame(magic);
     raw.send(zmq::buffer(std::string_view("t\0", 2)));  // truncated
     Frame version = encodeGreeting("t", "x");
-    version.data()[12] = std::byte{2};
+    version.data()[12] = std::byte{9};  // 1 and 2 (segmented) are read
     sendFrame(version);
     Frame big;
     big.storage.resize(600);

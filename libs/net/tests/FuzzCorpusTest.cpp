@@ -24,7 +24,7 @@ TEST(FuzzCorpus, SeedsDecodeAndNeverCrash) {
   for (const auto& entry : std::filesystem::directory_iterator(KNOWTEAM_NET_CORPUS_DIR)) {
     const auto bytes = readFile(entry.path());
     ++files;
-    decoded += fuzz::decodeOneFrame(bytes.data(), bytes.size()) ? 1 : 0;
+    decoded += fuzz::decodeMessage(bytes.data(), bytes.size()) ? 1 : 0;
   }
   EXPECT_GE(files, 10u);
   EXPECT_GE(decoded, 10u);
@@ -54,7 +54,7 @@ TEST(FuzzCorpus, SeededMutationsNeverCrash) {
                        static_cast<std::uint8_t>(random()));
       }
     }
-    fuzz::decodeOneFrame(bytes.data(), bytes.size());
+    fuzz::decodeMessage(bytes.data(), bytes.size());
   }
 }
 

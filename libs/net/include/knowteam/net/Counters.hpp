@@ -21,7 +21,8 @@ struct SubscriberCounters {
   std::uint64_t bytes = 0;     // bytes of every frame that arrived, dropped ones included
   std::uint64_t lost = 0;      // gaps in the senders' sequence numbers
   std::uint64_t zeroCopy = 0;  // delivered straight from ZeroMQ's buffer
-  std::uint64_t copied = 0;    // delivered from an aligned copy (ZeroMQ's buffer was not 8-aligned)
+  std::uint64_t copied = 0;    // some or all of it from an aligned copy (a frame was not 8-aligned)
+  std::uint64_t copiedBytes = 0;  // bytes of Cap'n Proto words copied for that
   std::array<std::uint64_t, kDropReasonCount> droppedBy{};
 
   std::uint64_t droppedFor(DropReason reason) const {

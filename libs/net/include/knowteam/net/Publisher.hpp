@@ -24,10 +24,14 @@ class FramePool;
 
 struct PublisherOptions {
   std::string name = "publisher";
-  int sendQueueLimit = 1000;                 // messages per subscriber before ZeroMQ drops (SNDHWM)
-  std::size_t maxMessageBytes = 64u << 20;   // larger messages are refused with InputError
-  int lingerMs = 100;                        // how long closing waits for queued messages
-  int multicastRateKbps = 1000000;           // epgm/pgm/norm send rate (ZeroMQ's default: 100)
+  int sendQueueLimit = 1000;                // messages per subscriber before ZeroMQ drops (SNDHWM)
+  std::size_t maxMessageBytes = 64u << 20;  // larger messages are refused with InputError
+  int lingerMs = 100;                       // how long closing waits for queued messages
+  int multicastRateKbps = 1000000;          // epgm/pgm/norm send rate (ZeroMQ's default: 100)
+  // A message moved into publish() that is at least this large travels as one frame per
+  // segment, straight from the builder's memory (no copy); smaller ones are copied into one
+  // frame, which costs less than more frames for them.
+  std::size_t zeroCopyMinBytes = 32 * 1024;
   std::optional<CurveKeyPair> curveTeamKey;  // encrypt; let in only holders of this team key
 };
 
@@ -53,6 +57,17 @@ class Publisher {
   }
   void publishAs(std::string_view topic, std::uint64_t schemaId, capnp::MessageBuilder& message);
 
+  // The same for a message given away: large messages (PublisherOptions::zeroCopyMinBytes) are
+  // sent without copying, ZeroMQ's frames referencing the builder's segments, and the builder is
+  // destroyed when ZeroMQ is done with them, perhaps later on ZeroMQ's I/O thread (so its
+  // destructor must not need this thread). The fastest way to send large messages.
+  template <typename T>
+  void publish(std::string_view topic, std::unique_ptr<capnp::MessageBuilder> message) {
+    publishAs(topic, capnp::typeId<T>(), std::move(message));
+  }
+  void publishAs(std::string_view topic, std::uint64_t schemaId,
+                 std::unique_ptr<capnp::MessageBuilder> message);
+
   PublisherCounters counters() const;
   const std::string& name() const { return options_.name; }
   std::vector<std::string> addresses() const;
@@ -65,6 +80,8 @@ class Publisher {
   std::vector<std::string> addresses_;
   std::uint64_t senderId_;
   std::uint64_t sequence_ = 0;
+  void refuseIfOversized(std::string_view topic, std::size_t size);
+
   PublisherCounters counters_;
   std::unique_ptr<detail::FramePool> frames_;
 };

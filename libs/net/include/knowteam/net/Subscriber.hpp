@@ -12,6 +12,7 @@
 #include <future>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -41,8 +42,10 @@ struct MessageInfo {
   std::uint64_t schemaId = 0;
   std::uint64_t senderId = 0;
   std::uint64_t sequence = 0;
-  std::size_t bytes = 0;
-  bool zeroCopy = false;
+  std::size_t bytes = 0;  // of all its frames
+  bool zeroCopy = false;  // no word of it was copied
+  std::size_t frames =
+      1;  // 1, or a header frame and one per segment (docs/formats/net-envelope.md)
 };
 
 // Receives Cap'n Proto messages from every address it is connected or bound to, keeps those
@@ -96,7 +99,8 @@ class Subscriber {
   void requireStopped(const char* what) const;
   void receiveLoop();
   std::size_t drain(std::size_t maxMessages);
-  void handle(const zmq::message_t& frame);
+  bool receive(std::vector<zmq::message_t>& frames, std::size_t& count, bool& tooMany);
+  void handle(std::span<const zmq::message_t> frames);
   void drop(DropReason reason, const std::string& detail);
   void trackSequence(std::uint64_t senderId, std::uint64_t sequence);
 
@@ -105,6 +109,7 @@ class Subscriber {
   zmq::socket_t socket_;
   Decoder decoder_;
   DecodedMessage decoded_;
+  std::vector<std::span<const std::byte>> frameViews_;
   std::unordered_map<std::uint64_t, RawHandler> handlers_;
   RawHandler otherTypes_;
   std::unordered_map<std::uint64_t, std::uint64_t> lastSequence_;
@@ -118,7 +123,8 @@ class Subscriber {
   std::thread thread_;
 
   struct AtomicCounters {
-    std::atomic<std::uint64_t> received{0}, dropped{0}, bytes{0}, lost{0}, zeroCopy{0}, copied{0};
+    std::atomic<std::uint64_t> received{0}, dropped{0}, bytes{0}, lost{0}, zeroCopy{0}, copied{0},
+        copiedBytes{0};
     std::array<std::atomic<std::uint64_t>, kDropReasonCount> droppedBy{};
     std::array<std::atomic<bool>, kDropReasonCount> logged{};
   } counters_;
