@@ -1,271 +1,120 @@
 // bench/net_rtt: round-trip time and loss of the middleware against its peers, all in one run
 // (thesis §12.4 and Appendix G). Payloads of 1 to 2^20 int32 (doubling), `--count` messages per
 // size, paced at `--rate` Hz or unpaced (rate 0, the default). Each peer runs as two processes,
-// ping and echo, on this machine. Prints a table, writes net_rtt.csv, net_rtt.json and
-// net_rtt.svg under the output folder (build/bench by default).
-//
-//   net_rtt [outdir] [--count N] [--rate HZ] [--max-exp E] [--only case,case]
-#include <nlohmann/json.hpp>
-
+// ping and echo, on this machine; `pipe` and `tcp-socket` measure the machine's floor. Prints a
+// table, writes net_rtt.csv, net_rtt.json and net_rtt.svg under the output folder.
 #include <algorithm>
-#include <arpa/inet.h>
-#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <netinet/in.h>
-#include <numeric>
 #include <optional>
-#include <sched.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sstream>
 #include <string>
-#include <sys/socket.h>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <variant>
 #include <vector>
 
 #include "net_rtt_common.hpp"
+#include "net_rtt_floor.hpp"
+#include "net_rtt_process.hpp"
+#include "net_rtt_report.hpp"
 #include "net_rtt_zmq.hpp"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace knowteam::bench::rtt;
 
-struct Row {
-  std::size_t ints = 0;
-  int sent = 0;
-  int received = 0;
-  std::vector<double> rtts;
-  double median = 0, mean = 0, p90 = 0, p99 = 0;
-  double lossPct() const { return sent == 0 ? 0 : 100.0 * (sent - received) / sent; }
-  void summarise() {
-    std::sort(rtts.begin(), rtts.end());
-    auto at = [&](double q) {
-      return rtts.empty()
-                 ? 0.0
-                 : rtts[std::min(rtts.size() - 1,
-                                 static_cast<std::size_t>(q * static_cast<double>(rtts.size())))];
-    };
-    median = at(0.5);
-    p90 = at(0.9);
-    p99 = at(0.99);
-    mean = rtts.empty()
-               ? 0.0
-               : std::accumulate(rtts.begin(), rtts.end(), 0.0) / static_cast<double>(rtts.size());
-  }
-};
+constexpr const char* kUsage = R"(usage: net_rtt [OUTDIR] [options]
 
-struct Case {
-  std::string name;     // knowteam-tcp
-  std::string program;  // path
-  std::string impl;     // knowteam, zmq, or empty for peers that take only the transport
-  std::string transport;
-  std::string skipped;  // why it did not run
-  std::vector<Row> rows;
-};
+Round-trip time and loss of KnowTeam's middleware against raw ZeroMQ, ROS 1, Fast DDS and the
+machine's floor (a pipe pair and a plain TCP socket pair), every peer in the same run.
+Results go to OUTDIR/net_rtt.{csv,json,svg} (default build/bench).
 
-pid_t spawn(const std::vector<std::string>& args, int stdoutFd) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (stdoutFd >= 0) {
-    posix_spawn_file_actions_adddup2(&actions, stdoutFd, STDOUT_FILENO);
-  }
-  std::vector<char*> argv;
-  for (const auto& a : args)
-    argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
-    pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
+options:
+  --count N      messages per payload size and case, split over the rounds (default 1000)
+  --rounds R     interleaved rounds, each running every case (default 3)
+  --rate HZ      pace the pings at HZ; 0 sends back to back (default 0)
+  --max-exp E    largest payload 2^E int32 (default 20, i.e. 4 MiB)
+  --only A,B     run only these cases: knowteam-ipc zmq-ipc knowteam-tcp zmq-tcp knowteam-epgm
+                 zmq-epgm ros-tcp ros-udp fastdds-udp fastdds-shm pipe tcp-socket
+  -h, --help     print this and exit
+)";
 
-void stopProcess(pid_t pid) {
-  if (pid <= 0)
-    return;
-  kill(pid, SIGTERM);
-  for (int i = 0; i < 200; ++i) {
-    if (waitpid(pid, nullptr, WNOHANG) == pid)
-      return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
-}
-
-std::string runCapture(const std::vector<std::string>& args, pid_t& pidOut) {
-  int fds[2];
-  if (pipe(fds) != 0)
-    return {};
-  pidOut = spawn(args, fds[1]);
-  close(fds[1]);
-  std::string out;
-  char buffer[4096];
-  ssize_t n;
-  while ((n = read(fds[0], buffer, sizeof buffer)) > 0) {
-    out.append(buffer, static_cast<std::size_t>(n));
-  }
-  close(fds[0]);
-  waitpid(pidOut, nullptr, 0);
-  return out;
-}
-
-// Adds the RESULT lines of one round to the rows of a case.
-void merge(const std::string& out, std::vector<Row>& rows) {
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string tag;
-    Row r;
-    if (!(words >> tag >> r.ints >> r.sent >> r.received) || tag != "RESULT")
-      continue;
-    auto it =
-        std::find_if(rows.begin(), rows.end(), [&](const Row& x) { return x.ints == r.ints; });
-    if (it == rows.end()) {
-      rows.push_back(Row{r.ints, 0, 0, {}});
-      it = rows.end() - 1;
-    }
-    it->sent += r.sent;
-    it->received += r.received;
-    double rtt = 0;
-    while (words >> rtt)
-      it->rtts.push_back(rtt);
-  }
-}
-
-// The whole run lives in a network namespace of its own when it can (root): lo gets the
-// MULTICAST flag there, which epgm needs, and every peer runs under the same conditions.
-std::string enterNamespace() {
-  if (geteuid() != 0)
-    return "not root: no namespace with multicast, epgm is skipped";
-  if (unshare(CLONE_NEWNET) != 0)
-    return "cannot create a network namespace: epgm is skipped";
-  for (const char* c :
-       {"ip link set lo up", "ip link set lo multicast on", "ip route add 224.0.0.0/4 dev lo"}) {
-    if (std::system((std::string(c) + " >/dev/null 2>&1").c_str()) != 0) {
-      return std::string("'") + c + "' failed: epgm is skipped";
-    }
-  }
-  return {};
-}
-
-bool portOpen(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool ok = connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  close(fd);
-  return ok;
-}
-
-std::string svgPlot(const std::vector<Case>& cases) {
-  const double w = 900, h = 560, left = 80, right = 220, top = 30, bottom = 60;
-  double maxY = 1, minY = 1e9;
-  double maxX = 1;
-  for (const auto& c : cases) {
-    for (const auto& r : c.rows) {
-      if (r.received == 0)
-        continue;
-      maxY = std::max(maxY, r.median);
-      minY = std::min(minY, r.median);
-      maxX = std::max(maxX, static_cast<double>(r.ints * 4));
-    }
-  }
-  minY = std::pow(10, std::floor(std::log10(std::max(minY, 1.0))));
-  maxY = std::pow(10, std::ceil(std::log10(maxY)));
-  const double minX = 4;
-  auto x = [&](double v) {
-    return left + (std::log10(v) - std::log10(minX)) / (std::log10(maxX) - std::log10(minX)) *
-                      (w - left - right);
-  };
-  auto y = [&](double v) {
-    return h - bottom -
-           (std::log10(v) - std::log10(minY)) / (std::log10(maxY) - std::log10(minY)) *
-               (h - top - bottom);
-  };
-  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
-    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
-       "fill='white'/>\n";
-  s << "<text x='" << left
-    << "' y='18' font-size='14'>bench/net_rtt: median round-trip time "
-       "(log-log)</text>\n";
-  for (double v = minY; v <= maxY * 1.001; v *= 10) {
-    s << "<line x1='" << left << "' x2='" << w - right << "' y1='" << y(v) << "' y2='" << y(v)
-      << "' stroke='#ddd'/><text x='" << left - 6 << "' y='" << y(v) + 4 << "' text-anchor='end'>"
-      << v << " µs</text>\n";
-  }
-  for (double v = minX; v <= maxX * 1.001; v *= 16) {
-    const double px = x(v);
-    std::string label = v >= 1048576 ? std::to_string(static_cast<long>(v / 1048576)) + " MiB"
-                        : v >= 1024  ? std::to_string(static_cast<long>(v / 1024)) + " KiB"
-                                     : std::to_string(static_cast<long>(v)) + " B";
-    s << "<line x1='" << px << "' x2='" << px << "' y1='" << top << "' y2='" << h - bottom
-      << "' stroke='#eee'/><text x='" << px << "' y='" << h - bottom + 16
-      << "' text-anchor='middle'>" << label << "</text>\n";
-  }
-  s << "<text x='" << (left + w - right) / 2 << "' y='" << h - 20
-    << "' text-anchor='middle'>payload (bytes of int32)</text>\n";
-  int i = 0;
-  for (const auto& c : cases) {
-    if (c.rows.empty())
-      continue;
-    const char* colour = colours[i % 10];
-    s << "<polyline fill='none' stroke='" << colour << "' stroke-width='2' points='";
-    for (const auto& r : c.rows) {
-      if (r.received > 0)
-        s << x(static_cast<double>(r.ints * 4)) << "," << y(r.median) << " ";
-    }
-    s << "'/>\n<text x='" << w - right + 10 << "' y='" << top + 16 * i + 10 << "' fill='" << colour
-      << "'>" << c.name << "</text>\n";
-    ++i;
-  }
-  s << "</svg>\n";
-  return s.str();
-}
-
-const Row* rowAt(const Case& c, std::size_t ints) {
-  for (const auto& r : c.rows) {
-    if (r.ints == ints && r.received > 0)
-      return &r;
-  }
-  return nullptr;
-}
-
-int orchestrate(int argc, char** argv) {
+struct Options {
   fs::path outDir = "build/bench";
-  std::vector<std::string> passOn;
+  std::vector<std::string> passOn;  // for the ping side: --rate, --max-exp
   std::string only;
   int rounds = 3;
   int count = 1000;
+};
+
+std::optional<int> number(const std::string& option, const char* text, int least) {
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || value < least || value > 100000000) {
+    std::fprintf(stderr, "net_rtt: %s needs a whole number >= %d, not '%s'\n", option.c_str(),
+                 least, text);
+    return std::nullopt;
+  }
+  return static_cast<int>(value);
+}
+
+// Returns the options, or the exit code when the program should stop (help, or an error).
+std::variant<Options, int> parse(int argc, char** argv) {
+  Options o;
+  bool haveOutDir = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--only" && i + 1 < argc) {
-      only = argv[++i];
-    } else if (a == "--rounds" && i + 1 < argc) {
-      rounds = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--count" && i + 1 < argc) {
-      count = std::max(1, std::atoi(argv[++i]));
-    } else if (a.rfind("--", 0) == 0 && i + 1 < argc) {
-      passOn.push_back(a);
-      passOn.push_back(argv[++i]);
+    if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    const bool takesValue =
+        a == "--only" || a == "--rounds" || a == "--count" || a == "--rate" || a == "--max-exp";
+    if (takesValue && i + 1 >= argc) {
+      std::fprintf(stderr, "net_rtt: %s needs a value\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+    if (a == "--only") {
+      o.only = argv[++i];
+    } else if (a == "--rounds" || a == "--count" || a == "--max-exp") {
+      const auto n = number(a, argv[++i], a == "--max-exp" ? 0 : 1);
+      if (!n)
+        return 2;
+      if (a == "--rounds")
+        o.rounds = *n;
+      else if (a == "--count")
+        o.count = *n;
+      else
+        o.passOn.insert(o.passOn.end(), {a, std::to_string(std::min(*n, 26))});
+    } else if (a == "--rate") {
+      char* end = nullptr;
+      const double rate = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || rate < 0) {
+        std::fprintf(stderr, "net_rtt: --rate needs a number >= 0, not '%s'\n", argv[i]);
+        return 2;
+      }
+      o.passOn.insert(o.passOn.end(), {a, argv[i]});
+    } else if (a.rfind("-", 0) == 0 || haveOutDir) {
+      std::fprintf(stderr, "net_rtt: unknown %s '%s'\n%s", haveOutDir ? "argument" : "option",
+                   a.c_str(), kUsage);
+      return 2;
     } else {
-      outDir = a;
+      o.outDir = a;
+      haveOutDir = true;
     }
   }
+  return o;
+}
+
+int orchestrate(const Options& options) {
+  const fs::path& outDir = options.outDir;
+  const std::string& only = options.only;
+  const std::vector<std::string>& passOn = options.passOn;
+  const int rounds = options.rounds;
+  const int count = options.count;
   const std::string self = fs::canonical("/proc/self/exe").string();
   const std::string peers = KNOWTEAM_NET_RTT_PEERS;
   const std::string namespaceNote = enterNamespace();
@@ -281,7 +130,22 @@ int orchestrate(int argc, char** argv) {
       {"ros-udp", peers + "/net_rtt_ros", "", "udp", {}, {}},
       {"fastdds-udp", peers + "/net_rtt_fastdds", "", "udp", {}, {}},
       {"fastdds-shm", peers + "/net_rtt_fastdds", "", "shm", {}, {}},
+      {"pipe", self, "floor", "pipe", {}, {}},
+      {"tcp-socket", self, "floor", "tcp", {}, {}},
   };
+  if (!only.empty()) {
+    std::size_t from = 0;
+    while (from <= only.size()) {
+      const std::size_t comma = std::min(only.find(',', from), only.size());
+      const std::string name = only.substr(from, comma - from);
+      if (std::none_of(cases.begin(), cases.end(), [&](const Case& c) { return c.name == name; })) {
+        std::fprintf(stderr, "net_rtt: --only names an unknown case '%s'\n%s", name.c_str(),
+                     kUsage);
+        return 2;
+      }
+      from = comma + 1;
+    }
+  }
   pid_t master = -1;
   // Every case runs in each round with count/rounds messages per size, so that a change in the
   // machine's load during the run touches every case alike.
@@ -315,7 +179,6 @@ int orchestrate(int argc, char** argv) {
         continue;
       }
     }
-    (void)c;
   }
   const int perRound = std::max(1, count / rounds);
   for (int round = 0; round < rounds; ++round) {
@@ -352,149 +215,27 @@ int orchestrate(int argc, char** argv) {
       r.summarise();
   }
 
-  // Table: median µs and loss per case and size.
-  std::printf("\nnet_rtt: median round-trip time in µs (loss %% in brackets when not 0)\n");
-  std::printf("%10s", "payload B");
-  for (const auto& c : cases) {
-    if (!c.rows.empty())
-      std::printf(" %15s", c.name.c_str());
-  }
-  std::printf("\n");
-  std::size_t maxInts = 0;
-  for (const auto& c : cases) {
-    for (const auto& r : c.rows)
-      maxInts = std::max(maxInts, r.ints);
-  }
-  for (std::size_t ints = 1; ints <= maxInts; ints *= 2) {
-    std::printf("%10zu", ints * 4);
-    for (const auto& c : cases) {
-      if (c.rows.empty())
-        continue;
-      const Row* r = nullptr;
-      for (const auto& row : c.rows) {
-        if (row.ints == ints)
-          r = &row;
-      }
-      if (r == nullptr || r->received == 0) {
-        std::printf(" %15s", "-");
-      } else if (r->lossPct() > 0) {
-        char cell[64];
-        std::snprintf(cell, sizeof cell, "%.1f [%.1f%%]", r->median, r->lossPct());
-        std::printf(" %15s", cell);
-      } else {
-        std::printf(" %15.1f", r->median);
-      }
-    }
-    std::printf("\n");
-  }
-
-  // Ratios and goals, all from this run.
-  std::map<std::string, const Case*> byName;
-  for (const auto& c : cases)
-    byName[c.name] = &c;
-  nlohmann::json json = {{"benchmark", "net_rtt"},
-                         {"cases", nlohmann::json::array()},
-                         {"ratios", nlohmann::json::array()},
-                         {"goals", nlohmann::json::array()}};
-  struct Ratio {
-    std::string ours, peer;
-  };
-  const std::vector<Ratio> ratios = {
-      {"knowteam-tcp", "ros-tcp"},     {"knowteam-tcp", "zmq-tcp"},
-      {"knowteam-ipc", "zmq-ipc"},     {"knowteam-epgm", "zmq-epgm"},
-      {"knowteam-tcp", "fastdds-udp"}, {"knowteam-ipc", "fastdds-shm"}};
-  std::printf("\nratios of median RTTs (ours / peer), per payload size in bytes\n%10s",
-              "payload B");
-  for (const auto& r : ratios)
-    std::printf(" %26s", (r.ours + "/" + r.peer).c_str());
-  std::printf("\n");
-  double worstRos = 0, worstZmq = 0, worstSmall = 0;
-  bool tcpLoss = false;
-  for (std::size_t ints = 1; ints <= maxInts; ints *= 2) {
-    std::printf("%10zu", ints * 4);
-    for (const auto& r : ratios) {
-      const Case* a = byName[r.ours];
-      const Case* b = byName[r.peer];
-      const Row* ra = a ? rowAt(*a, ints) : nullptr;
-      const Row* rb = b ? rowAt(*b, ints) : nullptr;
-      if (ra && rb) {
-        const double q = ra->median / rb->median;
-        std::printf(" %26.2f", q);
-        json["ratios"].push_back(
-            {{"ours", r.ours}, {"peer", r.peer}, {"ints", ints}, {"ratio", q}});
-        if (r.peer == "ros-tcp")
-          worstRos = std::max(worstRos, q);
-        if (r.peer.rfind("zmq-", 0) == 0 && r.ours != "knowteam-epgm")
-          worstZmq = std::max(worstZmq, q);
-      } else {
-        std::printf(" %26s", "-");
-      }
-    }
-    std::printf("\n");
-    for (const char* name : {"knowteam-ipc", "knowteam-tcp"}) {
-      const Case* c = byName[name];
-      if (const Row* r = c ? rowAt(*c, ints) : nullptr; r && ints * 4 <= 1024) {
-        worstSmall = std::max(worstSmall, r->median);
-      }
-    }
-  }
-  if (const Case* c = byName["knowteam-tcp"]) {
-    for (const auto& r : c->rows)
-      tcpLoss = tcpLoss || r.received < r.sent;
-  }
-  auto goal = [&](const std::string& what, bool met, double value) {
-    std::printf("goal %-62s %s (%.2f)\n", what.c_str(), met ? "met" : "NOT MET", value);
-    json["goals"].push_back({{"goal", what}, {"met", met}, {"value", value}});
-  };
-  std::printf("\n");
-  goal("median RTT <= 60 us for payloads <= 1 KiB over ipc and tcp (us)", worstSmall <= 60,
-       worstSmall);
-  goal("knowteam-tcp <= 0.5 x ros-tcp at every size (worst ratio)", worstRos > 0 && worstRos <= 0.5,
-       worstRos);
-  goal("no loss over tcp at any size (lost messages)", !tcpLoss, tcpLoss ? 1 : 0);
-  goal("knowteam <= 1.2 x raw zmq over ipc and tcp (worst ratio)", worstZmq > 0 && worstZmq <= 1.2,
-       worstZmq);
-
-  fs::create_directories(outDir);
-  std::ofstream csv(outDir / "net_rtt.csv");
-  csv << "case,payload_ints,payload_bytes,sent,received,loss_pct,median_us,mean_us,p90_us,p99_us\n";
-  for (const auto& c : cases) {
-    if (!c.skipped.empty())
-      std::printf("skipped %s: %s\n", c.name.c_str(), c.skipped.c_str());
-    nlohmann::json jc = {
-        {"name", c.name}, {"skipped", c.skipped}, {"rows", nlohmann::json::array()}};
-    for (const auto& r : c.rows) {
-      csv << c.name << "," << r.ints << "," << r.ints * 4 << "," << r.sent << "," << r.received
-          << "," << r.lossPct() << "," << r.median << "," << r.mean << "," << r.p90 << "," << r.p99
-          << "\n";
-      jc["rows"].push_back({{"ints", r.ints},
-                            {"sent", r.sent},
-                            {"received", r.received},
-                            {"median_us", r.median},
-                            {"mean_us", r.mean},
-                            {"p90_us", r.p90},
-                            {"p99_us", r.p99}});
-    }
-    json["cases"].push_back(jc);
-  }
-  std::ofstream(outDir / "net_rtt.json") << json.dump(2) << "\n";
-  std::ofstream(outDir / "net_rtt.svg") << svgPlot(cases);
-  std::printf("results written to %s/net_rtt.{csv,json,svg}\n", outDir.c_str());
+  report(cases, outDir);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  knowteam::bench::rtt::pinFromEnvironment();
+  pinFromEnvironment();
   if (argc >= 4 && (std::string(argv[1]) == "ping" || std::string(argv[1]) == "echo")) {
     const std::string role = argv[1], impl = argv[2], transport = argv[3];
     if (impl == "knowteam")
-      return knowteam::bench::rtt::runKnowTeam(role, transport, argc - 3, argv + 3);
+      return runKnowTeam(role, transport, argc - 3, argv + 3);
     if (impl == "zmq")
-      return knowteam::bench::rtt::runRawZmq(role, transport, argc - 3, argv + 3);
+      return runRawZmq(role, transport, argc - 3, argv + 3);
+    if (impl == "floor")
+      return runFloor(role, transport, argc - 3, argv + 3);
     std::fprintf(stderr, "net_rtt: unknown peer '%s'\n", impl.c_str());
     return 2;
   }
-  return orchestrate(argc, argv);
+  auto parsed = parse(argc, argv);
+  if (const int* exitCode = std::get_if<int>(&parsed))
+    return *exitCode;
+  return orchestrate(std::get<Options>(parsed));
 }

@@ -4,6 +4,7 @@
 #include <zmq.hpp>
 
 #include <cstring>
+#include <memory>
 #include <unistd.h>
 
 #include "knowteam/net/Publisher.hpp"
@@ -61,16 +62,15 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   sub.connect(ping ? e.echoPublishes : e.pingPublishes);
   sub.subscribe(ping ? "pong" : "ping");
 
-  // Cap'n Proto builds into caller-provided scratch space when given some (zeroed; the builder
-  // zeroes what it used when it is destroyed), so large messages do not cost a fresh allocation
-  // and its page faults each time: what an application sending large messages would do.
-  kj::Array<capnp::word> scratch = kj::heapArray<capnp::word>((1u << 20) / 2 + 64);
-  std::memset(scratch.begin(), 0, scratch.size() * sizeof(capnp::word));
+  // Each message is built in a builder of its own and moved into publish(): the publisher then
+  // sends large ones straight from the builder's segments (no copy) and frees the builder when
+  // ZeroMQ is done with it; small ones it copies into one frame. What an application sending
+  // large messages does (docs/USER_GUIDE.md).
   if (!ping) {
     sub.on<Ping>([&](const net::MessageInfo&, Ping::Reader in) {
-      capnp::MallocMessageBuilder reply(scratch.asPtr());
-      reply.setRoot(in);  // a real echo reads the message and builds its answer
-      pub.publish<Ping>("pong", reply);
+      auto reply = std::make_unique<capnp::MallocMessageBuilder>();
+      reply->setRoot(in);  // a real echo reads the message and builds its answer
+      pub.publish<Ping>("pong", std::move(reply));
     });
     while (true) {
       sub.poll(std::chrono::milliseconds(1000));
@@ -82,13 +82,13 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   return runPing(
       options,
       [&](std::uint32_t id, std::size_t ints) {
-        capnp::MallocMessageBuilder message(scratch.asPtr());
-        auto p = message.initRoot<Ping>();
+        auto message = std::make_unique<capnp::MallocMessageBuilder>();
+        auto p = message->initRoot<Ping>();
         p.setId(id);
         auto payload = p.initPayload(static_cast<unsigned>(ints));
         for (unsigned i = 0; i < ints; ++i)
           payload.set(i, static_cast<std::int32_t>(i));
-        pub.publish<Ping>("ping", message);
+        pub.publish<Ping>("ping", std::move(message));
       },
       [&](std::uint32_t id, std::chrono::milliseconds timeout) {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
