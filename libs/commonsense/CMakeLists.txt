@@ -13,9 +13,11 @@ knowteam_add_library(commonsense
     src/Edge.cpp
     src/EdgeQuery.cpp
     src/LineReader.cpp
+    src/LingeringRead.cpp
     src/RestServer.cpp
     src/SearchPath.cpp
     src/Sqlite.cpp
+    src/StoreSchema.cpp
     src/TypicalLocationSearch.cpp
     src/WordNetImporter.cpp
   DEPS knowteam::core knowteam::kb nlohmann_json::nlohmann_json
@@ -28,7 +30,8 @@ knowteam_add_test(commonsense_tests LABEL commonsense
     tests/ConceptStoreTest.cpp
     tests/RestServerTest.cpp
     tests/SearchTest.cpp
-  DEPS knowteam::commonsense ZLIB::ZLIB)
+    tests/StoreUpgradeTest.cpp
+  DEPS knowteam::commonsense ZLIB::ZLIB SQLite::SQLite3)
 if(TARGET commonsense_tests)
   # Stores the tests build once and share (a few hundred MiB) live in the build tree, not /tmp.
   target_compile_definitions(commonsense_tests PRIVATE

@@ -32,15 +32,21 @@ class ConceptIds {
 
   // Gives `uri` the next id (1, 2, 3, ...); `uri` must not have one.
   std::int64_t add(std::string_view uri) {
+    const std::int64_t id = static_cast<std::int64_t>(count_ + 1);
+    put(uri, id);
+    return id;
+  }
+
+  // Gives `key`, which has none, the value `id` (> 0) instead of the next id.
+  void put(std::string_view key, std::int64_t id) {
     if ((count_ + 1) * 4 > slots_.size() * 3) {
       grow();
     }
-    const std::int64_t id = static_cast<std::int64_t>(++count_);
-    Slot s{hash(uri), static_cast<std::uint64_t>(text_.size()),
-           static_cast<std::uint32_t>(uri.size()), id};
-    text_.append(uri);
+    ++count_;
+    Slot s{hash(key), static_cast<std::uint64_t>(text_.size()),
+           static_cast<std::uint32_t>(key.size()), id};
+    text_.append(key);
     place(s);
-    return id;
   }
 
   std::size_t size() const { return count_; }

@@ -1,9 +1,12 @@
 #include "knowteam/commonsense/ConceptStore.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 
+#include "LingeringRead.hpp"
 #include "Sqlite.hpp"
+#include "StoreSchema.hpp"
 #include "knowteam/commonsense/ConceptNormaliser.hpp"
 #include "knowteam/commonsense/ConceptUri.hpp"
 #include "knowteam/core/Error.hpp"
@@ -12,56 +15,13 @@ namespace knowteam::commonsense {
 
 namespace {
 
-constexpr const char* kSchemaName = "knowteam-conceptnet";
-constexpr const char* kSchemaVersion = "3";
 // 512 MiB of page cache: an import of the English part of the full dump stays in memory.
 constexpr const char* kCacheSize = "PRAGMA cache_size = -524288";
 constexpr const char* kBulkCacheSize = "PRAGMA cache_size = -32768";
-// Version 2 differs only in edges.uri being NOT NULL (this version leaves out URIs that follow
-// ConceptNet's rule): such stores are read and written as they are.
-constexpr const char* kSchemaVersionWithUris = "2";
-
-// docs/formats/conceptnet.md describes every table and index.
-constexpr const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS relations (id INTEGER PRIMARY KEY, uri TEXT NOT NULL UNIQUE);
-CREATE TABLE IF NOT EXISTS datasets (id INTEGER PRIMARY KEY, uri TEXT NOT NULL UNIQUE);
-CREATE TABLE IF NOT EXISTS concepts (
-  id INTEGER PRIMARY KEY,
-  uri TEXT NOT NULL,
-  term TEXT NOT NULL,
-  language TEXT NOT NULL,
-  norm TEXT NOT NULL);
-CREATE UNIQUE INDEX IF NOT EXISTS concepts_uri ON concepts(uri);
-CREATE INDEX IF NOT EXISTS concepts_term ON concepts(term);
-CREATE INDEX IF NOT EXISTS concepts_norm ON concepts(norm);
-CREATE TABLE IF NOT EXISTS edges (
-  id INTEGER PRIMARY KEY,
-  uri TEXT,
-  rel_id INTEGER NOT NULL REFERENCES relations(id),
-  start_id INTEGER NOT NULL REFERENCES concepts(id),
-  end_id INTEGER NOT NULL REFERENCES concepts(id),
-  weight REAL NOT NULL,
-  dataset_id INTEGER REFERENCES datasets(id),
-  license TEXT,
-  sources TEXT,
-  surface_text TEXT,
-  surface_start TEXT,
-  surface_end TEXT);
-CREATE UNIQUE INDEX IF NOT EXISTS edges_key ON edges(start_id, rel_id, end_id);
-CREATE INDEX IF NOT EXISTS edges_start_rel ON edges(start_id, rel_id, weight DESC);
-CREATE INDEX IF NOT EXISTS edges_end_rel ON edges(end_id, rel_id, weight DESC);
-CREATE TABLE IF NOT EXISTS imports (
-  id INTEGER PRIMARY KEY,
-  source TEXT NOT NULL,
-  format TEXT NOT NULL,
-  finished_at TEXT NOT NULL,
-  lines INTEGER NOT NULL,
-  added INTEGER NOT NULL,
-  duplicates INTEGER NOT NULL,
-  filtered INTEGER NOT NULL,
-  malformed INTEGER NOT NULL);
-)sql";
+// A read-only store's LingeringRead: kept for 5 ms after the last query, 50 ms at most (its
+// thread wakes once per idle period while queries come, so not much more often).
+constexpr auto kLingerIdle = std::chrono::milliseconds(5);
+constexpr auto kLingerMaxHold = std::chrono::milliseconds(50);
 
 // A query reads in two steps: the ids of one page of edges from an index alone (the (concept,
 // rel, weight) indexes hold the weight and the row id, so a page of 20 stops after 20 index
@@ -100,38 +60,41 @@ constexpr const char* kRowsFromEnd =
     "SELECT id, weight, uri, dataset_id, license, sources, surface_text, surface_start, "
     "surface_end, start_id FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
     "LIMIT ? OFFSET ?";
+// Version 4: the edges of every sense of a term, through edges_start_root / edges_end_root.
+constexpr const char* kRootRowsFromStart =
+    "SELECT weight, uri, dataset_id, license, sources, surface_text, surface_start, surface_end, "
+    "start_id, end_id FROM edges WHERE start_root = ? AND rel_id = ? ORDER BY weight DESC, id "
+    "LIMIT ? OFFSET ?";
+constexpr const char* kRootRowsFromEnd =
+    "SELECT weight, uri, dataset_id, license, sources, surface_text, surface_start, surface_end, "
+    "start_id, end_id FROM edges WHERE end_root = ? AND rel_id = ? ORDER BY weight DESC, id "
+    "LIMIT ? OFFSET ?";
 constexpr const char* kConceptUri = "SELECT uri FROM concepts WHERE id = ?";
 // Concept URIs by id kept from earlier queries (a concept's row never changes once committed),
 // at most this many: some 20 MiB.
 constexpr std::size_t kMaxRememberedUris = 1 << 18;
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
+// A concept's root: the smallest id of its term (the senses of a term share it).
+constexpr const char* kRootOfConcept =
+    "SELECT min(c.id) FROM concepts c WHERE c.term = (SELECT term FROM concepts WHERE id = ?)";
+constexpr const char* kEdgeExists =
+    "SELECT 1 FROM edges WHERE start_id = ? AND rel_id = ? AND end_id = ?";
+constexpr const char* kRootOfTerm = "SELECT min(id) FROM concepts WHERE term = ?";
 constexpr const char* kInsertConcept =
     "INSERT INTO concepts(uri, term, language, norm) VALUES (?, ?, ?, ?)";
 constexpr const char* kInsertConceptWithId =
     "INSERT INTO concepts(id, uri, term, language, norm) VALUES (?, ?, ?, ?, ?)";
 constexpr const char* kInsertEdge =
     "INSERT OR IGNORE INTO edges(uri, rel_id, start_id, end_id, weight, dataset_id, license, "
-    "sources, surface_text, surface_start, surface_end) VALUES (?,?,?,?,?,?,?,?,?,?,?)";
+    "sources, surface_text, surface_start, surface_end, start_root, end_root) "
+    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)";
 
-// Indexes: dropped while an empty store is filled and built once at the end (settle()), which is
-// several times faster than keeping them up to date row by row. While they are dropped the
-// writer knows every concept (its id cache holds the whole store), and an edge that occurs twice
-// in the input is found when the UNIQUE edge key is built: the later copies are deleted then.
-constexpr const char* kDropIndexes =
-    "DROP INDEX edges_key; DROP INDEX edges_start_rel; DROP INDEX edges_end_rel; "
-    "DROP INDEX concepts_uri; DROP INDEX concepts_term; DROP INDEX concepts_norm";
-constexpr const char* kCreateKey =
-    "CREATE UNIQUE INDEX edges_key ON edges(start_id, rel_id, end_id)";
-constexpr const char* kDeleteLaterCopies =
-    "CREATE INDEX edges_key ON edges(start_id, rel_id, end_id); "
-    "DELETE FROM edges WHERE EXISTS (SELECT 1 FROM edges d WHERE d.start_id = edges.start_id "
-    "AND d.rel_id = edges.rel_id AND d.end_id = edges.end_id AND d.id < edges.id)";
-constexpr const char* kCreateSecondary =
-    "CREATE INDEX edges_start_rel ON edges(start_id, rel_id, weight DESC); "
-    "CREATE INDEX edges_end_rel ON edges(end_id, rel_id, weight DESC); "
-    "CREATE UNIQUE INDEX concepts_uri ON concepts(uri); "
-    "CREATE INDEX concepts_term ON concepts(term); CREATE INDEX concepts_norm ON concepts(norm)";
+// Indexes (schema::kDropIndexes and the others) are dropped while an empty store is filled and
+// built once at the end (settle()), which is several times faster than keeping them up to date row
+// by row. While they are dropped the writer knows every concept (its id cache holds the whole
+// store), and an edge that occurs twice in the input is found when the UNIQUE edge key is built:
+// the later copies are deleted then.
 
 std::string optionalText(const sqlite::Statement& s, int column) {
   return s.isNull(column) ? std::string() : s.text(column);
@@ -149,6 +112,11 @@ bool derivedUri(std::string_view uri, const Edge& e) {
   return take("/a/[") && take(e.rel) && take("/,") && take(e.start) && take("/,") && take(e.end) &&
          take("/]") && uri.empty();
 }
+
+struct Concept {
+  std::int64_t id = 0;
+  std::int64_t root = 0;  // the smallest concept id of the same term
+};
 
 void bindOptional(sqlite::Statement& s, int index, const std::string& text) {
   if (text.empty()) {
@@ -172,10 +140,21 @@ struct ConceptStore::Impl {
   // hot path does not hash SQL strings.
   std::unordered_map<const char*, sqlite::Statement> hotStatements;
   bool bulk = false;  // the open writer fills an empty store: secondary indexes come at commit
-  bool externalIds = false;    // the bulk writer's importer gives concept ids (addConcept)
-  bool storeEveryUri = false;  // a version 2 store: edges.uri is NOT NULL
+  bool externalIds = false;  // the bulk writer's importer gives concept ids (addConcept)
+  schema::Layout layout;
+  // A read-only store keeps the read transaction of a query alone for the next (after db: it
+  // ends its transaction before the connection closes).
+  std::unique_ptr<LingeringRead> linger;
+
+  // Held by every use of the connection while a LingeringRead's thread may end its transaction.
+  std::unique_lock<std::mutex> guard() {
+    return linger ? linger->lock() : std::unique_lock<std::mutex>();
+  }
   // Ids of rows that are committed or belong to the open writer; cleared on rollback.
-  std::unordered_map<std::string, std::int64_t> conceptIds, relationIds, datasetIds;
+  std::unordered_map<std::string, std::int64_t> relationIds, datasetIds;
+  std::unordered_map<std::string, Concept> conceptIds;
+  std::unordered_map<std::string, std::int64_t> rootByTerm;  // the open writer's
+  std::vector<std::int64_t> rootById;  // by concept id, for a bulk writer's addConcept()
   std::unordered_map<std::int64_t, std::string> relationNames, datasetNames;
   // The last relation and dataset looked up: a dump is sorted by relation, so most edges hit.
   std::pair<std::string, std::int64_t> lastRelation{"", 0}, lastDataset{"", 0};
@@ -184,12 +163,15 @@ struct ConceptStore::Impl {
 
   void forgetIds() {
     conceptIds.clear();
+    rootByTerm.clear();
+    rootById.clear();
     relationIds.clear();
     datasetIds.clear();
     relationNames.clear();
     datasetNames.clear();
     relationByUri.clear();
     uriById.clear();
+    rootByTermRead.clear();
     lastRelation = {"", 0};
     lastDataset = {"", 0};
   }
@@ -213,44 +195,7 @@ struct ConceptStore::Impl {
     return it->second;
   }
 
-  void checkSchema() {
-    sqlite::Statement tables(db.get(), "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
-    tables.step();
-    const bool empty = tables.integer(0) == 0;
-    tables.reset();  // ends its read transaction before the schema is written
-    if (empty && mode == Mode::ReadWrite) {
-      db.exec(kSchema);
-      db.exec(std::string("INSERT INTO meta VALUES ('schema', '") + kSchemaName +
-              "'), ('version', '" + kSchemaVersion + "')");
-      return;
-    }
-    std::string name, version;
-    try {
-      sqlite::Statement meta(db.get(), "SELECT key, value FROM meta");
-      while (meta.step()) {
-        const auto key = meta.text(0);
-        if (key == "schema") {
-          name = meta.text(1);
-        } else if (key == "version") {
-          version = meta.text(1);
-        }
-      }
-    } catch (const Error&) {
-      name.clear();
-    }
-    if (name != kSchemaName) {
-      throw InputError("not a KnowTeam ConceptNet store (no 'meta' table naming " +
-                           std::string(kSchemaName) + ")",
-                       Location(file.string()));
-    }
-    if (version != kSchemaVersion && version != kSchemaVersionWithUris) {
-      throw InputError("store schema version " + version + " is not a supported version (" +
-                           kSchemaVersionWithUris + ", " + kSchemaVersion +
-                           "); import the dumps again into a new store",
-                       Location(file.string()));
-    }
-    storeEveryUri = version == kSchemaVersionWithUris;
-  }
+  void checkSchema() { layout = schema::open(db, file, mode == Mode::ReadWrite); }
 
   // SQL for "this column holds one of the concepts that `given` names", binding its values.
   std::string conceptCondition(const std::string& column, const std::string& given, bool normalised,
@@ -347,12 +292,19 @@ struct ConceptStore::Impl {
    public:
     explicit OneTransaction(Impl& impl) : impl_(impl) {
       if (impl.sessions == 0 && !impl.writerOpen) {
-        impl.hot("BEGIN").step();
-        began_ = true;
+        if (impl.linger) {
+          impl.linger->begin();
+          kept_ = true;
+        } else {
+          impl.hot("BEGIN").step();
+          began_ = true;
+        }
       }
     }
     ~OneTransaction() {
-      if (began_) {
+      if (kept_) {
+        impl_.linger->keep();
+      } else if (began_) {
         try {
           impl_.hot("COMMIT").step();
         } catch (const Error&) {
@@ -366,6 +318,7 @@ struct ConceptStore::Impl {
    private:
     Impl& impl_;
     bool began_ = false;
+    bool kept_ = false;  // the LingeringRead's transaction
   };
 
   // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query.
@@ -377,7 +330,14 @@ struct ConceptStore::Impl {
     if (rel == 0) {
       return edges;
     }
-    resolve(fromStart ? q.start : q.end, q.normalised, resolved);
+    const std::string& given = fromStart ? q.start : q.end;
+    if (layout.roots && !q.normalised) {
+      if (const auto parsed = ConceptUri::parse(conceptUri(given));
+          parsed && parsed->pos.empty() && parsed->sense.empty()) {
+        return runFromRoot(q, fromStart, rel, relUri, parsed->term());
+      }
+    }
+    resolve(given, q.normalised, resolved);
     if (resolved.empty()) {
       return edges;
     }
@@ -460,6 +420,72 @@ struct ConceptStore::Impl {
     return edges;
   }
 
+  // Rel(c,_) or Rel(_,c) for a term without a sense: every sense's edges are one range of the
+  // root index, in the order of the page, so the page is one statement reading its own rows.
+  std::vector<Edge> runFromRoot(const EdgeQuery& q, bool fromStart, std::int64_t rel,
+                                const std::string& relUri, const std::string& term) {
+    std::vector<Edge> edges;
+    const auto rootId = rootOfTerm(term);
+    if (rootId == 0) {
+      return edges;
+    }
+    const bool all = q.limit == EdgeQuery::kNoLimit;
+    edges.reserve(all ? 0 : q.limit);
+    auto& rows = hot(fromStart ? kRootRowsFromStart : kRootRowsFromEnd);
+    rows.bind(1, rootId).bind(2, rel).bind(
+        3, all ? std::int64_t{-1} : static_cast<std::int64_t>(q.limit));
+    rows.bind(4, static_cast<std::int64_t>(q.offset));
+    std::int64_t lastNear = 0;  // most pages hold one sense: its URI is the last row's
+    while (rows.step()) {
+      Edge& e = edges.emplace_back();
+      e.rel = relUri;
+      e.weight = rows.real(0);
+      const auto near = rows.integer(fromStart ? 8 : 9);
+      if (near == lastNear) {
+        (fromStart ? e.start : e.end) =
+            fromStart ? edges[edges.size() - 2].start : edges[edges.size() - 2].end;
+      } else {
+        conceptUriOf(near, fromStart ? e.start : e.end);
+        lastNear = near;
+      }
+      conceptUriOf(rows.integer(fromStart ? 9 : 8), fromStart ? e.end : e.start);
+      if (rows.isNull(1)) {
+        e.uri = assertionUri(e.rel, e.start, e.end);
+      } else {
+        rows.text(1, e.uri);
+      }
+      if (!rows.isNull(2)) {
+        e.dataset = name(datasetNames, "datasets", rows.integer(2));
+      }
+      rows.text(3, e.license);
+      rows.text(4, e.sources);
+      rows.text(5, e.surfaceText);
+      rows.text(6, e.surfaceStart);
+      rows.text(7, e.surfaceEnd);
+    }
+    rows.rewind();
+    return edges;
+  }
+
+  // The root of a term (0: no concept has it), remembered like concept URIs: a term's root, the
+  // smallest id of its concepts, stays once the term has one.
+  std::int64_t rootOfTerm(const std::string& term) {
+    if (auto it = rootByTermRead.find(term); it != rootByTermRead.end()) {
+      return it->second;
+    }
+    auto& root = hot(kRootOfTerm);
+    root.bind(1, term);
+    const bool known = root.step() && !root.isNull(0);
+    const auto id = known ? root.integer(0) : 0;
+    root.rewind();
+    if (known && rootByTermRead.size() < kMaxRememberedUris) {
+      rootByTermRead.emplace(term, id);
+    }
+    return id;
+  }
+
+  std::unordered_map<std::string, std::int64_t> rootByTermRead;
+
   // The URI of a concept id into `out`, remembered up to kMaxRememberedUris ids (then the
   // others are read each time: emptying a full memory would stall one query for milliseconds).
   // Ids of rows a writer rolled back are forgotten (forgetIds()).
@@ -498,6 +524,10 @@ struct ConceptStore::Impl {
     if (!q.rel.empty() && q.node.empty() && q.other.empty() && q.start.empty() != q.end.empty() &&
         !bulk) {
       return runOneSide(q, !q.start.empty());
+    }
+    std::optional<OneTransaction> kept;  // a read-only store's next query reuses it
+    if (linger) {
+      kept.emplace(*this);
     }
     std::vector<std::string> binds;
     std::vector<std::string> where;
@@ -602,21 +632,23 @@ struct ConceptStore::Impl {
     return id;
   }
 
-  std::int64_t conceptId(const std::string& uri) {
+  // The id of a concept URI, inserting the concept when it is new, and its root when it is new
+  // or was needed before (0 otherwise: a re-import of duplicates never needs it).
+  Concept& conceptId(const std::string& uri) {
     if (auto it = conceptIds.find(uri); it != conceptIds.end()) {
       return it->second;
     }
-    std::int64_t id = 0;
+    Concept c;
     // A bulk writer's cache holds every concept of the store (and concepts_uri is dropped).
     if (!bulk) {
       auto& find = hot(kFindConcept);
       find.bind(1, uri);
       if (find.step()) {
-        id = find.integer(0);
+        c.id = find.integer(0);
       }
       find.rewind();
     }
-    if (id == 0) {
+    if (c.id == 0) {
       const auto parsed = ConceptUri::parse(uri);
       if (!parsed) {
         throw InputError("not a concept URI: '" + uri + "'");
@@ -628,10 +660,45 @@ struct ConceptStore::Impl {
       insert.bindStatic(4, norm);
       insert.step();
       insert.rewind();
-      id = sqlite3_last_insert_rowid(db.get());
+      c.id = sqlite3_last_insert_rowid(db.get());
+      c.root = rootOf(term, c.id);
     }
-    conceptIds.emplace(uri, id);
-    return id;
+    return conceptIds.emplace(uri, c).first->second;
+  }
+
+  void needRoot(Concept& c) {
+    if (c.root != 0) {
+      return;
+    }
+    auto& find = hot(kRootOfConcept);
+    find.bind(1, c.id);
+    if (!find.step() || find.isNull(0)) {
+      find.rewind();
+      throw InputError("the store is damaged: no concept " + std::to_string(c.id),
+                       Location(file.string()));
+    }
+    c.root = find.integer(0);
+    find.rewind();
+  }
+
+  // The root of a new concept `id` of `term`: the smallest id of the term, `id` if it is the
+  // term's first concept. A bulk writer's map holds every term of the store (concepts_term is
+  // dropped); other writers look up terms they have not seen.
+  std::int64_t rootOf(const std::string& term, std::int64_t id) {
+    if (auto it = rootByTerm.find(term); it != rootByTerm.end()) {
+      return it->second;
+    }
+    std::int64_t root = id;
+    if (!bulk) {
+      auto& find = hot(kRootOfTerm);
+      find.bind(1, term);
+      if (find.step() && !find.isNull(0)) {
+        root = find.integer(0);
+      }
+      find.rewind();
+    }
+    rootByTerm.emplace(term, root);
+    return root;
   }
 
   bool add(const Edge& e) {
@@ -639,13 +706,32 @@ struct ConceptStore::Impl {
       throw StateError("add() after addConcept() in a writer into an empty store",
                        Location(file.string()));
     }
-    return addWithIds(e, conceptId(e.start), conceptId(e.end));
+    auto& start = conceptId(e.start);
+    auto& end = conceptId(e.end);
+    if (start.root == 0 || end.root == 0) {
+      // Both concepts were stored before: the edge may be too, and then needs no roots.
+      auto& exists = hot(kEdgeExists);
+      exists.bind(1, start.id).bind(2, idOf(relationIds, lastRelation, "relations", e.rel));
+      exists.bind(3, end.id);
+      const bool stored = exists.step();
+      exists.rewind();
+      if (stored) {
+        return false;
+      }
+      needRoot(start);
+      needRoot(end);
+    }
+    return addWithIds(e, start, end);
   }
 
   void addConceptWithId(std::int64_t id, std::string_view uri, std::string_view term,
-                        std::string_view language, std::string_view norm) {
+                        std::string_view language, std::string_view norm, std::int64_t root) {
     if (!bulk) {
       throw StateError("addConcept() is for writers into an empty store", Location(file.string()));
+    }
+    if (id <= 0 || root <= 0 || root > id) {
+      throw StateError("addConcept(): ids are positive and a root is not above its concept's id",
+                       Location(file.string()));
     }
     externalIds = true;
     auto& insert = hot(kInsertConceptWithId);
@@ -653,19 +739,34 @@ struct ConceptStore::Impl {
     insert.bindStatic(5, norm);
     insert.step();
     insert.rewind();
+    const auto at = static_cast<std::size_t>(id);
+    if (rootById.size() <= at) {
+      rootById.resize(std::max(at + 1, rootById.size() * 2), 0);
+    }
+    rootById[at] = root;
   }
 
-  bool addWithIds(const Edge& e, std::int64_t start, std::int64_t end) {
+  // The concept of an id given to addConcept().
+  Concept givenConcept(std::int64_t id) const {
+    const auto at = static_cast<std::size_t>(id);
+    if (id <= 0 || at >= rootById.size() || rootById[at] == 0) {
+      throw StateError("addEdge(): concept " + std::to_string(id) + " was not added",
+                       Location(file.string()));
+    }
+    return {id, rootById[at]};
+  }
+
+  bool addWithIds(const Edge& e, Concept start, Concept end) {
     const auto rel = idOf(relationIds, lastRelation, "relations", e.rel);
     const auto dataset =
         e.dataset.empty() ? 0 : idOf(datasetIds, lastDataset, "datasets", e.dataset);
     auto& insert = hot(kInsertEdge);
-    if (!storeEveryUri && derivedUri(e.uri, e)) {
+    if (!layout.everyUri && derivedUri(e.uri, e)) {
       insert.bindNull(1);  // read back as assertionUri(rel, start, end)
     } else {
       insert.bindStatic(1, e.uri);
     }
-    insert.bind(2, rel).bind(3, start).bind(4, end).bind(5, e.weight);
+    insert.bind(2, rel).bind(3, start.id).bind(4, end.id).bind(5, e.weight);
     if (dataset == 0) {
       insert.bindNull(6);
     } else {
@@ -676,6 +777,7 @@ struct ConceptStore::Impl {
     bindOptional(insert, 9, e.surfaceText);
     bindOptional(insert, 10, e.surfaceStart);
     bindOptional(insert, 11, e.surfaceEnd);
+    insert.bind(12, start.root).bind(13, end.root);
     insert.step();
     const bool added = db.changes() == 1;
     insert.rewind();  // the statement refers to e's text until here
@@ -707,6 +809,9 @@ ConceptStore::ConceptStore(const std::filesystem::path& file, Mode mode) {
     impl_->db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = NORMAL");
   }
   impl_->checkSchema();
+  if (mode == Mode::ReadOnly) {
+    impl_->linger = std::make_unique<LingeringRead>(impl_->db, kLingerIdle, kLingerMaxHold);
+  }
 }
 
 ConceptStore::~ConceptStore() = default;
@@ -714,11 +819,13 @@ ConceptStore::ConceptStore(ConceptStore&&) noexcept = default;
 ConceptStore& ConceptStore::operator=(ConceptStore&&) noexcept = default;
 
 std::vector<Edge> ConceptStore::query(const EdgeQuery& query) {
+  const auto held = impl_->guard();
   return impl_->run(query);
 }
 
 bool ConceptStore::contains(const std::string& rel, const std::string& start,
                             const std::string& end, bool normalised) {
+  const auto held = impl_->guard();
   EdgeQuery q = EdgeQuery::relBetween(rel, start, end);
   q.normalised = normalised;
   q.limit = 1;
@@ -730,6 +837,7 @@ const std::filesystem::path& ConceptStore::file() const {
 }
 
 StoreStats ConceptStore::stats() {
+  const auto held = impl_->guard();
   StoreStats s;
   auto& edges = impl_->statement("SELECT count(*) FROM edges");
   edges.step();
@@ -773,6 +881,10 @@ struct ConceptStore::ReadSession::State {
 };
 
 ConceptStore::ReadSession ConceptStore::readSession() {
+  const auto held = impl_->guard();
+  if (impl_->linger && impl_->sessions == 0) {
+    impl_->linger->end();  // the session's transaction starts now, as a new one
+  }
   auto state = std::make_unique<ReadSession::State>();
   if (!impl_->writerOpen) {
     if (impl_->sessions == 0) {
@@ -792,6 +904,7 @@ ConceptStore::ReadSession::~ReadSession() {
     return;
   }
   auto& impl = *state_->impl;
+  const auto held = impl.guard();
   if (--impl.sessions > 0) {
     return;
   }
@@ -836,6 +949,24 @@ ConceptStore::Writer ConceptStore::writer() {
   // may leave a store to import again; a crashed process cannot, the journal rolls it back).
   // SQLite takes this setting outside transactions only: the store is looked at before and again
   // inside the writer's transaction (another process may have filled it in between).
+  if (!impl_->layout.roots) {
+    // A version 2 or 3 store gets the root columns and indexes before its first write, in a
+    // transaction of its own (another process may have upgraded it since it was opened).
+    impl_->db.exec("BEGIN IMMEDIATE");
+    try {
+      auto layout = schema::open(impl_->db, impl_->file, true);
+      layout = schema::upgrade(impl_->db, layout);
+      impl_->db.exec("COMMIT");
+      impl_->layout = layout;
+    } catch (const Error&) {
+      try {
+        impl_->db.exec("ROLLBACK");
+      } catch (const Error&) {
+        // Nothing else to undo: the upgrade was not committed.
+      }
+      throw;
+    }
+  }
   const bool wasEmpty = isEmpty();
   impl_->db.exec(wasEmpty ? "PRAGMA synchronous = OFF" : "PRAGMA synchronous = NORMAL");
   impl_->db.exec("BEGIN IMMEDIATE");
@@ -850,7 +981,7 @@ ConceptStore::Writer ConceptStore::writer() {
   if (impl_->bulk) {
     impl_->hotStatements.clear();  // prepared statements may refer to the dropped indexes
     impl_->statements.clear();
-    impl_->db.exec(kDropIndexes);
+    impl_->db.exec(schema::kDropIndexes);
     impl_->db.exec("PRAGMA threads = 2");  // the index builds of settle() sort on two threads
     // A page cache of 32 MiB instead of the store's 512 MiB while an empty store is filled: new
     // pages go to the file as the cache fills and their buffers are used again, instead of
@@ -898,8 +1029,9 @@ bool ConceptStore::Writer::bulk() const {
 }
 
 void ConceptStore::Writer::addConcept(std::int64_t id, std::string_view uri, std::string_view term,
-                                      std::string_view language, std::string_view norm) {
-  state_->impl->addConceptWithId(id, uri, term, language, norm);
+                                      std::string_view language, std::string_view norm,
+                                      std::int64_t root) {
+  state_->impl->addConceptWithId(id, uri, term, language, norm, root);
 }
 
 void ConceptStore::Writer::addEdge(const Edge& edge, std::int64_t startId, std::int64_t endId) {
@@ -907,7 +1039,8 @@ void ConceptStore::Writer::addEdge(const Edge& edge, std::int64_t startId, std::
     throw StateError("addEdge() is for writers into an empty store",
                      Location(state_->impl->file.string()));
   }
-  state_->impl->addWithIds(edge, startId, endId);
+  const auto& impl = *state_->impl;
+  state_->impl->addWithIds(edge, impl.givenConcept(startId), impl.givenConcept(endId));
 }
 
 void ConceptStore::Writer::record(const ImportRecord& r) {
@@ -929,19 +1062,20 @@ std::uint64_t ConceptStore::Writer::settle() {
   }
   impl.bulk = false;
   impl.externalIds = false;
+  impl.rootById = {};
   impl.hotStatements.clear();
   impl.statements.clear();
   std::uint64_t copies = 0;
   try {
-    impl.db.exec(kCreateKey);
+    impl.db.exec(schema::kCreateKey);
   } catch (const InputError&) {
     // The input held an edge more than once (a failed statement leaves the transaction as it was).
-    impl.db.exec(kDeleteLaterCopies);
+    impl.db.exec(schema::kDeleteLaterCopies);
     copies = static_cast<std::uint64_t>(impl.db.changes());
     impl.db.exec("DROP INDEX edges_key");
-    impl.db.exec(kCreateKey);
+    impl.db.exec(schema::kCreateKey);
   }
-  impl.db.exec(kCreateSecondary);
+  impl.db.exec(schema::kCreateSecondary);
   return copies;
 }
 

@@ -221,6 +221,7 @@ namespace {
 // A concept first seen in this batch, when the reading thread keeps the ids (empty store).
 struct NewConcept {
   std::int64_t id = 0;
+  std::int64_t root = 0;  // the first id of its term
   std::string uri, term, language, norm;
 };
 
@@ -316,11 +317,17 @@ class Interner {
     c.term.assign(std::string_view(uri).substr(
         0, textEnd == std::string_view::npos ? uri.size() : textEnd + 3));
     c.norm = normaliser_.normaliseUri(uri);
+    c.root = roots_.find(c.term);
+    if (c.root == 0) {
+      c.root = id;
+      roots_.put(c.term, id);
+    }
     return id;
   }
 
  private:
   ConceptIds ids_;
+  ConceptIds roots_;  // term -> the id of its first concept
   ConceptNormaliser normaliser_;
 };
 
@@ -426,7 +433,7 @@ ImportReport importDump(ConceptStore& store, const std::filesystem::path& file,
       if (interner) {
         for (std::size_t i = 0; i < batch->newConcepts; ++i) {
           const auto& c = batch->concepts[i];
-          writer.addConcept(c.id, c.uri, c.term, c.language, c.norm);
+          writer.addConcept(c.id, c.uri, c.term, c.language, c.norm, c.root);
         }
         for (std::size_t i = 0; i < batch->count; ++i) {
           writer.addEdge(batch->edges[i], batch->ids[i].first, batch->ids[i].second);

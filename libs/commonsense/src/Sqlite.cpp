@@ -106,6 +106,9 @@ Database::Database(const std::filesystem::path& file, bool readOnly) {
     throw SystemError(message, Location(file.string()));
   }
   sqlite3_extended_result_codes(raw, 1);
+  // Another connection's lock (a reader's shared lock, a writer's commit) is waited for instead
+  // of failing at once.
+  sqlite3_busy_timeout(raw, kBusyTimeoutMs);
 }
 
 void Database::exec(std::string_view sql) {

@@ -43,6 +43,9 @@ class Statement {
   std::unique_ptr<sqlite3_stmt, Finalize> stmt_;
 };
 
+// How long a statement waits for another connection's lock before it fails.
+constexpr int kBusyTimeoutMs = 10000;
+
 class Database {
  public:
   Database(const std::filesystem::path& file, bool readOnly);

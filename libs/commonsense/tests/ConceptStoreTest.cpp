@@ -280,8 +280,8 @@ TEST(DumpImport, BulkWritersTakeConceptIdsFromTheImporterOnly) {
   {
     auto writer = store.writer();
     ASSERT_TRUE(writer.bulk());
-    writer.addConcept(1, e.start, e.start, "en", e.start);
-    writer.addConcept(2, e.end, e.end, "en", e.end);
+    writer.addConcept(1, e.start, e.start, "en", e.start, 1);
+    writer.addConcept(2, e.end, e.end, "en", e.end, 2);
     writer.addEdge(e, 1, 2);
     EXPECT_THROW(writer.add(e), StateError);  // its concept ids would not know 1 and 2
     writer.commit();

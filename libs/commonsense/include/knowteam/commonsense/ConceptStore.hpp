@@ -92,8 +92,9 @@ class ConceptStore {
     // the order of addConcept(), and edges name their concepts by these ids. Using add() before
     // settle() after addConcept(), or these when bulk() is false, throws StateError.
     bool bulk() const;
+    // `root` is the smallest id of a concept of the same term (`id` for a term's first concept).
     void addConcept(std::int64_t id, std::string_view uri, std::string_view term,
-                    std::string_view language, std::string_view norm);
+                    std::string_view language, std::string_view norm, std::int64_t root);
     void addEdge(const Edge& edge, std::int64_t startId, std::int64_t endId);
     // Builds the indexes a writer into an empty store postponed and deletes the later copies of
     // edges that were added more than once; returns how many it deleted (0 for other writers).
