@@ -7,6 +7,7 @@
 #include <memory>
 #include <unistd.h>
 
+#include "knowteam/net/MessagePool.hpp"
 #include "knowteam/net/Publisher.hpp"
 #include "knowteam/net/Subscriber.hpp"
 #include "net_rtt.capnp.h"
@@ -62,13 +63,14 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   sub.connect(ping ? e.echoPublishes : e.pingPublishes);
   sub.subscribe(ping ? "pong" : "ping");
 
-  // Each message is built in a builder of its own and moved into publish(): the publisher then
-  // sends large ones straight from the builder's segments (no copy) and frees the builder when
-  // ZeroMQ is done with it; small ones it copies into one frame. What an application sending
-  // large messages does (docs/USER_GUIDE.md).
+  // Each message is built in a builder of its own from a pool that reuses their memory, and moved
+  // into publish(): the publisher sends large ones straight from the builder's segments (no
+  // copy) and the builder goes back to the pool when ZeroMQ is done with it; small ones are
+  // copied into one frame. What an application sending large messages does (docs/USER_GUIDE.md).
+  net::MessagePool pool;
   if (!ping) {
     sub.on<Ping>([&](const net::MessageInfo&, Ping::Reader in) {
-      auto reply = std::make_unique<capnp::MallocMessageBuilder>();
+      auto reply = pool.make();
       reply->setRoot(in);  // a real echo reads the message and builds its answer
       pub.publish<Ping>("pong", std::move(reply));
     });
@@ -82,7 +84,7 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   return runPing(
       options,
       [&](std::uint32_t id, std::size_t ints) {
-        auto message = std::make_unique<capnp::MallocMessageBuilder>();
+        auto message = pool.make();
         auto p = message->initRoot<Ping>();
         p.setId(id);
         auto payload = p.initPayload(static_cast<unsigned>(ints));

@@ -18,6 +18,7 @@ knowteam_add_library(net
     src/DropReason.cpp
     src/Envelope.cpp
     src/FramePool.cpp
+    src/MessagePool.cpp
     src/PgmEnvironment.cpp
     src/Publisher.cpp
     src/SchemaNames.cpp

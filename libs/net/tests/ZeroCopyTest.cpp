@@ -11,6 +11,7 @@
 
 #include "NetTestSupport.hpp"
 #include "knowteam/core/Error.hpp"
+#include "knowteam/net/MessagePool.hpp"
 #include "knowteam/net/Publisher.hpp"
 #include "knowteam/net/Subscriber.hpp"
 #include "knowteam/net/test/TestMessages.capnp.h"
@@ -185,6 +186,72 @@ TEST(ZeroCopySubscriber, DropsBrokenMultiFrameMessagesWhole) {
   ASSERT_TRUE(after.waitFor(1));
   sub.stop();
   EXPECT_EQ(sub.counters().droppedFor(DropReason::Corrupt) - before, 3u);
+}
+
+}  // namespace
+}  // namespace knowteam::net
+
+namespace knowteam::net {
+namespace {
+
+// A pool's builders reuse their buffers, zeroed, and travel like any moved-in builder.
+TEST(MessagePool, BuffersComeBackZeroedAndAreReused) {
+  MessagePool pool;
+  const capnp::byte* first = nullptr;
+  {
+    auto builder = pool.make();
+    auto payload = builder->initRoot<net::test::Greeting>().initPayload(300 * 1024);
+    std::memset(payload.begin(), 0xab, payload.size());
+    first = payload.begin();
+  }
+  EXPECT_EQ(pool.idleBuffers(), 2u);  // the first segment and the payload's
+  auto again = pool.make();
+  auto payload = again->initRoot<net::test::Greeting>().initPayload(300 * 1024);
+  EXPECT_EQ(payload.begin(), first);  // the same memory
+  bool zero = true;
+  for (const capnp::byte b : payload) {
+    zero = zero && b == 0;
+  }
+  EXPECT_TRUE(zero);
+}
+
+TEST(MessagePool, PooledBuildersArriveWhole) {
+  Context context;
+  MessagePool pool;
+  Publisher pub(context);
+  const std::string endpoint = pub.bind("tcp://127.0.0.1:*");
+  test::Inbox<std::size_t> sizes;
+  Subscriber sub(context);
+  sub.on<net::test::Greeting>([&](const MessageInfo&, net::test::Greeting::Reader g) {
+    const auto p = g.getPayload();
+    bool intact = true;
+    for (std::size_t i = 0; i < p.size() && intact; ++i) {
+      intact = p[i] == static_cast<capnp::byte>(i % 251);
+    }
+    sizes.push(intact ? p.size() : 0);
+  });
+  sub.connect(endpoint);
+  sub.subscribe("big");
+  sub.start();
+  auto send = [&](std::size_t bytes) {
+    auto builder = pool.make();
+    auto p = builder->initRoot<net::test::Greeting>().initPayload(static_cast<unsigned>(bytes));
+    for (std::size_t i = 0; i < bytes; ++i) {
+      p[static_cast<unsigned>(i)] = static_cast<capnp::byte>(i % 251);
+    }
+    pub.publish<net::test::Greeting>("big", std::move(builder));
+  };
+  ASSERT_TRUE(test::primeUntil([&] { send(10); },
+                               [&](std::chrono::milliseconds t) { return sizes.waitFor(1, t); }));
+  const std::size_t before = sizes.size();
+  for (const std::size_t bytes : {200 * 1024, 100, 1024 * 1024, 200 * 1024}) {
+    send(bytes);
+  }
+  ASSERT_TRUE(sizes.waitFor(before + 4));
+  sub.stop();
+  const auto items = sizes.items();
+  EXPECT_EQ(std::vector<std::size_t>(items.end() - 4, items.end()),
+            (std::vector<std::size_t>{200 * 1024, 100, 1024 * 1024, 200 * 1024}));
 }
 
 }  // namespace
