@@ -36,7 +36,7 @@ LiveMonitor::LiveMonitor()
         for (auto id : m.getAgentIdsWithMe())
           team.push_back(id);
         a["team"] = std::move(team);
-        changed();
+        changes_.changed();
       });
   subscriber_->on<schema::PlanTreeInfo>(
       [this](const net::MessageInfo&, schema::PlanTreeInfo::Reader m) {
@@ -50,7 +50,7 @@ LiveMonitor::LiveMonitor()
           eps.push_back(id);
         a["stateIds"] = std::move(states);
         a["succeededEntryPoints"] = std::move(eps);
-        changed();
+        changes_.changed();
       });
   subscriber_->on<schema::AgentAnnouncement>(
       [this](const net::MessageInfo&, schema::AgentAnnouncement::Reader m) {
@@ -58,13 +58,13 @@ LiveMonitor::LiveMonitor()
         auto& a = agent(m.getSenderId());
         a["name"] = std::string(m.getSenderName().cStr());
         a["roleId"] = m.getRoleId();
-        changed();
+        changes_.changed();
       });
   subscriber_->on<schema::RoleSwitch>(
       [this](const net::MessageInfo&, schema::RoleSwitch::Reader m) {
         std::lock_guard lock(mutex_);
         agent(m.getSenderId())["roleId"] = m.getRoleId();
-        changed();
+        changes_.changed();
       });
 }
 
@@ -101,11 +101,6 @@ json& LiveMonitor::agent(std::uint64_t id) {
   return it->second;
 }
 
-void LiveMonitor::changed() {
-  ++version_;
-  cv_.notify_all();
-}
-
 json LiveMonitor::snapshot() const {
   std::lock_guard lock(mutex_);
   json agents = json::array();
@@ -113,27 +108,25 @@ json LiveMonitor::snapshot() const {
     (void)id;
     agents.push_back(a);
   }
-  return {{"version", version_}, {"addresses", addresses_}, {"agents", std::move(agents)}};
+  return {
+      {"version", changes_.version()}, {"addresses", addresses_}, {"agents", std::move(agents)}};
 }
 
 std::uint64_t LiveMonitor::version() const {
   std::lock_guard lock(mutex_);
-  return version_;
+  return changes_.version();
 }
 
 std::uint64_t LiveMonitor::waitNewer(std::uint64_t seen, std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
-  cv_.wait_for(lock, timeout, [&] { return version_ > seen || closed_; });
-  return version_;
+  return changes_.waitNewer(lock, seen, timeout);
 }
 
 void LiveMonitor::close() {
   {
     std::lock_guard lock(mutex_);
-    if (closed_)
+    if (!changes_.close())
       return;
-    closed_ = true;
-    cv_.notify_all();
   }
   if (subscriber_ && subscriber_->running())
     subscriber_->stop();

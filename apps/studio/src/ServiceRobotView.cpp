@@ -205,20 +205,13 @@ void ServiceRobotView::start() {
 void ServiceRobotView::close() {
   {
     std::lock_guard lock(mutex_);
-    if (closed_)
+    if (!changes_.close())
       return;
-    closed_ = true;
-    cv_.notify_all();
   }
   if (subscriber_ && subscriber_->running())
     subscriber_->stop();
   if (dialogue_)
     dialogue_->stop();
-}
-
-void ServiceRobotView::changed() {
-  ++version_;
-  cv_.notify_all();
 }
 
 void ServiceRobotView::apply(const sr::Perception& p, std::uint64_t tick) {
@@ -272,7 +265,7 @@ void ServiceRobotView::apply(const sr::Perception& p, std::uint64_t tick) {
     }
   }
   if (change)
-    changed();
+    changes_.changed();
 }
 
 void ServiceRobotView::apply(const sr::Event& e) {
@@ -308,7 +301,7 @@ void ServiceRobotView::apply(const sr::Event& e) {
         }
       },
       e.body);
-  changed();
+  changes_.changed();
 }
 
 void ServiceRobotView::apply(const sr::WorldState& s) {
@@ -328,7 +321,7 @@ void ServiceRobotView::apply(const sr::WorldState& s) {
   tasks_.clear();
   for (const auto& t : s.tasks)
     tasks_[t.id] = t;
-  changed();
+  changes_.changed();
 }
 
 json ServiceRobotView::map() const {
@@ -378,7 +371,7 @@ json ServiceRobotView::snapshot() const {
     doors.push_back({{"id", id}, {"x", d.cell.x}, {"y", d.cell.y}, {"open", d.open}});
   for (const auto& [id, t] : tasks_)
     tasks.push_back(taskJson(t));
-  return {{"version", version_},
+  return {{"version", changes_.version()},
           {"tick", tick_},
           {"connect", options_.connect},
           {"commands", options_.commands},
@@ -394,8 +387,7 @@ json ServiceRobotView::snapshot() const {
 std::uint64_t ServiceRobotView::waitNewer(std::uint64_t seen,
                                           std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
-  cv_.wait_for(lock, timeout, [&] { return version_ > seen || closed_; });
-  return version_;
+  return changes_.waitNewer(lock, seen, timeout);
 }
 
 json ServiceRobotView::say(const std::string& line) {
@@ -464,7 +456,7 @@ json ServiceRobotView::say(const std::string& line) {
                     {"command", line},
                     {"accepted", out.value("accepted", false)},
                     {"reason", out.value("reason", std::string())}});
-    changed();
+    changes_.changed();
   }
   return out;
 }

@@ -132,18 +132,11 @@ void WumpusView::start() {
 void WumpusView::close() {
   {
     std::lock_guard lock(mutex_);
-    if (closed_)
+    if (!changes_.close())
       return;
-    closed_ = true;
-    cv_.notify_all();
   }
   if (subscriber_ && subscriber_->running())
     subscriber_->stop();
-}
-
-void WumpusView::changed() {
-  ++version_;
-  cv_.notify_all();
 }
 
 void WumpusView::agentSeen(int agentId, const Status& status, const Sensed& sensed,
@@ -157,21 +150,21 @@ void WumpusView::agentSeen(int agentId, const Status& status, const Sensed& sens
     while (actions_.size() > kKeptActions)
       actions_.pop_front();
   }
-  changed();
+  changes_.changed();
 }
 
 void WumpusView::turnOf(int agentId, std::uint64_t turn) {
   std::lock_guard lock(mutex_);
   whoseTurn_ = agentId;
   turn_ = turn;
-  changed();
+  changes_.changed();
 }
 
 void WumpusView::over(bool solved, std::uint64_t turns, std::uint32_t leftWithGold) {
   std::lock_guard lock(mutex_);
   over_ = {{"solved", solved}, {"turns", turns}, {"leftWithGold", leftWithGold}};
   whoseTurn_ = 0;
-  changed();
+  changes_.changed();
 }
 
 json WumpusView::snapshot() const {
@@ -196,16 +189,21 @@ json WumpusView::snapshot() const {
                        {"stench", p.stench},
                        {"glitter", p.glitter}});
   }
-  return {{"version", version_}, {"connect", options_.connect}, {"size", size_},
-          {"turn", turn_},       {"whoseTurn", whoseTurn_},     {"agents", agents},
-          {"visited", visited},  {"actions", json(actions_)},   {"over", over_},
+  return {{"version", changes_.version()},
+          {"connect", options_.connect},
+          {"size", size_},
+          {"turn", turn_},
+          {"whoseTurn", whoseTurn_},
+          {"agents", agents},
+          {"visited", visited},
+          {"actions", json(actions_)},
+          {"over", over_},
           {"world", world_}};
 }
 
 std::uint64_t WumpusView::waitNewer(std::uint64_t seen, std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
-  cv_.wait_for(lock, timeout, [&] { return version_ > seen || closed_; });
-  return version_;
+  return changes_.waitNewer(lock, seen, timeout);
 }
 
 }  // namespace knowteam::studio

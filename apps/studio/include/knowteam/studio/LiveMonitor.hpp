@@ -3,13 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include "knowteam/studio/ChangeSignal.hpp"
 
 namespace knowteam::net {
 class Context;
@@ -44,16 +45,13 @@ class LiveMonitor {
 
  private:
   nlohmann::json& agent(std::uint64_t id);
-  void changed();
 
   std::unique_ptr<net::Context> context_;
   std::unique_ptr<net::Subscriber> subscriber_;
   std::vector<std::string> addresses_;
   mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
+  mutable ChangeSignal changes_;
   std::map<std::uint64_t, nlohmann::json> agents_;
-  std::uint64_t version_ = 0;
-  bool closed_ = false;
 };
 
 }  // namespace knowteam::studio

@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
@@ -22,6 +21,8 @@
 namespace knowteam {
 class SystemClock;
 }
+#include "knowteam/studio/ChangeSignal.hpp"
+
 namespace knowteam::dialogue {
 class DialogueAgent;
 }
@@ -86,7 +87,6 @@ class ServiceRobotView {
   void apply(const servicerobots::WorldState& s);
 
  private:
-  void changed();
   nlohmann::json say(const std::string& line);
 
   ServiceRobotViewOptions options_;
@@ -98,16 +98,14 @@ class ServiceRobotView {
   std::unique_ptr<dialogue::DialogueAgent> dialogue_;
   std::map<std::string, std::uint64_t> robotIds_;  // by name
   mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
+  mutable ChangeSignal changes_;
   std::map<int, servicerobots::Agent> agents_;
   std::map<int, servicerobots::Cup> cups_;
   std::map<int, servicerobots::Door> doors_;
   std::map<int, servicerobots::TransportTask> tasks_;
   std::deque<nlohmann::json> completed_, taught_, results_;
   std::uint64_t tick_ = 0;
-  std::uint64_t version_ = 0;
   std::uint64_t nextCommandId_ = 1;
-  bool closed_ = false;
 };
 
 }  // namespace knowteam::studio

@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
@@ -13,6 +12,8 @@
 #include <optional>
 #include <string>
 #include <utility>
+
+#include "knowteam/studio/ChangeSignal.hpp"
 
 namespace knowteam::net {
 class Context;
@@ -61,23 +62,19 @@ class WumpusView {
   void over(bool solved, std::uint64_t turns, std::uint32_t leftWithGold);
 
  private:
-  void changed();
-
   WumpusViewOptions options_;
   nlohmann::json world_;  // null without a world file
   int size_ = 0;
   std::unique_ptr<net::Context> context_;
   std::unique_ptr<net::Subscriber> subscriber_;
   mutable std::mutex mutex_;
-  mutable std::condition_variable cv_;
+  mutable ChangeSignal changes_;
   std::map<int, Status> agents_;
   std::map<std::pair<int, int>, Sensed> visited_;
   std::deque<nlohmann::json> actions_;
   nlohmann::json over_;
   std::uint64_t turn_ = 0;
   int whoseTurn_ = 0;
-  std::uint64_t version_ = 0;
-  bool closed_ = false;
 };
 
 }  // namespace knowteam::studio
