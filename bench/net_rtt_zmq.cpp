@@ -3,6 +3,7 @@
 #include <capnp/message.h>
 #include <zmq.hpp>
 
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <unistd.h>
@@ -50,6 +51,9 @@ int runKnowTeam(const std::string& role, const std::string& transport, int argc,
   po.sendQueueLimit = kQueue;
   po.multicastRateKbps = kRateKbps;
   po.maxMessageBytes = 64u << 20;
+  // For measuring where one frame per segment starts to pay (docs/BENCHMARKS.md "net").
+  if (const char* minBytes = std::getenv("NET_RTT_ZERO_COPY_MIN"))
+    po.zeroCopyMinBytes = std::strtoull(minBytes, nullptr, 10);
   net::Publisher pub(context, po);
   net::SubscriberOptions so;
   so.receiveQueueLimit = kQueue;

@@ -30,8 +30,8 @@ struct PublisherOptions {
   int multicastRateKbps = 1000000;          // epgm/pgm/norm send rate (ZeroMQ's default: 100)
   // A message moved into publish() that is at least this large travels as one frame per
   // segment, straight from the builder's memory (no copy); smaller ones are copied into one
-  // frame, which costs less than more frames for them.
-  std::size_t zeroCopyMinBytes = 32 * 1024;
+  // frame (ZeroMQ copies frames below 8 KiB into its send batch anyway; docs/BENCHMARKS.md).
+  std::size_t zeroCopyMinBytes = 8 * 1024;
   std::optional<CurveKeyPair> curveTeamKey;  // encrypt; let in only holders of this team key
 };
 
