@@ -92,7 +92,8 @@ void Publisher::publishAs(std::string_view topic, std::uint64_t schemaId,
   }
   const std::size_t headBytes = segmentedHeadSize(topic, segments.size());
   const std::size_t size = headBytes + words * sizeof(capnp::word);
-  if (size < options_.zeroCopyMinBytes || segments.size() > Envelope::kMaxSegments) {
+  if (size < options_.zeroCopyMinBytes || segments.size() == 0 ||
+      segments.size() > Envelope::kMaxSegments) {
     publishAs(topic, schemaId, *message);
     return;
   }
