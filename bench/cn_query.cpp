@@ -6,6 +6,10 @@
 // and the same query through our ConceptNet-compatible REST server over loopback (what a
 // ConceptNet client, like the thesis's robots, pays; its default page is 20 as well).
 // Algorithm 2 (cup, room) and Algorithm 3 (thirsty) in full.
+// The store is opened read-only, as `cn query` and `cn serve` open it: such a store keeps the read
+// transaction of a query alone for the next one (LingeringRead, docs/formats/conceptnet.md), so
+// "alone" means one call with no ReadSession around it; the bare-SQL peer's "alone" starts a
+// transaction per statement (SQLite's autocommit).
 #include <httplib.h>
 #include <sqlite3.h>
 
