@@ -17,7 +17,9 @@ knowteam_add_library(commonsense
     src/RestServer.cpp
     src/SearchPath.cpp
     src/Sqlite.cpp
+    src/StoreQueries.cpp
     src/StoreSchema.cpp
+    src/StoreWriting.cpp
     src/TypicalLocationSearch.cpp
     src/WordNetImporter.cpp
   DEPS knowteam::core knowteam::kb nlohmann_json::nlohmann_json

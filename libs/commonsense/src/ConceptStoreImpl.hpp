@@ -1,0 +1,215 @@
+#pragma once
+
+// The state of an open ConceptStore, shared by ConceptStore.cpp (opening, sessions),
+// StoreQueries.cpp (reading) and StoreWriting.cpp (writing).
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "LingeringRead.hpp"
+#include "Sqlite.hpp"
+#include "StoreSchema.hpp"
+#include "knowteam/commonsense/ConceptNormaliser.hpp"
+#include "knowteam/commonsense/ConceptStore.hpp"
+#include "knowteam/core/Error.hpp"
+
+namespace knowteam::commonsense {
+
+namespace store {
+// 512 MiB of page cache: an import of the English part of the full dump stays in memory.
+inline constexpr const char* kCacheSize = "PRAGMA cache_size = -524288";
+inline constexpr const char* kBulkCacheSize = "PRAGMA cache_size = -32768";
+// A term's root: the smallest id of its concepts.
+inline constexpr const char* kRootOfTerm = "SELECT min(id) FROM concepts WHERE term = ?";
+}  // namespace store
+
+struct Concept {
+  std::int64_t id = 0;
+  std::int64_t root = 0;  // the smallest concept id of the same term
+};
+
+struct ConceptStore::Impl {
+  Impl(const std::filesystem::path& f, Mode m) : file(f), mode(m), db(f, m == Mode::ReadOnly) {}
+
+  std::filesystem::path file;
+  Mode mode;
+  sqlite::Database db;
+  ConceptNormaliser normaliser;
+  std::unordered_map<std::string, sqlite::Statement> statements;  // by SQL text
+  // Statements of the import path, keyed by the address of their (static) SQL text, so that the
+  // hot path does not hash SQL strings.
+  std::unordered_map<const char*, sqlite::Statement> hotStatements;
+  bool bulk = false;  // the open writer fills an empty store: secondary indexes come at commit
+  bool externalIds = false;  // the bulk writer's importer gives concept ids (addConcept)
+  schema::Layout layout;
+  // A read-only store keeps the read transaction of a query alone for the next (after db: it
+  // ends its transaction before the connection closes).
+  std::unique_ptr<LingeringRead> linger;
+
+  // Held by every use of the connection while a LingeringRead's thread may end its transaction.
+  std::unique_lock<std::mutex> guard() {
+    return linger ? linger->lock() : std::unique_lock<std::mutex>();
+  }
+  // Ids of rows that are committed or belong to the open writer; cleared on rollback.
+  std::unordered_map<std::string, std::int64_t> relationIds, datasetIds;
+  std::unordered_map<std::string, Concept> conceptIds;
+  std::unordered_map<std::string, std::int64_t> rootByTerm;  // the open writer's
+  std::vector<std::int64_t> rootById;  // by concept id, for a bulk writer's addConcept()
+  std::unordered_map<std::int64_t, std::string> relationNames, datasetNames;
+  // The last relation and dataset looked up: a dump is sorted by relation, so most edges hit.
+  std::pair<std::string, std::int64_t> lastRelation{"", 0}, lastDataset{"", 0};
+  bool writerOpen = false;
+  int sessions = 0;  // open ReadSessions that began the read transaction
+
+  void forgetIds() {
+    conceptIds.clear();
+    rootByTerm.clear();
+    rootById.clear();
+    relationIds.clear();
+    datasetIds.clear();
+    relationNames.clear();
+    datasetNames.clear();
+    relationByUri.clear();
+    uriById.clear();
+    rootByTermRead.clear();
+    lastRelation = {"", 0};
+    lastDataset = {"", 0};
+  }
+
+  sqlite::Statement& statement(const std::string& sql) {
+    auto it = statements.find(sql);
+    if (it == statements.end()) {
+      it = statements.emplace(sql, sqlite::Statement(db.get(), sql)).first;
+    }
+    it->second.reset();
+    return it->second;
+  }
+
+  // Every parameter of these is bound on each use, so bindings are not cleared.
+  sqlite::Statement& hot(const char* sql) {
+    auto it = hotStatements.find(sql);
+    if (it == hotStatements.end()) {
+      it = hotStatements.emplace(sql, sqlite::Statement(db.get(), sql)).first;
+    }
+    it->second.rewind();
+    return it->second;
+  }
+
+  void checkSchema() { layout = schema::open(db, file, mode == Mode::ReadWrite); }
+
+  // SQL for "this column holds one of the concepts that `given` names", binding its values.
+  std::string conceptCondition(const std::string& column, const std::string& given, bool normalised,
+                               std::vector<std::string>& binds);
+
+  // The URI of a relation or dataset id; the table is read again when an id is new.
+  const std::string& name(std::unordered_map<std::int64_t, std::string>& names, const char* table,
+                          std::int64_t id);
+
+  // The id of a relation URI (0: none); the table is read again when a URI is new.
+  std::int64_t relationIdOf(const std::string& uri);
+
+  // The (id, URI) of each concept that `given` names, as conceptCondition() matches them.
+  void resolve(const std::string& given, bool normalised,
+               std::vector<std::pair<std::int64_t, std::string>>& out);
+
+  // Makes the statements of one query one read transaction, unless one is open (a ReadSession
+  // or the writer's): each would otherwise take and drop SQLite's lock on its own.
+  class OneTransaction {
+   public:
+    explicit OneTransaction(Impl& impl) : impl_(impl) {
+      if (impl.sessions == 0 && !impl.writerOpen) {
+        if (impl.linger) {
+          impl.linger->begin();
+          kept_ = true;
+        } else {
+          impl.hot("BEGIN").step();
+          began_ = true;
+        }
+      }
+    }
+    ~OneTransaction() {
+      if (kept_) {
+        impl_.linger->keep();
+      } else if (began_) {
+        try {
+          impl_.hot("COMMIT").step();
+        } catch (const Error&) {
+          // Ending a read transaction cannot lose anything; the next BEGIN would say so.
+        }
+      }
+    }
+    OneTransaction(const OneTransaction&) = delete;
+    OneTransaction& operator=(const OneTransaction&) = delete;
+
+   private:
+    Impl& impl_;
+    bool began_ = false;
+    bool kept_ = false;  // the LingeringRead's transaction
+  };
+
+  // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query.
+  std::vector<Edge> runOneSide(const EdgeQuery& q, bool fromStart);
+
+  // Rel(c,_) or Rel(_,c) for a term without a sense: every sense's edges are one range of the
+  // root index, in the order of the page, so the page is one statement reading its own rows.
+  std::vector<Edge> runFromRoot(const EdgeQuery& q, bool fromStart, std::int64_t rel,
+                                const std::string& relUri, const std::string& term);
+
+  // The root of a term (0: no concept has it), remembered like concept URIs: a term's root, the
+  // smallest id of its concepts, stays once the term has one.
+  std::int64_t rootOfTerm(const std::string& term);
+
+  std::unordered_map<std::string, std::int64_t> rootByTermRead;
+
+  // The URI of a concept id into `out`, remembered up to kMaxRememberedUris ids (then the
+  // others are read each time: emptying a full memory would stall one query for milliseconds).
+  // Ids of rows a writer rolled back are forgotten (forgetIds()).
+  void conceptUriOf(std::int64_t id, std::string& out);
+
+  std::unordered_map<std::int64_t, std::string> uriById;
+
+  struct Ranked {
+    double weight;
+    std::int64_t id;
+    std::size_t owner;  // index into resolved
+  };
+  std::unordered_map<std::string, std::int64_t> relationByUri;
+  std::vector<std::pair<std::int64_t, std::string>> resolved;
+  std::vector<Ranked> ranked;
+  std::vector<std::pair<std::int64_t, std::int64_t>> shares;
+
+  std::vector<Edge> run(const EdgeQuery& q);
+
+  std::int64_t idOf(std::unordered_map<std::string, std::int64_t>& cache,
+                    std::pair<std::string, std::int64_t>& last, const char* table,
+                    const std::string& uri);
+
+  // The id of a concept URI, inserting the concept when it is new, and its root when it is new
+  // or was needed before (0 otherwise: a re-import of duplicates never needs it).
+  Concept& conceptId(const std::string& uri);
+
+  void needRoot(Concept& c);
+
+  // The root of a new concept `id` of `term`: the smallest id of the term, `id` if it is the
+  // term's first concept. A bulk writer's map holds every term of the store (concepts_term is
+  // dropped); other writers look up terms they have not seen.
+  std::int64_t rootOf(const std::string& term, std::int64_t id);
+
+  bool add(const Edge& e);
+
+  void addConceptWithId(std::int64_t id, std::string_view uri, std::string_view term,
+                        std::string_view language, std::string_view norm, std::int64_t root);
+
+  // The concept of an id given to addConcept().
+  Concept givenConcept(std::int64_t id) const;
+
+  bool addWithIds(const Edge& e, Concept start, Concept end);
+
+  std::vector<std::pair<std::string, std::uint64_t>> counts(const std::string& sql);
+};
+
+}  // namespace knowteam::commonsense
