@@ -1,10 +1,16 @@
 # Helpers every KnowTeam library, app, test and benchmark uses, so that warnings, sanitizers and
 # test labels are set in one place.
 
+# GCC 12 at -O3 (Release) reports std::string code inlined from libstdc++ as overlapping or
+# out-of-bounds memcpy (false positives, GCC bugs 105329, 105651); those three warnings are off
+# for that one combination only, so a Release build does not fail on them.
+set(_kt_gcc12_o3 "$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>,$<CONFIG:Release>>")
 set(KNOWTEAM_WARNINGS
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align
   -Wunused -Wmisleading-indentation -Wimplicit-fallthrough
-  $<$<CXX_COMPILER_ID:GNU>:-Wduplicated-cond -Wlogical-op>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wduplicated-cond -Wlogical-op>
+  $<${_kt_gcc12_o3}:-Wno-restrict> $<${_kt_gcc12_o3}:-Wno-stringop-overflow>
+  $<${_kt_gcc12_o3}:-Wno-array-bounds>)
 
 # Applies KnowTeam's compile options (warnings, -Werror, sanitizers) to one of its own targets.
 function(knowteam_target_options target)
