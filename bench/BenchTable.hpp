@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -73,8 +74,23 @@ class Table {
   std::vector<Case> cases_;
 };
 
-// Output directory: first argument, else build/bench relative to the working directory.
+// Output directory: first argument, else build/bench relative to the working directory. A first
+// argument that starts with '-' is an option, not a folder: --help / -h print where the usage is
+// written and exit 0, anything else is an error (exit 2), so no folder named like an option is
+// made.
 inline std::filesystem::path outputDir(int argc, char** argv) {
+  if (argc > 1 && argv[1][0] == '-') {
+    const std::string option = argv[1];
+    const std::string name = std::filesystem::path(argv[0]).filename().string();
+    const bool help = option == "--help" || option == "-h";
+    std::fprintf(help ? stdout : stderr,
+                 "%s%s: usage: %s [OUTDIR] [ARGS]: the results go to OUTDIR (default "
+                 "build/bench); ARGS are written at the top of bench/%s.cpp and in "
+                 "docs/BENCHMARKS.md\n",
+                 help ? "" : ("unknown option " + option + "; ").c_str(), name.c_str(),
+                 name.c_str(), name.c_str());
+    std::exit(help ? 0 : 2);
+  }
   return argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path("build/bench");
 }
 
