@@ -7,6 +7,7 @@
 #include "FramePool.hpp"
 #include "SegmentFrames.hpp"
 #include "Sockets.hpp"
+#include "TsanHandOff.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/net/Envelope.hpp"
 
@@ -70,6 +71,7 @@ void Publisher::publishAs(std::string_view topic, std::uint64_t schemaId,
                  std::span(static_cast<std::byte*>(frame.data()), size));
   // PUB never blocks: a subscriber whose queue is full misses the message (its sequence gap
   // counts it as lost); EAGAIN only comes when ZeroMQ cannot take it at all.
+  detail::handOffRelease();
   if (socket_.send(frame, zmq::send_flags::dontwait)) {
     ++counters_.sent;
     counters_.bytes += size;
@@ -109,6 +111,7 @@ void Publisher::publishAs(std::string_view topic, std::uint64_t schemaId,
     frames.push_back(detail::referenceSegment(segment, owner));
   }
   // A PUB socket takes every part of a message it took the first of.
+  detail::handOffRelease();
   bool sent = true;
   for (std::size_t i = 0; i < frames.size() && sent; ++i) {
     const auto flags = i + 1 < frames.size() ? zmq::send_flags::dontwait | zmq::send_flags::sndmore

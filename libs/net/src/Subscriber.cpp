@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "Sockets.hpp"
+#include "TsanHandOff.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/net/Envelope.hpp"
 
@@ -202,6 +203,7 @@ std::size_t Subscriber::drain(std::size_t maxMessages) {
            fmt::format("a message of more than {} frames", Envelope::kMaxSegments + 1));
       continue;
     }
+    detail::handOffAcquire();
     handle(std::span<const zmq::message_t>(frames.data(), count));
   }
   return taken;

@@ -95,9 +95,13 @@ TEST(Curve, OnlyHoldersOfTheTeamKeyReceive) {
   while (n <= last) {
     send(pub, n++);
   }
-  ASSERT_TRUE(memberInbox.inbox.waitFor(51));
-  ASSERT_TRUE(ipcInbox.inbox.waitFor(51));
-  EXPECT_EQ(memberInbox.inbox.items().back(), last);
+  // One connection delivers in order, so the last number arriving means all before it did (the
+  // inboxes may also hold probes from the priming, however many that took).
+  const auto gotLast = [last](const std::vector<std::uint32_t>& items) {
+    return !items.empty() && items.back() == last;
+  };
+  ASSERT_TRUE(memberInbox.inbox.waitUntil(gotLast));
+  ASSERT_TRUE(ipcInbox.inbox.waitUntil(gotLast));
   // The members have everything up to the last message; the others have nothing at all.
   member.stop();
   wrongTeam.stop();

@@ -28,6 +28,12 @@ class Inbox {
     std::unique_lock lock(mutex_);
     return changed_.wait_for(lock, timeout, [&] { return items_.size() >= n; });
   }
+  // True when `holds(items)` became true within the timeout.
+  template <typename Predicate>
+  bool waitUntil(Predicate holds, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, timeout, [&] { return holds(items_); });
+  }
   std::vector<T> items() const {
     std::lock_guard lock(mutex_);
     return items_;
