@@ -109,6 +109,10 @@ struct ConceptStore::Impl {
   const std::string& name(std::unordered_map<std::int64_t, std::string>& names, const char* table,
                           std::int64_t id);
 
+  // Reads an edge's URI (NULL: rebuilt from its relation and concepts, which must be set), then
+  // its dataset, license, sources and surface texts from consecutive columns.
+  void readDetails(sqlite::Statement& row, int uriColumn, int datasetColumn, Edge& e);
+
   // The id of a relation URI (0: none); the table is read again when a URI is new.
   std::int64_t relationIdOf(const std::string& uri);
 

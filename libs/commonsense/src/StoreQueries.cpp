@@ -113,6 +113,23 @@ const std::string& ConceptStore::Impl::name(std::unordered_map<std::int64_t, std
 }
 
 // The id of a relation URI (0: none); the table is read again when a URI is new.
+void ConceptStore::Impl::readDetails(sqlite::Statement& row, int uriColumn, int datasetColumn,
+                                     Edge& e) {
+  if (row.isNull(uriColumn)) {
+    e.uri = assertionUri(e.rel, e.start, e.end);
+  } else {
+    row.text(uriColumn, e.uri);
+  }
+  if (!row.isNull(datasetColumn)) {
+    e.dataset = name(datasetNames, "datasets", row.integer(datasetColumn));
+  }
+  row.text(datasetColumn + 1, e.license);
+  row.text(datasetColumn + 2, e.sources);
+  row.text(datasetColumn + 3, e.surfaceText);
+  row.text(datasetColumn + 4, e.surfaceStart);
+  row.text(datasetColumn + 5, e.surfaceEnd);
+}
+
 std::int64_t ConceptStore::Impl::relationIdOf(const std::string& uri) {
   if (auto it = relationByUri.find(uri); it != relationByUri.end()) {
     return it->second;
@@ -221,19 +238,7 @@ std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromSt
       e.weight = rows.real(1);
       (fromStart ? e.start : e.end) = resolved[i].second;
       conceptUriOf(rows.integer(9), fromStart ? e.end : e.start);
-      if (rows.isNull(2)) {
-        e.uri = assertionUri(e.rel, e.start, e.end);
-      } else {
-        rows.text(2, e.uri);
-      }
-      if (!rows.isNull(3)) {
-        e.dataset = name(datasetNames, "datasets", rows.integer(3));
-      }
-      rows.text(4, e.license);
-      rows.text(5, e.sources);
-      rows.text(6, e.surfaceText);
-      rows.text(7, e.surfaceStart);
-      rows.text(8, e.surfaceEnd);
+      readDetails(rows, 2, 3, e);
     }
     rows.rewind();
   }
@@ -286,19 +291,7 @@ std::vector<Edge> ConceptStore::Impl::runFromRoot(const EdgeQuery& q, bool fromS
       lastNear = near;
     }
     conceptUriOf(rows.integer(fromStart ? 9 : 8), fromStart ? e.end : e.start);
-    if (rows.isNull(1)) {
-      e.uri = assertionUri(e.rel, e.start, e.end);
-    } else {
-      rows.text(1, e.uri);
-    }
-    if (!rows.isNull(2)) {
-      e.dataset = name(datasetNames, "datasets", rows.integer(2));
-    }
-    rows.text(3, e.license);
-    rows.text(4, e.sources);
-    rows.text(5, e.surfaceText);
-    rows.text(6, e.surfaceStart);
-    rows.text(7, e.surfaceEnd);
+    readDetails(rows, 1, 2, e);
   }
   rows.rewind();
   return edges;
@@ -409,20 +402,8 @@ std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
     e.rel = name(relationNames, "relations", s.integer(1));
     s.text(2, e.start);
     s.text(3, e.end);
-    if (s.isNull(0)) {
-      e.uri = assertionUri(e.rel, e.start, e.end);
-    } else {
-      s.text(0, e.uri);
-    }
     e.weight = s.real(4);
-    if (!s.isNull(5)) {
-      e.dataset = name(datasetNames, "datasets", s.integer(5));
-    }
-    s.text(6, e.license);
-    s.text(7, e.sources);
-    s.text(8, e.surfaceText);
-    s.text(9, e.surfaceStart);
-    s.text(10, e.surfaceEnd);
+    readDetails(s, 0, 5, e);
   }
   s.reset();
   return edges;
