@@ -114,6 +114,10 @@ TEST(LiveRobot, AHumansCommandOverTheMiddlewareIsCarriedOutAndTheMonitorSeesTheE
   EXPECT_TRUE(commandReply->accepted) << commandReply->reason;
   EXPECT_EQ(commandReply->reason, "queued as task 1");
   EXPECT_EQ(completed, 1) << "after " << round << " rounds, activity " << robot.robot().activity();
+  // The loop ends on the simulator's own event; the robot hears of it over the middleware a
+  // little later (bounded wait, no sleeps).
+  for (int i = 0; i < 1000 && robot.tasksCompleted() == 0; ++i)
+    robot.poll(1ms);
   EXPECT_EQ(robot.tasksCompleted(), 1u);
   EXPECT_EQ(robot.robot().knowledge().priorities().at(RoomType::Office), 100000);
   // The monitor heard who the robot is and where its engine is (bounded wait, no sleeps).
