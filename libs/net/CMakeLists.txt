@@ -17,6 +17,7 @@ knowteam_add_library(net
     src/Decoder.cpp
     src/DropReason.cpp
     src/Envelope.cpp
+    src/BufferPool.cpp
     src/FramePool.cpp
     src/MessagePool.cpp
     src/PgmEnvironment.cpp

@@ -1,42 +1,22 @@
 #include "FramePool.hpp"
 
-#include <algorithm>
-#include <bit>
-
 namespace knowteam::net::detail {
 
 zmq::message_t FramePool::make(std::size_t size) {
   if (size < kMinPooledBytes) {
     return zmq::message_t(size);
   }
-  Buffer buffer;
-  {
-    std::lock_guard lock(state_->mutex);
-    auto& idle = state_->idle;
-    const auto fit =
-        std::find_if(idle.begin(), idle.end(), [&](const Buffer& b) { return b.capacity >= size; });
-    if (fit != idle.end()) {
-      buffer = std::move(*fit);
-      idle.erase(fit);
-    }
-  }
-  if (!buffer.data) {
-    buffer.capacity = std::bit_ceil(size);
-    buffer.data = std::make_unique_for_overwrite<std::byte[]>(buffer.capacity);
-  }
   // ZeroMQ's C API takes ownership through a raw hint pointer; release() takes it back.
-  auto lease = std::make_unique<Lease>(Lease{state_, std::move(buffer)});
+  auto lease = std::make_unique<Lease>(Lease{pool_, pool_->take(size)});
   void* data = lease->buffer.data.get();
-  return zmq::message_t(data, size, &FramePool::release, lease.release());
+  zmq::message_t frame(data, size, &FramePool::release, lease.get());
+  (void)lease.release();  // the frame owns it now (the constructor throws before taking it)
+  return frame;
 }
 
 void FramePool::release(void* /*data*/, void* hint) {
   std::unique_ptr<Lease> lease(static_cast<Lease*>(hint));
-  std::lock_guard lock(lease->state->mutex);
-  auto& idle = lease->state->idle;
-  if (idle.size() < kMaxIdleBuffers) {
-    idle.push_back(std::move(lease->buffer));
-  }
+  lease->pool->give(std::move(lease->buffer), 0);
 }
 
 }  // namespace knowteam::net::detail
