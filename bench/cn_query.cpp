@@ -23,6 +23,7 @@
 #include "BenchTable.hpp"
 #include "knowteam/commonsense/AssistanceSearch.hpp"
 #include "knowteam/commonsense/ConceptStore.hpp"
+#include "knowteam/commonsense/ConceptUri.hpp"
 #include "knowteam/commonsense/DumpImporter.hpp"
 #include "knowteam/commonsense/RestServer.hpp"
 #include "knowteam/commonsense/TypicalLocationSearch.hpp"
@@ -153,34 +154,43 @@ int main(int argc, char** argv) {
   };
 
   // Peer 1: bare SQL on ids resolved beforehand, on a connection of its own with the store's
-  // memory map.
+  // memory map: the term's root, and the concept's id when the URI names a sense (the query then
+  // matches that sense only, where ours also matches the senses below it).
   sqlite3* raw = nullptr;
   sqlite3_open_v2(db.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
   sqlite3_exec(raw, "PRAGMA mmap_size = 4294967296", nullptr, nullptr, nullptr);
-  std::vector<std::pair<std::int64_t, std::int64_t>> ids;
+  struct Resolved {
+    std::int64_t root, id, rel;
+  };
+  std::vector<Resolved> ids;
   {
     sqlite3_stmt* s = nullptr;
     sqlite3_prepare_v2(raw,
-                       "SELECT (SELECT id FROM concepts WHERE uri = ?), "
-                       "(SELECT id FROM relations WHERE uri = ?)",
+                       "SELECT (SELECT min(id) FROM concepts WHERE term = ?1), "
+                       "(SELECT id FROM concepts WHERE uri = ?2 AND ?2 <> ?1), "
+                       "(SELECT id FROM relations WHERE uri = ?3)",
                        -1, &s, nullptr);
     for (const auto& [rel, c] : pairs) {
-      sqlite3_bind_text(s, 1, c.c_str(), -1, SQLITE_TRANSIENT);
-      sqlite3_bind_text(s, 2, rel.c_str(), -1, SQLITE_TRANSIENT);
+      const auto term = cs::ConceptUri::parse(c)->term();
+      sqlite3_bind_text(s, 1, term.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(s, 2, c.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(s, 3, rel.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_step(s);
-      ids.emplace_back(sqlite3_column_int64(s, 0), sqlite3_column_int64(s, 1));
+      ids.push_back(
+          {sqlite3_column_int64(s, 0), sqlite3_column_int64(s, 1), sqlite3_column_int64(s, 2)});
       sqlite3_reset(s);
     }
     sqlite3_finalize(s);
   }
   sqlite3_stmt* bare = nullptr;
   sqlite3_prepare_v2(raw,
-                     "SELECT uri, end_id, weight FROM edges WHERE start_id = ? AND rel_id = ? "
-                     "ORDER BY weight DESC LIMIT 20",
+                     "SELECT uri, end_id, weight FROM edges WHERE start_root = ?1 AND rel_id = ?2 "
+                     "AND (?3 = 0 OR start_id = ?3) ORDER BY weight DESC LIMIT 20",
                      -1, &bare, nullptr);
   auto bareQuery = [&](std::size_t i) {
-    sqlite3_bind_int64(bare, 1, ids[i].first);
-    sqlite3_bind_int64(bare, 2, ids[i].second);
+    sqlite3_bind_int64(bare, 1, ids[i].root);
+    sqlite3_bind_int64(bare, 2, ids[i].rel);
+    sqlite3_bind_int64(bare, 3, ids[i].id);
     while (sqlite3_step(bare) == SQLITE_ROW) {
       sink = sink + static_cast<std::size_t>(sqlite3_column_bytes(bare, 0));
     }

@@ -101,9 +101,10 @@ struct ConceptStore::Impl {
 
   void checkSchema() { layout = schema::open(db, file, mode == Mode::ReadWrite); }
 
-  // SQL for "this column holds one of the concepts that `given` names", binding its values.
-  std::string conceptCondition(const std::string& column, const std::string& given, bool normalised,
-                               std::vector<std::string>& binds);
+  // SQL for "the concept at this side of the edge (prefix "e.start", "end", ...) is one of those
+  // that `given` names", binding its values; `byRoot`: also by the terms' roots (version 4+).
+  std::string conceptCondition(const std::string& side, const std::string& given, bool normalised,
+                               bool byRoot, std::vector<std::string>& binds);
 
   // The URI of a relation or dataset id; the table is read again when an id is new.
   const std::string& name(std::unordered_map<std::int64_t, std::string>& names, const char* table,
@@ -116,9 +117,19 @@ struct ConceptStore::Impl {
   // The id of a relation URI (0: none); the table is read again when a URI is new.
   std::int64_t relationIdOf(const std::string& uri);
 
-  // The (id, URI) of each concept that `given` names, as conceptCondition() matches them.
-  void resolve(const std::string& given, bool normalised,
-               std::vector<std::pair<std::int64_t, std::string>>& out);
+  // One range of an index that a page of Rel(c,_) / Rel(_,c) reads: with `root`, the edges of
+  // the root `key` in edges_start_root / edges_end_root (all of them, or those of concept `id`);
+  // else the edges of concept `key`, by edges_key (start side) or an older store's per-id indexes.
+  struct Part {
+    std::int64_t key = 0;
+    std::int64_t id = 0;
+    bool root = false;
+  };
+
+  // The parts of the concepts that `given` names at the start (fromStart) or end of an edge, as
+  // conceptCondition() matches them; `given` is normalised or a concept URI (or text) that
+  // ConceptUri::parse() takes.
+  void partsOf(const std::string& given, bool normalised, bool fromStart, std::vector<Part>& out);
 
   // Makes the statements of one query one read transaction, unless one is open (a ReadSession
   // or the writer's): each would otherwise take and drop SQLite's lock on its own.
@@ -158,11 +169,6 @@ struct ConceptStore::Impl {
   // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query.
   std::vector<Edge> runOneSide(const EdgeQuery& q, bool fromStart);
 
-  // Rel(c,_) or Rel(_,c) for a term without a sense: every sense's edges are one range of the
-  // root index, in the order of the page, so the page is one statement reading its own rows.
-  std::vector<Edge> runFromRoot(const EdgeQuery& q, bool fromStart, std::int64_t rel,
-                                const std::string& relUri, const std::string& term);
-
   // The root of a term (0: no concept has it), remembered like concept URIs: a term's root, the
   // smallest id of its concepts, stays once the term has one.
   std::int64_t rootOfTerm(const std::string& term);
@@ -179,10 +185,10 @@ struct ConceptStore::Impl {
   struct Ranked {
     double weight;
     std::int64_t id;
-    std::size_t owner;  // index into resolved
+    std::size_t owner;  // index into parts
   };
   std::unordered_map<std::string, std::int64_t> relationByUri;
-  std::vector<std::pair<std::int64_t, std::string>> resolved;
+  std::vector<Part> parts;
   std::vector<Ranked> ranked;
   std::vector<std::pair<std::int64_t, std::int64_t>> shares;
 

@@ -23,39 +23,49 @@ constexpr const char* kSelectPageEnd =
     "JOIN concepts s ON s.id = x.start_id JOIN concepts t ON t.id = x.end_id "
     "ORDER BY p.weight DESC, p.id";
 
-// Rel(c,_) and Rel(_,c), the searches' queries, have statements of their own (prepared once):
-// the concept's ids are resolved first (most terms have several senses, most of these no edges
-// of the relation), then each id's edges are read in index order, without the temporary B-trees
-// that sorting the union of ids needs in one statement.
-constexpr const char* kResolveTerm = "SELECT id, uri FROM concepts WHERE term = ?";
-constexpr const char* kResolveNorm = "SELECT id, uri FROM concepts WHERE norm = ?";
+// Rel(c,_) and Rel(_,c), the searches' queries, have statements of their own (prepared once).
+// A page is read from one or more *parts* (Part). A version 4+ store reads every edge of a
+// term's root (?3 = 0), or of one concept id of it (?3 = the id), in the page's order from
+// edges_start_root / edges_end_root; the edges of a sense at the start side by edges_key
+// (start_id, rel_id, end_id), sorted (a sense has few edges of a relation). An older store reads
+// a concept id's edges from its per-id indexes (edges_start_rel / edges_end_rel). Every
+// statement has the same parameters (?1 root or concept id, ?2 relation, ?3 concept id or 0
+// (not used by the per-id statements), ?4 limit, ?5 offset) and the same row columns.
+constexpr const char* kResolveTerm = "SELECT id FROM concepts WHERE term = ?";
+constexpr const char* kResolveNorm = "SELECT id FROM concepts WHERE norm = ?";
 constexpr const char* kResolveUri =
-    "SELECT id, uri FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?)";
-// Index only (edges_start_rel / edges_end_rel hold the weight and the row id).
-constexpr const char* kRankFromStart =
-    "SELECT id, weight FROM edges WHERE start_id = ? AND rel_id = ? ORDER BY weight DESC, id "
-    "LIMIT ?";
-constexpr const char* kRankFromEnd =
-    "SELECT id, weight FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
-    "LIMIT ?";
-// Full rows with the far concept's id, in the same order; its URI comes from conceptUriOf().
-constexpr const char* kRowsFromStart =
-    "SELECT id, weight, uri, dataset_id, license, sources, surface_text, surface_start, "
-    "surface_end, end_id FROM edges WHERE start_id = ? AND rel_id = ? ORDER BY weight DESC, id "
-    "LIMIT ? OFFSET ?";
-constexpr const char* kRowsFromEnd =
-    "SELECT id, weight, uri, dataset_id, license, sources, surface_text, surface_start, "
-    "surface_end, start_id FROM edges WHERE end_id = ? AND rel_id = ? ORDER BY weight DESC, id "
-    "LIMIT ? OFFSET ?";
-// Version 4: the edges of every sense of a term, through edges_start_root / edges_end_root.
-constexpr const char* kRootRowsFromStart =
-    "SELECT weight, uri, dataset_id, license, sources, surface_text, surface_start, surface_end, "
-    "start_id, end_id FROM edges WHERE start_root = ? AND rel_id = ? ORDER BY weight DESC, id "
-    "LIMIT ? OFFSET ?";
-constexpr const char* kRootRowsFromEnd =
-    "SELECT weight, uri, dataset_id, license, sources, surface_text, surface_start, surface_end, "
-    "start_id, end_id FROM edges WHERE end_root = ? AND rel_id = ? ORDER BY weight DESC, id "
-    "LIMIT ? OFFSET ?";
+    "SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?)";
+// The roots of the terms of a normal form (all senses of a term share its normal form).
+constexpr const char* kRootsOfNorm =
+    "SELECT min(id) FROM concepts WHERE norm = ? GROUP BY term ORDER BY 1";
+// Index only: the id and weight of a part's first ?4 edges.
+constexpr const char* kRankFromStartRoot =
+    "SELECT id, weight FROM edges WHERE start_root = ?1 AND rel_id = ?2 AND "
+    "(?3 = 0 OR start_id = ?3) ORDER BY weight DESC, id LIMIT ?4";
+constexpr const char* kRankFromEndRoot =
+    "SELECT id, weight FROM edges WHERE end_root = ?1 AND rel_id = ?2 AND "
+    "(?3 = 0 OR end_id = ?3) ORDER BY weight DESC, id LIMIT ?4";
+constexpr const char* kRankFromStartId =
+    "SELECT id, weight FROM edges WHERE start_id = ?1 AND rel_id = ?2 "
+    "ORDER BY weight DESC, id LIMIT ?4";
+constexpr const char* kRankFromEndId =
+    "SELECT id, weight FROM edges WHERE end_id = ?1 AND rel_id = ?2 "
+    "ORDER BY weight DESC, id LIMIT ?4";
+// Full rows, in the same order; concept URIs come from conceptUriOf().
+#define KNOWTEAM_EDGE_ROW                                                                        \
+  "SELECT weight, uri, dataset_id, license, sources, surface_text, surface_start, surface_end, " \
+  "start_id, end_id, id FROM edges WHERE "
+constexpr const char* kRowsFromStartRoot = KNOWTEAM_EDGE_ROW
+    "start_root = ?1 AND rel_id = ?2 AND (?3 = 0 OR start_id = ?3) "
+    "ORDER BY weight DESC, id LIMIT ?4 OFFSET ?5";
+constexpr const char* kRowsFromEndRoot = KNOWTEAM_EDGE_ROW
+    "end_root = ?1 AND rel_id = ?2 AND (?3 = 0 OR end_id = ?3) "
+    "ORDER BY weight DESC, id LIMIT ?4 OFFSET ?5";
+constexpr const char* kRowsFromStartId =
+    KNOWTEAM_EDGE_ROW "start_id = ?1 AND rel_id = ?2 ORDER BY weight DESC, id LIMIT ?4 OFFSET ?5";
+constexpr const char* kRowsFromEndId =
+    KNOWTEAM_EDGE_ROW "end_id = ?1 AND rel_id = ?2 ORDER BY weight DESC, id LIMIT ?4 OFFSET ?5";
+#undef KNOWTEAM_EDGE_ROW
 constexpr const char* kConceptUri = "SELECT uri FROM concepts WHERE id = ?";
 // Concept URIs by id kept from earlier queries (a concept's row never changes once committed),
 // at most this many: some 20 MiB.
@@ -67,19 +77,37 @@ std::string optionalText(const sqlite::Statement& s, int column) {
 
 }  // namespace
 
-// SQL for "this column holds one of the concepts that `given` names", binding its values.
-std::string ConceptStore::Impl::conceptCondition(const std::string& column,
-                                                 const std::string& given, bool normalised,
+// SQL for "the concept at this side of the edge (prefix "e.start", "end", ...) is one of those
+// that `given` names", binding its values: by concept id, which edges_key (start_id, rel_id,
+// end_id) finds for the start side and for an end whose start is given too. A version 4+ store
+// has no index of end ids: `byRoot` adds the roots of the terms (every sense of a term shares
+// its root, and its normal form) for edges_end_root.
+std::string ConceptStore::Impl::conceptCondition(const std::string& side, const std::string& given,
+                                                 bool normalised, bool byRoot,
                                                  std::vector<std::string>& binds) {
   const std::string uri = conceptUri(given);
+  const std::string id = side + "_id";
+  const std::string root = side + "_root";
+  byRoot = byRoot && layout.roots;
   if (normalised) {
-    binds.push_back(normaliser.normaliseUri(uri));
-    return column + " IN (SELECT id FROM concepts WHERE norm = ?)";
+    const auto norm = normaliser.normaliseUri(uri);
+    std::string out;
+    if (byRoot) {
+      binds.push_back(norm);
+      out = root + " IN (SELECT min(id) FROM concepts WHERE norm = ? GROUP BY term) AND ";
+    }
+    binds.push_back(norm);
+    return out + id + " IN (SELECT id FROM concepts WHERE norm = ?)";
   }
   const auto parsed = ConceptUri::parse(uri);
+  std::string out;
+  if (parsed && byRoot) {
+    binds.push_back(parsed->term());
+    out = root + " = (SELECT min(id) FROM concepts WHERE term = ?) AND ";
+  }
   if (parsed && parsed->pos.empty() && parsed->sense.empty()) {
     binds.push_back(parsed->term());
-    return column + " IN (SELECT id FROM concepts WHERE term = ?)";
+    return out + id + " IN (SELECT id FROM concepts WHERE term = ?)";
   }
   std::string base = uri;
   while (base.ends_with("/")) {
@@ -88,7 +116,7 @@ std::string ConceptStore::Impl::conceptCondition(const std::string& column,
   binds.push_back(base);
   binds.push_back(base + "/");
   binds.push_back(base + "0");  // '0' follows '/': the range holds exactly base/...
-  return column + " IN (SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?))";
+  return out + id + " IN (SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?))";
 }
 
 // The URI of a relation or dataset id; the table is read again when an id is new.
@@ -144,24 +172,39 @@ std::int64_t ConceptStore::Impl::relationIdOf(const std::string& uri) {
   return it == relationByUri.end() ? 0 : it->second;
 }
 
-// The (id, URI) of each concept that `given` names, as conceptCondition() matches them.
-void ConceptStore::Impl::resolve(const std::string& given, bool normalised,
-                                 std::vector<std::pair<std::int64_t, std::string>>& out) {
+// The parts of the page of Rel(c,_) / Rel(_,c) for `given` (see kRankFromStartRoot).
+void ConceptStore::Impl::partsOf(const std::string& given, bool normalised, bool fromStart,
+                                 std::vector<Part>& out) {
   out.clear();
   const std::string uri = conceptUri(given);
-  sqlite::Statement* s = nullptr;
-  std::string base;
   if (normalised) {
-    base = normaliser.normaliseUri(uri);
-    s = &hot(kResolveNorm);
-    s->bind(1, base);
-  } else if (const auto parsed = ConceptUri::parse(uri);
-             parsed && parsed->pos.empty() && parsed->sense.empty()) {
-    base = parsed->term();
+    const auto norm = normaliser.normaliseUri(uri);
+    auto& s = hot(layout.roots ? kRootsOfNorm : kResolveNorm);
+    s.bind(1, norm);
+    while (s.step()) {
+      out.push_back({s.integer(0), 0, layout.roots});
+    }
+    s.rewind();
+    return;
+  }
+  const auto parsed = ConceptUri::parse(uri);
+  const bool wholeTerm = parsed && parsed->pos.empty() && parsed->sense.empty();
+  // A sense at the end of edges is read from its term's root range (no index has end ids).
+  const std::int64_t root =
+      layout.roots && parsed && (wholeTerm || !fromStart) ? rootOfTerm(parsed->term()) : 0;
+  if (layout.roots && parsed && (wholeTerm || !fromStart) && root == 0) {
+    return;  // no concept has the term
+  }
+  if (wholeTerm && layout.roots) {
+    out.push_back({root, 0, true});
+    return;
+  }
+  sqlite::Statement* s = nullptr;
+  if (wholeTerm) {
     s = &hot(kResolveTerm);
-    s->bind(1, base);
+    s->bind(1, parsed->term());
   } else {
-    base = uri;
+    std::string base = uri;
     while (base.ends_with("/")) {
       base.pop_back();
     }
@@ -169,12 +212,14 @@ void ConceptStore::Impl::resolve(const std::string& given, bool normalised,
     s->bind(1, base).bind(2, base + "/").bind(3, base + "0");  // '0' follows '/'
   }
   while (s->step()) {
-    out.emplace_back(s->integer(0), s->text(1));
+    out.push_back(root == 0 ? Part{s->integer(0), 0, false} : Part{root, s->integer(0), true});
   }
   s->rewind();
 }
 
-// Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query.
+// Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query. One part (a term's
+// root, most queries) is one statement reading the page's rows; several are ranked by their ids
+// and weights first, so each reads only its share of the page, and the rows merged.
 std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromStart) {
   const OneTransaction transaction(*this);
   std::vector<Edge> edges;
@@ -183,28 +228,22 @@ std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromSt
   if (rel == 0) {
     return edges;
   }
-  const std::string& given = fromStart ? q.start : q.end;
-  if (layout.roots && !q.normalised) {
-    if (const auto parsed = ConceptUri::parse(conceptUri(given));
-        parsed && parsed->pos.empty() && parsed->sense.empty()) {
-      return runFromRoot(q, fromStart, rel, relUri, parsed->term());
-    }
-  }
-  resolve(given, q.normalised, resolved);
-  if (resolved.empty()) {
+  partsOf(fromStart ? q.start : q.end, q.normalised, fromStart, parts);
+  if (parts.empty()) {
     return edges;
   }
   const bool all = q.limit == EdgeQuery::kNoLimit;
-  // Each concept's share of the page: rows [skip, skip + take) of its own ordered edges.
-  shares.assign(resolved.size(), {0, all ? -1 : static_cast<std::int64_t>(q.limit)});
-  if (resolved.size() == 1) {
+  // Each part's share of the page: rows [skip, skip + take) of its own ordered edges.
+  shares.assign(parts.size(), {0, all ? -1 : static_cast<std::int64_t>(q.limit)});
+  if (parts.size() == 1) {
     shares[0].first = static_cast<std::int64_t>(q.offset);
   } else {
     ranked.clear();
-    auto& rank = hot(fromStart ? kRankFromStart : kRankFromEnd);
     const std::int64_t want = all ? -1 : static_cast<std::int64_t>(q.offset + q.limit);
-    for (std::size_t i = 0; i < resolved.size(); ++i) {
-      rank.bind(1, resolved[i].first).bind(2, rel).bind(3, want);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      auto& rank = hot(parts[i].root ? (fromStart ? kRankFromStartRoot : kRankFromEndRoot)
+                                     : (fromStart ? kRankFromStartId : kRankFromEndId));
+      rank.bind(1, parts[i].key).bind(2, rel).bind(3, parts[i].id).bind(4, want);
       while (rank.step()) {
         ranked.push_back({rank.real(1), rank.integer(0), i});
       }
@@ -223,26 +262,27 @@ std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromSt
     }
   }
   edges.reserve(all ? 0 : q.limit);
-  auto& rows = hot(fromStart ? kRowsFromStart : kRowsFromEnd);
   std::vector<std::int64_t> ids;  // edge ids, parallel to edges, for the merge
-  for (std::size_t i = 0; i < resolved.size(); ++i) {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
     if (shares[i].second == 0) {
       continue;
     }
-    rows.bind(1, resolved[i].first).bind(2, rel).bind(3, shares[i].second);
-    rows.bind(4, shares[i].first);
+    auto& rows = hot(parts[i].root ? (fromStart ? kRowsFromStartRoot : kRowsFromEndRoot)
+                                   : (fromStart ? kRowsFromStartId : kRowsFromEndId));
+    rows.bind(1, parts[i].key).bind(2, rel).bind(3, parts[i].id).bind(4, shares[i].second);
+    rows.bind(5, shares[i].first);
     while (rows.step()) {
       Edge& e = edges.emplace_back();
-      ids.push_back(rows.integer(0));
+      ids.push_back(rows.integer(10));
       e.rel = relUri;
-      e.weight = rows.real(1);
-      (fromStart ? e.start : e.end) = resolved[i].second;
-      conceptUriOf(rows.integer(9), fromStart ? e.end : e.start);
-      readDetails(rows, 2, 3, e);
+      e.weight = rows.real(0);
+      conceptUriOf(rows.integer(8), e.start);
+      conceptUriOf(rows.integer(9), e.end);
+      readDetails(rows, 1, 2, e);
     }
     rows.rewind();
   }
-  if (resolved.size() > 1 && edges.size() > 1) {
+  if (parts.size() > 1 && edges.size() > 1) {
     std::vector<std::size_t> order(edges.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
       order[i] = i;
@@ -258,42 +298,6 @@ std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromSt
     }
     edges = std::move(sorted);
   }
-  return edges;
-}
-
-// Rel(c,_) or Rel(_,c) for a term without a sense: every sense's edges are one range of the
-// root index, in the order of the page, so the page is one statement reading its own rows.
-std::vector<Edge> ConceptStore::Impl::runFromRoot(const EdgeQuery& q, bool fromStart,
-                                                  std::int64_t rel, const std::string& relUri,
-                                                  const std::string& term) {
-  std::vector<Edge> edges;
-  const auto rootId = rootOfTerm(term);
-  if (rootId == 0) {
-    return edges;
-  }
-  const bool all = q.limit == EdgeQuery::kNoLimit;
-  edges.reserve(all ? 0 : q.limit);
-  auto& rows = hot(fromStart ? kRootRowsFromStart : kRootRowsFromEnd);
-  rows.bind(1, rootId).bind(2, rel).bind(
-      3, all ? std::int64_t{-1} : static_cast<std::int64_t>(q.limit));
-  rows.bind(4, static_cast<std::int64_t>(q.offset));
-  std::int64_t lastNear = 0;  // most pages hold one sense: its URI is the last row's
-  while (rows.step()) {
-    Edge& e = edges.emplace_back();
-    e.rel = relUri;
-    e.weight = rows.real(0);
-    const auto near = rows.integer(fromStart ? 8 : 9);
-    if (near == lastNear) {
-      (fromStart ? e.start : e.end) =
-          fromStart ? edges[edges.size() - 2].start : edges[edges.size() - 2].end;
-    } else {
-      conceptUriOf(near, fromStart ? e.start : e.end);
-      lastNear = near;
-    }
-    conceptUriOf(rows.integer(fromStart ? 9 : 8), fromStart ? e.end : e.start);
-    readDetails(rows, 1, 2, e);
-  }
-  rows.rewind();
   return edges;
 }
 
@@ -339,7 +343,12 @@ void ConceptStore::Impl::conceptUriOf(std::int64_t id, std::string& out) {
 std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
   if (!q.rel.empty() && q.node.empty() && q.other.empty() && q.start.empty() != q.end.empty() &&
       !bulk) {
-    return runOneSide(q, !q.start.empty());
+    // A version 4+ store reads a concept's edges by its term's root; a URI that is no concept's
+    // (a prefix such as /c/en) matches by range in the statement below.
+    const std::string& given = q.start.empty() ? q.end : q.start;
+    if (!layout.roots || q.normalised || ConceptUri::parse(conceptUri(given))) {
+      return runOneSide(q, !q.start.empty());
+    }
   }
   std::optional<OneTransaction> kept;  // a read-only store's next query reuses it
   if (linger) {
@@ -348,10 +357,10 @@ std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
   std::vector<std::string> binds;
   std::vector<std::string> where;
   if (!q.start.empty()) {
-    where.push_back(conceptCondition("e.start_id", q.start, q.normalised, binds));
+    where.push_back(conceptCondition("e.start", q.start, q.normalised, false, binds));
   }
   if (!q.end.empty()) {
-    where.push_back(conceptCondition("e.end_id", q.end, q.normalised, binds));
+    where.push_back(conceptCondition("e.end", q.end, q.normalised, q.start.empty(), binds));
   }
   if (!q.rel.empty()) {
     where.push_back("e.rel_id = (SELECT id FROM relations WHERE uri = ?)");
@@ -361,12 +370,12 @@ std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
     // Two indexed halves instead of one OR, so each half uses its (concept, rel) index.
     std::string both = "e.id IN (";
     for (int half = 0; half < 2; ++half) {
-      const std::string here = half == 0 ? "start_id" : "end_id";
-      const std::string there = half == 0 ? "end_id" : "start_id";
+      const std::string here = half == 0 ? "start" : "end";
+      const std::string there = half == 0 ? "end" : "start";
       both += half == 0 ? "SELECT id FROM edges WHERE " : " UNION SELECT id FROM edges WHERE ";
-      both += conceptCondition(here, q.node, q.normalised, binds);
+      both += conceptCondition(here, q.node, q.normalised, half == 1 && q.other.empty(), binds);
       if (!q.other.empty()) {
-        both += " AND " + conceptCondition(there, q.other, q.normalised, binds);
+        both += " AND " + conceptCondition(there, q.other, q.normalised, false, binds);
       }
       if (!q.rel.empty()) {
         both += " AND rel_id = (SELECT id FROM relations WHERE uri = ?)";

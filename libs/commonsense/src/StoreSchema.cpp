@@ -9,7 +9,7 @@ namespace knowteam::commonsense::schema {
 namespace {
 
 constexpr const char* kName = "knowteam-conceptnet";
-constexpr int kVersion = 4;
+constexpr int kVersion = 5;
 
 // docs/formats/conceptnet.md describes every table and index.
 constexpr const char* kSchema = R"sql(
@@ -41,8 +41,6 @@ CREATE TABLE IF NOT EXISTS edges (
   start_root INTEGER NOT NULL,
   end_root INTEGER NOT NULL);
 CREATE UNIQUE INDEX IF NOT EXISTS edges_key ON edges(start_id, rel_id, end_id);
-CREATE INDEX IF NOT EXISTS edges_start_rel ON edges(start_id, rel_id, weight DESC);
-CREATE INDEX IF NOT EXISTS edges_end_rel ON edges(end_id, rel_id, weight DESC);
 CREATE INDEX IF NOT EXISTS edges_start_root ON edges(start_root, rel_id, weight DESC);
 CREATE INDEX IF NOT EXISTS edges_end_root ON edges(end_root, rel_id, weight DESC);
 CREATE TABLE IF NOT EXISTS imports (
@@ -57,9 +55,9 @@ CREATE TABLE IF NOT EXISTS imports (
   malformed INTEGER NOT NULL);
 )sql";
 
-// A concept's root is the smallest concept id of its term (its sense-less URI), so the senses of
-// one term share it.
-constexpr const char* kUpgrade = R"sql(
+// Version 3 to 4: every edge gets the roots of its concepts. A concept's root is the smallest
+// concept id of its term (its sense-less URI), so the senses of one term share it.
+constexpr const char* kAddRoots = R"sql(
 ALTER TABLE edges ADD COLUMN start_root INTEGER NOT NULL DEFAULT 0;
 ALTER TABLE edges ADD COLUMN end_root INTEGER NOT NULL DEFAULT 0;
 CREATE TEMP TABLE knowteam_roots (id INTEGER PRIMARY KEY, root INTEGER NOT NULL);
@@ -70,8 +68,11 @@ UPDATE edges SET start_root = (SELECT root FROM knowteam_roots WHERE id = start_
 DROP TABLE knowteam_roots;
 CREATE INDEX edges_start_root ON edges(start_root, rel_id, weight DESC);
 CREATE INDEX edges_end_root ON edges(end_root, rel_id, weight DESC);
-UPDATE meta SET value = '4' WHERE key = 'version';
 )sql";
+
+// Version 4 to 5: the per-id indexes go; every query of a concept reads its root's range.
+constexpr const char* kDropPerIdIndexes =
+    "DROP INDEX IF EXISTS edges_start_rel; DROP INDEX IF EXISTS edges_end_rel";
 
 bool uriNotNull(sqlite::Database& db) {
   sqlite::Statement info(db.get(),
@@ -83,8 +84,7 @@ bool uriNotNull(sqlite::Database& db) {
 }  // namespace
 
 const char* const kDropIndexes =
-    "DROP INDEX edges_key; DROP INDEX edges_start_rel; DROP INDEX edges_end_rel; "
-    "DROP INDEX edges_start_root; DROP INDEX edges_end_root; "
+    "DROP INDEX edges_key; DROP INDEX edges_start_root; DROP INDEX edges_end_root; "
     "DROP INDEX concepts_uri; DROP INDEX concepts_term; DROP INDEX concepts_norm";
 const char* const kCreateKey = "CREATE UNIQUE INDEX edges_key ON edges(start_id, rel_id, end_id)";
 const char* const kDeleteLaterCopies =
@@ -92,8 +92,6 @@ const char* const kDeleteLaterCopies =
     "DELETE FROM edges WHERE EXISTS (SELECT 1 FROM edges d WHERE d.start_id = edges.start_id "
     "AND d.rel_id = edges.rel_id AND d.end_id = edges.end_id AND d.id < edges.id)";
 const char* const kCreateSecondary =
-    "CREATE INDEX edges_start_rel ON edges(start_id, rel_id, weight DESC); "
-    "CREATE INDEX edges_end_rel ON edges(end_id, rel_id, weight DESC); "
     "CREATE INDEX edges_start_root ON edges(start_root, rel_id, weight DESC); "
     "CREATE INDEX edges_end_root ON edges(end_root, rel_id, weight DESC); "
     "CREATE UNIQUE INDEX concepts_uri ON concepts(uri); "
@@ -129,10 +127,10 @@ Layout open(sqlite::Database& db, const std::filesystem::path& file, bool writab
         "not a KnowTeam ConceptNet store (no 'meta' table naming " + std::string(kName) + ")",
         Location(file.string()));
   }
-  if (version != "2" && version != "3" && version != "4") {
+  if (version != "2" && version != "3" && version != "4" && version != "5") {
     throw InputError("store schema version " + version +
-                         " is not a supported version (2, 3, 4); import the dumps again into a "
-                         "new store",
+                         " is not a supported version (2, 3, 4, 5); import the dumps again into "
+                         "a new store",
                      Location(file.string()));
   }
   Layout layout;
@@ -142,13 +140,20 @@ Layout open(sqlite::Database& db, const std::filesystem::path& file, bool writab
   return layout;
 }
 
+bool current(Layout layout) {
+  return layout.version == kVersion;
+}
+
 Layout upgrade(sqlite::Database& db, Layout from) {
-  if (from.roots) {
-    return from;
+  if (!from.roots) {
+    db.exec(kAddRoots);
+    from.roots = true;
   }
-  db.exec(kUpgrade);
-  from.version = kVersion;
-  from.roots = true;
+  if (from.version < kVersion) {
+    db.exec(kDropPerIdIndexes);
+    db.exec("UPDATE meta SET value = '" + std::to_string(kVersion) + "' WHERE key = 'version'");
+    from.version = kVersion;
+  }
   return from;
 }
 

@@ -258,9 +258,9 @@ ConceptStore::Writer ConceptStore::writer() {
   // may leave a store to import again; a crashed process cannot, the journal rolls it back).
   // SQLite takes this setting outside transactions only: the store is looked at before and again
   // inside the writer's transaction (another process may have filled it in between).
-  if (!impl_->layout.roots) {
-    // A version 2 or 3 store gets the root columns and indexes before its first write, in a
-    // transaction of its own (another process may have upgraded it since it was opened).
+  if (!schema::current(impl_->layout)) {
+    // An older store is upgraded before its first write, in a transaction of its own (another
+    // process may have upgraded it since it was opened).
     impl_->db.exec("BEGIN IMMEDIATE");
     try {
       auto layout = schema::open(impl_->db, impl_->file, true);

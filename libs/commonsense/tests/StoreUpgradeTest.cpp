@@ -1,6 +1,7 @@
-// Rel(c,_) / Rel(_,c) through the root indexes of schema version 4, the same answers from a
-// version 3 store (read as it is, upgraded by its first writer), refused versions, and a
-// read-only store's kept read transaction while another connection imports.
+// Rel(c,_) / Rel(_,c) and the other queries through the root indexes (schema version 5), the
+// same answers from version 3 and 4 stores (read as they are, upgraded by their first writer),
+// refused versions, and a read-only store's kept read transaction while another connection
+// imports.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -60,9 +61,26 @@ std::vector<EdgeQuery> queries() {
       for (const auto& [limit, offset] : std::vector<std::pair<std::size_t, std::size_t>>{
                {20, 0}, {2, 0}, {2, 1}, {5, 3}, {1, 4}, {3, 5}, {EdgeQuery::kNoLimit, 2}}) {
         out.push_back(paged(q, limit, offset));
+        auto normalised = paged(q, limit, offset);
+        normalised.normalised = true;
+        out.push_back(normalised);
       }
     }
   }
+  // The statement built per query: both ends, either end, a prefix that is no concept.
+  out.push_back(EdgeQuery::relBetween("UsedFor", "glass", "drink"));
+  out.push_back(EdgeQuery::relBetween("UsedFor", "/c/en/glass/n", "drink"));
+  out.push_back(EdgeQuery::relBetween("UsedFor", "water", "/c/en/drink/v"));
+  out.push_back(EdgeQuery::wildcard("drink", "glass"));
+  out.push_back(EdgeQuery::connected("drink"));
+  out.push_back(EdgeQuery::connected("/c/en/glass/n"));
+  out.push_back(EdgeQuery::relAny("UsedFor", "drink"));
+  out.push_back(EdgeQuery::relFrom("UsedFor", "/c/en"));
+  EdgeQuery both;
+  both.start = "glasses";
+  both.end = "see";
+  both.normalised = true;
+  out.push_back(both);
   return out;
 }
 
@@ -97,8 +115,30 @@ std::string version(const std::filesystem::path& file) {
   return v;
 }
 
-// What a version 3 store of the same edges looks like: no root columns or indexes.
+// What a version 4 store of the same edges looks like: per-id indexes beside the root ones.
+void toVersion4(const std::filesystem::path& file) {
+  sql(file,
+      "CREATE INDEX edges_start_rel ON edges(start_id, rel_id, weight DESC); "
+      "CREATE INDEX edges_end_rel ON edges(end_id, rel_id, weight DESC); "
+      "UPDATE meta SET value = '4' WHERE key = 'version'");
+}
+
+bool hasIndex(const std::filesystem::path& file, const std::string& name) {
+  sqlite3* db = nullptr;
+  sqlite3_open(file.c_str(), &db);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, "SELECT 1 FROM sqlite_master WHERE type = 'index' AND name = ?", -1, &s,
+                     nullptr);
+  sqlite3_bind_text(s, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  const bool found = sqlite3_step(s) == SQLITE_ROW;
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return found;
+}
+
+// What a version 3 store of the same edges looks like: no root columns or indexes, per-id ones.
 void toVersion3(const std::filesystem::path& file) {
+  toVersion4(file);
   sql(file,
       "DROP INDEX edges_start_root; DROP INDEX edges_end_root; "
       "ALTER TABLE edges DROP COLUMN start_root; ALTER TABLE edges DROP COLUMN end_root; "
@@ -129,6 +169,15 @@ TEST(RootQueries, EverySenseOfATermInOneOrderWithOffsets) {
             (std::vector<std::string>{"/c/en/drink", "/c/en/wine"}));
   EXPECT_EQ(far(store.query(EdgeQuery::relFrom("UsedFor", "glasses")), true),
             (std::vector<std::string>{"/c/en/see"}));
+  // A sense at the end: its term's root range, keeping that sense's edges.
+  EXPECT_EQ(far(store.query(EdgeQuery::relTo("UsedFor", "/c/en/drink/v")), false),
+            (std::vector<std::string>{"/c/en/water"}));
+  EXPECT_TRUE(store.query(EdgeQuery::relTo("UsedFor", "/c/en/drink/n")).empty());
+  // Both ends given, by term and by sense.
+  EXPECT_EQ(store.query(EdgeQuery::relBetween("UsedFor", "glass", "drink")).size(), 1u);
+  EXPECT_EQ(store.query(EdgeQuery::relBetween("UsedFor", "/c/en/glass/a", "drink")).size(), 0u);
+  EXPECT_EQ(far(store.query(EdgeQuery::wildcard("drink", "water")), false),
+            (std::vector<std::string>{"/c/en/water"}));
 }
 
 TEST(StoreUpgrade, AVersion3StoreAnswersAlikeAndItsFirstWriterUpgradesIt) {
@@ -154,11 +203,38 @@ TEST(StoreUpgrade, AVersion3StoreAnswersAlikeAndItsFirstWriterUpgradesIt) {
                                   line("UsedFor", "/c/en/glass/n", "/c/en/window", 0.5));
   const auto report = importDump(store, dir / "more.csv");
   EXPECT_EQ(report.added, 2u);
-  EXPECT_EQ(version(dir / "cn.db"), "4");
+  EXPECT_EQ(version(dir / "cn.db"), "5");
+  EXPECT_TRUE(hasIndex(dir / "cn.db", "edges_start_root"));
+  EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_start_rel"));
   EXPECT_EQ(far(store.query(EdgeQuery::relFrom("UsedFor", "glass")), true),
             (std::vector<std::string>{"/c/en/vase", "/c/en/clear", "/c/en/window", "/c/en/drink",
                                       "/c/en/wine", "/c/en/lens", "/c/en/window"}));
   EXPECT_EQ(importDump(store, dir / "more.csv").duplicates, 2u);
+}
+
+TEST(StoreUpgrade, AVersion4StoreAnswersAlikeAndItsFirstWriterDropsThePerIdIndexes) {
+  ScratchDir dir("upgrade4");
+  writeFile(dir / "senses.csv", senses());
+  std::vector<std::vector<Edge>> current;
+  {
+    ConceptStore store(dir / "cn.db");
+    importDump(store, dir / "senses.csv");
+    current = answers(store);
+  }
+  EXPECT_EQ(version(dir / "cn.db"), "5");
+  EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_end_rel"));
+  toVersion4(dir / "cn.db");
+  {
+    ConceptStore old(dir / "cn.db", ConceptStore::Mode::ReadOnly);
+    EXPECT_EQ(answers(old), current);
+  }
+  ConceptStore store(dir / "cn.db");
+  writeFile(dir / "more.csv", line("UsedFor", "/c/en/glass/n", "/c/en/window", 0.5));
+  EXPECT_EQ(importDump(store, dir / "more.csv").added, 1u);
+  EXPECT_EQ(version(dir / "cn.db"), "5");
+  EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_start_rel"));
+  EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_end_rel"));
+  EXPECT_EQ(store.query(EdgeQuery::relTo("UsedFor", "window")).size(), 2u);
 }
 
 TEST(StoreUpgrade, OtherVersionsAreRefusedWithWhatToDo) {
@@ -168,7 +244,7 @@ TEST(StoreUpgrade, OtherVersionsAreRefusedWithWhatToDo) {
     ConceptStore store(dir / "cn.db");
     importDump(store, dir / "senses.csv");
   }
-  for (const auto* v : {"1", "5"}) {
+  for (const auto* v : {"1", "6"}) {
     sql(dir / "cn.db", std::string("UPDATE meta SET value = '") + v + "' WHERE key = 'version'");
     try {
       ConceptStore store(dir / "cn.db", ConceptStore::Mode::ReadOnly);
