@@ -23,8 +23,10 @@ namespace store {
 // 512 MiB of page cache: an import of the English part of the full dump stays in memory.
 inline constexpr const char* kCacheSize = "PRAGMA cache_size = -524288";
 inline constexpr const char* kBulkCacheSize = "PRAGMA cache_size = -32768";
-// A term's root: the smallest id of its concepts.
-inline constexpr const char* kRootOfTerm = "SELECT min(id) FROM concepts WHERE term = ?";
+// A term's root: the smallest id of its concepts, whose URIs are the term or begin with the term
+// and a '/' (concepts_uri; '0' follows '/').
+inline constexpr const char* kRootOfTerm =
+    "SELECT min(id) FROM concepts WHERE uri = ?1 OR (uri > ?1 || '/' AND uri < ?1 || '0')";
 }  // namespace store
 
 struct Concept {
@@ -205,7 +207,7 @@ struct ConceptStore::Impl {
   void needRoot(Concept& c);
 
   // The root of a new concept `id` of `term`: the smallest id of the term, `id` if it is the
-  // term's first concept. A bulk writer's map holds every term of the store (concepts_term is
+  // term's first concept. A bulk writer's map holds every term of the store (concepts_uri is
   // dropped); other writers look up terms they have not seen.
   std::int64_t rootOf(const std::string& term, std::int64_t id);
 

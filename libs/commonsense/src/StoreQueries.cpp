@@ -31,7 +31,6 @@ constexpr const char* kSelectPageEnd =
 // a concept id's edges from its per-id indexes (edges_start_rel / edges_end_rel). Every
 // statement has the same parameters (?1 root or concept id, ?2 relation, ?3 concept id or 0
 // (not used by the per-id statements), ?4 limit, ?5 offset) and the same row columns.
-constexpr const char* kResolveTerm = "SELECT id FROM concepts WHERE term = ?";
 constexpr const char* kResolveNorm = "SELECT id FROM concepts WHERE norm = ?";
 constexpr const char* kResolveUri =
     "SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?)";
@@ -99,24 +98,24 @@ std::string ConceptStore::Impl::conceptCondition(const std::string& side, const 
     binds.push_back(norm);
     return out + id + " IN (SELECT id FROM concepts WHERE norm = ?)";
   }
+  // The concepts whose URI is `base` or begins with `base/` ('0' follows '/'): a term URI
+  // matches its senses, a URI with a sense the senses below it.
+  const auto range = [&binds](const std::string& base) {
+    binds.push_back(base);
+    binds.push_back(base + "/");
+    binds.push_back(base + "0");
+    return std::string("uri = ? OR (uri > ? AND uri < ?)");
+  };
   const auto parsed = ConceptUri::parse(uri);
   std::string out;
   if (parsed && byRoot) {
-    binds.push_back(parsed->term());
-    out = root + " = (SELECT min(id) FROM concepts WHERE term = ?) AND ";
-  }
-  if (parsed && parsed->pos.empty() && parsed->sense.empty()) {
-    binds.push_back(parsed->term());
-    return out + id + " IN (SELECT id FROM concepts WHERE term = ?)";
+    out = root + " = (SELECT min(id) FROM concepts WHERE " + range(parsed->term()) + ") AND ";
   }
   std::string base = uri;
   while (base.ends_with("/")) {
     base.pop_back();
   }
-  binds.push_back(base);
-  binds.push_back(base + "/");
-  binds.push_back(base + "0");  // '0' follows '/': the range holds exactly base/...
-  return out + id + " IN (SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?))";
+  return out + id + " IN (SELECT id FROM concepts WHERE " + range(base) + ")";
 }
 
 // The URI of a relation or dataset id; the table is read again when an id is new.
@@ -199,22 +198,16 @@ void ConceptStore::Impl::partsOf(const std::string& given, bool normalised, bool
     out.push_back({root, 0, true});
     return;
   }
-  sqlite::Statement* s = nullptr;
-  if (wholeTerm) {
-    s = &hot(kResolveTerm);
-    s->bind(1, parsed->term());
-  } else {
-    std::string base = uri;
-    while (base.ends_with("/")) {
-      base.pop_back();
-    }
-    s = &hot(kResolveUri);
-    s->bind(1, base).bind(2, base + "/").bind(3, base + "0");  // '0' follows '/'
+  std::string base = uri;
+  while (base.ends_with("/")) {
+    base.pop_back();
   }
-  while (s->step()) {
-    out.push_back(root == 0 ? Part{s->integer(0), 0, false} : Part{root, s->integer(0), true});
+  auto& s = hot(kResolveUri);
+  s.bind(1, base).bind(2, base + "/").bind(3, base + "0");  // '0' follows '/'
+  while (s.step()) {
+    out.push_back(root == 0 ? Part{s.integer(0), 0, false} : Part{root, s.integer(0), true});
   }
-  s->rewind();
+  s.rewind();
 }
 
 // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query. One part (a term's

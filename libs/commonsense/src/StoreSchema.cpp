@@ -23,7 +23,6 @@ CREATE TABLE IF NOT EXISTS concepts (
   language TEXT NOT NULL,
   norm TEXT NOT NULL);
 CREATE UNIQUE INDEX IF NOT EXISTS concepts_uri ON concepts(uri);
-CREATE INDEX IF NOT EXISTS concepts_term ON concepts(term);
 CREATE INDEX IF NOT EXISTS concepts_norm ON concepts(norm);
 CREATE TABLE IF NOT EXISTS edges (
   id INTEGER PRIMARY KEY,
@@ -70,9 +69,11 @@ CREATE INDEX edges_start_root ON edges(start_root, rel_id, weight DESC);
 CREATE INDEX edges_end_root ON edges(end_root, rel_id, weight DESC);
 )sql";
 
-// Version 4 to 5: the per-id indexes go; every query of a concept reads its root's range.
-constexpr const char* kDropPerIdIndexes =
-    "DROP INDEX IF EXISTS edges_start_rel; DROP INDEX IF EXISTS edges_end_rel";
+// Version 4 to 5: the per-id edge indexes go (a query of a concept reads its root's range or
+// edges_key), and so does concepts_term (a term's concepts are a range of concepts_uri).
+constexpr const char* kDropVersion4Indexes =
+    "DROP INDEX IF EXISTS edges_start_rel; DROP INDEX IF EXISTS edges_end_rel; "
+    "DROP INDEX IF EXISTS concepts_term";
 
 bool uriNotNull(sqlite::Database& db) {
   sqlite::Statement info(db.get(),
@@ -85,7 +86,7 @@ bool uriNotNull(sqlite::Database& db) {
 
 const char* const kDropIndexes =
     "DROP INDEX edges_key; DROP INDEX edges_start_root; DROP INDEX edges_end_root; "
-    "DROP INDEX concepts_uri; DROP INDEX concepts_term; DROP INDEX concepts_norm";
+    "DROP INDEX concepts_uri; DROP INDEX concepts_norm";
 const char* const kCreateKey = "CREATE UNIQUE INDEX edges_key ON edges(start_id, rel_id, end_id)";
 const char* const kDeleteLaterCopies =
     "CREATE INDEX edges_key ON edges(start_id, rel_id, end_id); "
@@ -95,7 +96,7 @@ const char* const kCreateSecondary =
     "CREATE INDEX edges_start_root ON edges(start_root, rel_id, weight DESC); "
     "CREATE INDEX edges_end_root ON edges(end_root, rel_id, weight DESC); "
     "CREATE UNIQUE INDEX concepts_uri ON concepts(uri); "
-    "CREATE INDEX concepts_term ON concepts(term); CREATE INDEX concepts_norm ON concepts(norm)";
+    "CREATE INDEX concepts_norm ON concepts(norm)";
 
 Layout open(sqlite::Database& db, const std::filesystem::path& file, bool writable) {
   sqlite::Statement tables(db.get(), "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
@@ -150,7 +151,7 @@ Layout upgrade(sqlite::Database& db, Layout from) {
     from.roots = true;
   }
   if (from.version < kVersion) {
-    db.exec(kDropPerIdIndexes);
+    db.exec(kDropVersion4Indexes);
     db.exec("UPDATE meta SET value = '" + std::to_string(kVersion) + "' WHERE key = 'version'");
     from.version = kVersion;
   }

@@ -8,9 +8,7 @@ namespace knowteam::commonsense {
 namespace {
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
-// A concept's root: the smallest id of its term (the senses of a term share it).
-constexpr const char* kRootOfConcept =
-    "SELECT min(c.id) FROM concepts c WHERE c.term = (SELECT term FROM concepts WHERE id = ?)";
+constexpr const char* kTermOfConcept = "SELECT term FROM concepts WHERE id = ?";
 constexpr const char* kEdgeExists =
     "SELECT 1 FROM edges WHERE start_id = ? AND rel_id = ? AND end_id = ?";
 constexpr const char* kInsertConcept =
@@ -116,19 +114,25 @@ void ConceptStore::Impl::needRoot(Concept& c) {
   if (c.root != 0) {
     return;
   }
-  auto& find = hot(kRootOfConcept);
-  find.bind(1, c.id);
-  if (!find.step() || find.isNull(0)) {
-    find.rewind();
+  // A concept's root: the smallest id of its term (the senses of a term share it).
+  auto& termOf = hot(kTermOfConcept);
+  termOf.bind(1, c.id);
+  if (!termOf.step()) {
+    termOf.rewind();
     throw InputError("the store is damaged: no concept " + std::to_string(c.id),
                      Location(file.string()));
   }
-  c.root = find.integer(0);
+  const auto term = termOf.text(0);
+  termOf.rewind();
+  auto& find = hot(store::kRootOfTerm);
+  find.bind(1, term);
+  const bool found = find.step() && !find.isNull(0);
+  c.root = found ? find.integer(0) : c.id;
   find.rewind();
 }
 
 // The root of a new concept `id` of `term`: the smallest id of the term, `id` if it is the
-// term's first concept. A bulk writer's map holds every term of the store (concepts_term is
+// term's first concept. A bulk writer's map holds every term of the store (concepts_uri is
 // dropped); other writers look up terms they have not seen.
 std::int64_t ConceptStore::Impl::rootOf(const std::string& term, std::int64_t id) {
   if (auto it = rootByTerm.find(term); it != rootByTerm.end()) {

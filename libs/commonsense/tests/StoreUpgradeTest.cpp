@@ -120,6 +120,7 @@ void toVersion4(const std::filesystem::path& file) {
   sql(file,
       "CREATE INDEX edges_start_rel ON edges(start_id, rel_id, weight DESC); "
       "CREATE INDEX edges_end_rel ON edges(end_id, rel_id, weight DESC); "
+      "CREATE INDEX concepts_term ON concepts(term); "
       "UPDATE meta SET value = '4' WHERE key = 'version'");
 }
 
@@ -234,7 +235,14 @@ TEST(StoreUpgrade, AVersion4StoreAnswersAlikeAndItsFirstWriterDropsThePerIdIndex
   EXPECT_EQ(version(dir / "cn.db"), "5");
   EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_start_rel"));
   EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_end_rel"));
+  EXPECT_FALSE(hasIndex(dir / "cn.db", "concepts_term"));
+  EXPECT_TRUE(hasIndex(dir / "cn.db", "concepts_uri"));
   EXPECT_EQ(store.query(EdgeQuery::relTo("UsedFor", "window")).size(), 2u);
+  // A new sense of a known term, by a writer into a filled store, gets the term's root.
+  writeFile(dir / "sense.csv", line("UsedFor", "/c/en/glass/v", "/c/en/glaze", 8));
+  EXPECT_EQ(importDump(store, dir / "sense.csv").added, 1u);
+  EXPECT_EQ(far(store.query(paged(EdgeQuery::relFrom("UsedFor", "glass"), 2, 0)), true),
+            (std::vector<std::string>{"/c/en/glaze", "/c/en/clear"}));
 }
 
 TEST(StoreUpgrade, OtherVersionsAreRefusedWithWhatToDo) {
