@@ -30,6 +30,7 @@ knowteam_add_test(commonsense_tests LABEL commonsense
     tests/AspNameTest.cpp
     tests/CommonsenseKnowledgeTest.cpp
     tests/ConceptStoreTest.cpp
+    tests/ConceptUriMemoryTest.cpp
     tests/RestServerTest.cpp
     tests/SearchTest.cpp
     tests/StoreUpgradeTest.cpp

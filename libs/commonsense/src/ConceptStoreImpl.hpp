@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "ConceptUriMemory.hpp"
 #include "LingeringRead.hpp"
 #include "Sqlite.hpp"
 #include "StoreSchema.hpp"
@@ -23,6 +24,9 @@ namespace store {
 // 512 MiB of page cache: an import of the English part of the full dump stays in memory.
 inline constexpr const char* kCacheSize = "PRAGMA cache_size = -524288";
 inline constexpr const char* kBulkCacheSize = "PRAGMA cache_size = -32768";
+// Concept URIs by id kept from earlier queries (a concept's row never changes once committed),
+// at most this many: some 16 MiB.
+inline constexpr std::size_t kMaxRememberedUris = 1 << 18;
 // A term's root: the smallest id of its concepts, whose URIs are the term or begin with the term
 // and a '/' (concepts_uri; '0' follows '/').
 inline constexpr const char* kRootOfTerm =
@@ -182,7 +186,7 @@ struct ConceptStore::Impl {
   // Ids of rows a writer rolled back are forgotten (forgetIds()).
   void conceptUriOf(std::int64_t id, std::string& out);
 
-  std::unordered_map<std::int64_t, std::string> uriById;
+  ConceptUriMemory uriById{store::kMaxRememberedUris};
 
   struct Ranked {
     double weight;

@@ -66,9 +66,6 @@ constexpr const char* kRowsFromEndId =
     KNOWTEAM_EDGE_ROW "end_id = ?1 AND rel_id = ?2 ORDER BY weight DESC, id LIMIT ?4 OFFSET ?5";
 #undef KNOWTEAM_EDGE_ROW
 constexpr const char* kConceptUri = "SELECT uri FROM concepts WHERE id = ?";
-// Concept URIs by id kept from earlier queries (a concept's row never changes once committed),
-// at most this many: some 20 MiB.
-constexpr std::size_t kMaxRememberedUris = 1 << 18;
 
 std::string optionalText(const sqlite::Statement& s, int column) {
   return s.isNull(column) ? std::string() : s.text(column);
@@ -305,7 +302,7 @@ std::int64_t ConceptStore::Impl::rootOfTerm(const std::string& term) {
   const bool known = root.step() && !root.isNull(0);
   const auto id = known ? root.integer(0) : 0;
   root.rewind();
-  if (known && rootByTermRead.size() < kMaxRememberedUris) {
+  if (known && rootByTermRead.size() < store::kMaxRememberedUris) {
     rootByTermRead.emplace(term, id);
   }
   return id;
@@ -315,8 +312,7 @@ std::int64_t ConceptStore::Impl::rootOfTerm(const std::string& term) {
 // others are read each time: emptying a full memory would stall one query for milliseconds).
 // Ids of rows a writer rolled back are forgotten (forgetIds()).
 void ConceptStore::Impl::conceptUriOf(std::int64_t id, std::string& out) {
-  if (auto it = uriById.find(id); it != uriById.end()) {
-    out = it->second;
+  if (uriById.find(id, out)) {
     return;
   }
   auto& find = hot(kConceptUri);
@@ -328,9 +324,7 @@ void ConceptStore::Impl::conceptUriOf(std::int64_t id, std::string& out) {
   }
   find.text(0, out);
   find.rewind();
-  if (uriById.size() < kMaxRememberedUris) {
-    uriById.emplace(id, out);
-  }
+  uriById.remember(id, out);
 }
 
 std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
