@@ -146,6 +146,14 @@ void toVersion3(const std::filesystem::path& file) {
       "UPDATE meta SET value = '3' WHERE key = 'version'");
 }
 
+// A store of the current version in dir/cn.db holding senses(), and its answers to queries().
+std::vector<std::vector<Edge>> currentStore(const ScratchDir& dir) {
+  writeFile(dir / "senses.csv", senses());
+  ConceptStore store(dir / "cn.db");
+  importDump(store, dir / "senses.csv");
+  return answers(store);
+}
+
 TEST(RootQueries, EverySenseOfATermInOneOrderWithOffsets) {
   ScratchDir dir("roots");
   writeFile(dir / "senses.csv", senses());
@@ -183,13 +191,7 @@ TEST(RootQueries, EverySenseOfATermInOneOrderWithOffsets) {
 
 TEST(StoreUpgrade, AVersion3StoreAnswersAlikeAndItsFirstWriterUpgradesIt) {
   ScratchDir dir("upgrade");
-  writeFile(dir / "senses.csv", senses());
-  std::vector<std::vector<Edge>> current;
-  {
-    ConceptStore store(dir / "cn.db");
-    importDump(store, dir / "senses.csv");
-    current = answers(store);
-  }
+  const auto current = currentStore(dir);
   toVersion3(dir / "cn.db");
   {
     ConceptStore old(dir / "cn.db", ConceptStore::Mode::ReadOnly);
@@ -215,13 +217,7 @@ TEST(StoreUpgrade, AVersion3StoreAnswersAlikeAndItsFirstWriterUpgradesIt) {
 
 TEST(StoreUpgrade, AVersion4StoreAnswersAlikeAndItsFirstWriterDropsThePerIdIndexes) {
   ScratchDir dir("upgrade4");
-  writeFile(dir / "senses.csv", senses());
-  std::vector<std::vector<Edge>> current;
-  {
-    ConceptStore store(dir / "cn.db");
-    importDump(store, dir / "senses.csv");
-    current = answers(store);
-  }
+  const auto current = currentStore(dir);
   EXPECT_EQ(version(dir / "cn.db"), "5");
   EXPECT_FALSE(hasIndex(dir / "cn.db", "edges_end_rel"));
   toVersion4(dir / "cn.db");
