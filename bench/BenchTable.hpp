@@ -45,6 +45,12 @@ class Table {
 
   void add(Case c) { cases_.push_back(std::move(c)); }
 
+  // A goal of the issue the benchmark checks, printed under the table and written to the JSON:
+  // what it asks (with the unit of `value`), whether this run met it, and the measured value.
+  void goal(std::string what, bool met, double value) {
+    goals_.push_back({std::move(what), met, value});
+  }
+
   // Prints the table and writes build/bench/<benchmark>.json (directory from argv or default).
   void report(const std::filesystem::path& outDir) const {
     std::printf("%-44s %14s %-28s %14s %8s\n", "case", "ns/op", "peer", "peer ns/op", "ratio");
@@ -63,6 +69,11 @@ class Table {
                               {"peer_ns_per_op", c.peerNsPerOp},
                               {"ratio", ratio}});
     }
+    out["goals"] = nlohmann::json::array();
+    for (const auto& g : goals_) {
+      std::printf("goal %-66s %s (%.2f)\n", g.what.c_str(), g.met ? "met" : "NOT MET", g.value);
+      out["goals"].push_back({{"goal", g.what}, {"met", g.met}, {"value", g.value}});
+    }
     std::filesystem::create_directories(outDir);
     const auto file = outDir / (benchmark_ + ".json");
     std::ofstream(file) << out.dump(2) << "\n";
@@ -70,8 +81,15 @@ class Table {
   }
 
  private:
+  struct Goal {
+    std::string what;
+    bool met = false;
+    double value = 0;
+  };
+
   std::string benchmark_;
   std::vector<Case> cases_;
+  std::vector<Goal> goals_;
 };
 
 // Output directory: first argument, else build/bench relative to the working directory. A first

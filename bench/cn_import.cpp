@@ -223,6 +223,11 @@ int main(int argc, char** argv) {
              ns(kFloor)});
   table.add({"re-import, all duplicates (median, per line)", "sqlite3 shell .import (TSV)",
              ns(kAgain), ns(kShell)});
+  const double rate = static_cast<double>(added) / median(kAll, &Timing::seconds);
+  table.goal("import >= 200,000 edges/s from .csv.gz (median of the rounds, edges/s)",
+             rate >= 200000, rate);
+  const double fullDump = 34.0e6 / (n / median(kAll, &Timing::seconds));
+  table.goal("the full dump in under 3 minutes at that rate (s)", fullDump < 180, fullDump);
   table.report(out);
   std::filesystem::remove(plain);
   std::filesystem::remove(peerDb);

@@ -378,6 +378,12 @@ int main(int argc, char** argv) {
        &Percentiles::p50);
   table.add({"Algorithm 2 (cup, room) p99", "", median(kAlg2, &Percentiles::p99), 0});
   table.add({"Algorithm 3 (thirsty) p50", "", median(kAlg3, &Percentiles::p50), 0});
+  const double relP99 = median(kDefault, &Percentiles::p99) / 1e3;
+  table.goal("Rel(c,_) p99 <= 50 us, one query alone (median of the rounds, us)", relP99 <= 50,
+             relP99);
+  const double alg2P99 = median(kAlg2, &Percentiles::p99) / 1e6;
+  table.goal("Algorithm 2 (cup, room) <= 10 ms (p99, median of the rounds, ms)", alg2P99 <= 10,
+             alg2P99);
   table.report(out);
   if (!reuse) {
     std::filesystem::remove(db);
