@@ -39,6 +39,12 @@ inline double measure(const std::function<void()>& body, std::size_t ops, int re
   return samples[samples.size() / 2];
 }
 
+// One goal line under a benchmark's table: what the issue asks (with the unit of `value`), met
+// or not in this run, and the measured value.
+inline void printGoal(const std::string& what, bool met, double value) {
+  std::printf("goal %-66s %s (%.2f)\n", what.c_str(), met ? "met" : "NOT MET", value);
+}
+
 class Table {
  public:
   explicit Table(std::string benchmark) : benchmark_(std::move(benchmark)) {}
@@ -71,7 +77,7 @@ class Table {
     }
     out["goals"] = nlohmann::json::array();
     for (const auto& g : goals_) {
-      std::printf("goal %-66s %s (%.2f)\n", g.what.c_str(), g.met ? "met" : "NOT MET", g.value);
+      printGoal(g.what, g.met, g.value);
       out["goals"].push_back({{"goal", g.what}, {"met", g.met}, {"value", g.value}});
     }
     std::filesystem::create_directories(outDir);

@@ -9,6 +9,8 @@
 #include <map>
 #include <sstream>
 
+#include "BenchTable.hpp"
+
 namespace knowteam::bench::rtt {
 namespace {
 
@@ -213,7 +215,7 @@ void report(const std::vector<Case>& cases, const fs::path& outDir) {
       tcpLoss = tcpLoss || r.received < r.sent;
   }
   auto goal = [&](const std::string& what, bool met, double value) {
-    std::printf("goal %-62s %s (%.2f)\n", what.c_str(), met ? "met" : "NOT MET", value);
+    printGoal(what, met, value);
     json["goals"].push_back({{"goal", what}, {"met", met}, {"value", value}});
   };
   std::printf("\n");

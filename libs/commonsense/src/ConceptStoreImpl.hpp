@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -27,10 +28,25 @@ inline constexpr const char* kBulkCacheSize = "PRAGMA cache_size = -32768";
 // Concept URIs by id kept from earlier queries (a concept's row never changes once committed),
 // at most this many: some 16 MiB.
 inline constexpr std::size_t kMaxRememberedUris = 1 << 18;
-// A term's root: the smallest id of its concepts, whose URIs are the term or begin with the term
-// and a '/' (concepts_uri; '0' follows '/').
-inline constexpr const char* kRootOfTerm =
-    "SELECT min(id) FROM concepts WHERE uri = ?1 OR (uri > ?1 || '/' AND uri < ?1 || '0')";
+// The concepts a term or sense URI names: those whose URI is `base` (the URI without a trailing
+// '/') or begins with `base/`, one range of concepts_uri ('0' follows '/' in byte order). A term
+// URI names its senses, a URI with a sense the senses below it. SQL for the parameter ?n bound to
+// base.
+inline std::string uriRange(int n) {
+  const std::string p = "?" + std::to_string(n);
+  return "(uri = " + p + " OR (uri > " + p + " || '/' AND uri < " + p + " || '0'))";
+}
+inline std::string rangeBase(std::string uri) {
+  while (uri.ends_with("/")) {
+    uri.pop_back();
+  }
+  return uri;
+}
+// A term's root: the smallest id of its concepts (?1: the term).
+inline const char* rootOfTermSql() {
+  static const std::string sql = "SELECT min(id) FROM concepts WHERE " + uriRange(1);
+  return sql.c_str();
+}
 }  // namespace store
 
 struct Concept {
@@ -133,9 +149,9 @@ struct ConceptStore::Impl {
   };
 
   // The parts of the concepts that `given` names at the start (fromStart) or end of an edge, as
-  // conceptCondition() matches them; `given` is normalised or a concept URI (or text) that
-  // ConceptUri::parse() takes.
-  void partsOf(const std::string& given, bool normalised, bool fromStart, std::vector<Part>& out);
+  // conceptCondition() matches them; false when no parts read them (a version 4+ store and a
+  // URI that is no concept's, such as the prefix /c/en: run()'s general statement does).
+  bool partsOf(const std::string& given, bool normalised, bool fromStart, std::vector<Part>& out);
 
   // Makes the statements of one query one read transaction, unless one is open (a ReadSession
   // or the writer's): each would otherwise take and drop SQLite's lock on its own.
@@ -172,8 +188,9 @@ struct ConceptStore::Impl {
     bool kept_ = false;  // the LingeringRead's transaction
   };
 
-  // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query.
-  std::vector<Edge> runOneSide(const EdgeQuery& q, bool fromStart);
+  // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query; nullopt when
+  // partsOf() leaves it to run()'s general statement.
+  std::optional<std::vector<Edge>> runOneSide(const EdgeQuery& q, bool fromStart);
 
   // The root of a term (0: no concept has it), remembered like concept URIs: a term's root, the
   // smallest id of its concepts, stays once the term has one.
@@ -208,10 +225,11 @@ struct ConceptStore::Impl {
   // or was needed before (0 otherwise: a re-import of duplicates never needs it).
   Concept& conceptId(const std::string& uri);
 
-  void needRoot(Concept& c);
+  // Sets the root of a concept found in the store (`uri` is its URI).
+  void needRoot(Concept& c, const std::string& uri);
 
-  // The root of a new concept `id` of `term`: the smallest id of the term, `id` if it is the
-  // term's first concept. A bulk writer's map holds every term of the store (concepts_uri is
+  // The root of concept `id` of `term`: the smallest id of the term, `id` if it is the term's
+  // first concept. A bulk writer's map holds every term of the store (concepts_uri is
   // dropped); other writers look up terms they have not seen.
   std::int64_t rootOf(const std::string& term, std::int64_t id);
 

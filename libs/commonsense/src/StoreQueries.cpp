@@ -10,9 +10,8 @@ namespace knowteam::commonsense {
 
 namespace {
 
-// A query reads in two steps: the ids of one page of edges from an index alone (the (concept,
-// rel, weight) indexes hold the weight and the row id, so a page of 20 stops after 20 index
-// entries when one concept id matches), then the full rows and concept URIs of that page only.
+// A query reads in two steps: the ids and weights of one page of edges (from edges_key or a root
+// index and the rows they lead to), then the full rows and concept URIs of that page only.
 // Relations and datasets are a few dozen rows: their URIs come from memory (names()), not joins.
 constexpr const char* kSelectPage =
     "SELECT x.uri, x.rel_id, s.uri, t.uri, x.weight, x.dataset_id, x.license, x.sources, "
@@ -32,8 +31,11 @@ constexpr const char* kSelectPageEnd =
 // statement has the same parameters (?1 root or concept id, ?2 relation, ?3 concept id or 0
 // (not used by the per-id statements), ?4 limit, ?5 offset) and the same row columns.
 constexpr const char* kResolveNorm = "SELECT id FROM concepts WHERE norm = ?";
-constexpr const char* kResolveUri =
-    "SELECT id FROM concepts WHERE uri = ? OR (uri > ? AND uri < ?)";
+// The concepts of a URI (?1: its store::rangeBase()).
+const char* resolveUriSql() {
+  static const std::string sql = "SELECT id FROM concepts WHERE " + store::uriRange(1);
+  return sql.c_str();
+}
 // The roots of the terms of a normal form (all senses of a term share its normal form).
 constexpr const char* kRootsOfNorm =
     "SELECT min(id) FROM concepts WHERE norm = ? GROUP BY term ORDER BY 1";
@@ -95,24 +97,18 @@ std::string ConceptStore::Impl::conceptCondition(const std::string& side, const 
     binds.push_back(norm);
     return out + id + " IN (SELECT id FROM concepts WHERE norm = ?)";
   }
-  // The concepts whose URI is `base` or begins with `base/` ('0' follows '/'): a term URI
-  // matches its senses, a URI with a sense the senses below it.
-  const auto range = [&binds](const std::string& base) {
-    binds.push_back(base);
-    binds.push_back(base + "/");
-    binds.push_back(base + "0");
-    return std::string("uri = ? OR (uri > ? AND uri < ?)");
+  // Each value is bound to one numbered parameter, ?N for the N-th bind, so that the plain '?'
+  // of the other conditions (the next number after the largest so far) stay in step.
+  const auto range = [&binds](std::string base) {
+    binds.push_back(std::move(base));
+    return store::uriRange(static_cast<int>(binds.size()));
   };
   const auto parsed = ConceptUri::parse(uri);
   std::string out;
   if (parsed && byRoot) {
     out = root + " = (SELECT min(id) FROM concepts WHERE " + range(parsed->term()) + ") AND ";
   }
-  std::string base = uri;
-  while (base.ends_with("/")) {
-    base.pop_back();
-  }
-  return out + id + " IN (SELECT id FROM concepts WHERE " + range(base) + ")";
+  return out + id + " IN (SELECT id FROM concepts WHERE " + range(store::rangeBase(uri)) + ")";
 }
 
 // The URI of a relation or dataset id; the table is read again when an id is new.
@@ -169,7 +165,7 @@ std::int64_t ConceptStore::Impl::relationIdOf(const std::string& uri) {
 }
 
 // The parts of the page of Rel(c,_) / Rel(_,c) for `given` (see kRankFromStartRoot).
-void ConceptStore::Impl::partsOf(const std::string& given, bool normalised, bool fromStart,
+bool ConceptStore::Impl::partsOf(const std::string& given, bool normalised, bool fromStart,
                                  std::vector<Part>& out) {
   out.clear();
   const std::string uri = conceptUri(given);
@@ -181,36 +177,37 @@ void ConceptStore::Impl::partsOf(const std::string& given, bool normalised, bool
       out.push_back({s.integer(0), 0, layout.roots});
     }
     s.rewind();
-    return;
+    return true;
   }
   const auto parsed = ConceptUri::parse(uri);
+  if (layout.roots && !parsed) {
+    return false;  // no concept's URI (a prefix such as /c/en): the general statement's range
+  }
   const bool wholeTerm = parsed && parsed->pos.empty() && parsed->sense.empty();
-  // A sense at the end of edges is read from its term's root range (no index has end ids).
-  const std::int64_t root =
-      layout.roots && parsed && (wholeTerm || !fromStart) ? rootOfTerm(parsed->term()) : 0;
-  if (layout.roots && parsed && (wholeTerm || !fromStart) && root == 0) {
-    return;  // no concept has the term
+  // A term, and a sense at the end of edges (no index has end ids), read their term's root range.
+  const bool byRoot = layout.roots && (wholeTerm || !fromStart);
+  const std::int64_t root = byRoot ? rootOfTerm(parsed->term()) : 0;
+  if (byRoot && root == 0) {
+    return true;  // no concept has the term
   }
-  if (wholeTerm && layout.roots) {
+  if (byRoot && wholeTerm) {
     out.push_back({root, 0, true});
-    return;
+    return true;
   }
-  std::string base = uri;
-  while (base.ends_with("/")) {
-    base.pop_back();
-  }
-  auto& s = hot(kResolveUri);
-  s.bind(1, base).bind(2, base + "/").bind(3, base + "0");  // '0' follows '/'
+  auto& s = hot(resolveUriSql());
+  s.bind(1, store::rangeBase(uri));
   while (s.step()) {
-    out.push_back(root == 0 ? Part{s.integer(0), 0, false} : Part{root, s.integer(0), true});
+    out.push_back(byRoot ? Part{root, s.integer(0), true} : Part{s.integer(0), 0, false});
   }
   s.rewind();
+  return true;
 }
 
 // Rel(c,_) (fromStart) or Rel(_,c): one page in the order of every query. One part (a term's
 // root, most queries) is one statement reading the page's rows; several are ranked by their ids
 // and weights first, so each reads only its share of the page, and the rows merged.
-std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromStart) {
+std::optional<std::vector<Edge>> ConceptStore::Impl::runOneSide(const EdgeQuery& q,
+                                                                bool fromStart) {
   const OneTransaction transaction(*this);
   std::vector<Edge> edges;
   const std::string relUri = relationUri(q.rel);
@@ -218,7 +215,9 @@ std::vector<Edge> ConceptStore::Impl::runOneSide(const EdgeQuery& q, bool fromSt
   if (rel == 0) {
     return edges;
   }
-  partsOf(fromStart ? q.start : q.end, q.normalised, fromStart, parts);
+  if (!partsOf(fromStart ? q.start : q.end, q.normalised, fromStart, parts)) {
+    return std::nullopt;
+  }
   if (parts.empty()) {
     return edges;
   }
@@ -297,7 +296,7 @@ std::int64_t ConceptStore::Impl::rootOfTerm(const std::string& term) {
   if (auto it = rootByTermRead.find(term); it != rootByTermRead.end()) {
     return it->second;
   }
-  auto& root = hot(store::kRootOfTerm);
+  auto& root = hot(store::rootOfTermSql());
   root.bind(1, term);
   const bool known = root.step() && !root.isNull(0);
   const auto id = known ? root.integer(0) : 0;
@@ -330,11 +329,8 @@ void ConceptStore::Impl::conceptUriOf(std::int64_t id, std::string& out) {
 std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
   if (!q.rel.empty() && q.node.empty() && q.other.empty() && q.start.empty() != q.end.empty() &&
       !bulk) {
-    // A version 4+ store reads a concept's edges by its term's root; a URI that is no concept's
-    // (a prefix such as /c/en) matches by range in the statement below.
-    const std::string& given = q.start.empty() ? q.end : q.start;
-    if (!layout.roots || q.normalised || ConceptUri::parse(conceptUri(given))) {
-      return runOneSide(q, !q.start.empty());
+    if (auto edges = runOneSide(q, !q.start.empty())) {
+      return std::move(*edges);
     }
   }
   std::optional<OneTransaction> kept;  // a read-only store's next query reuses it

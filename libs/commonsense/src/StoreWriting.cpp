@@ -8,7 +8,6 @@ namespace knowteam::commonsense {
 namespace {
 
 constexpr const char* kFindConcept = "SELECT id FROM concepts WHERE uri = ?";
-constexpr const char* kTermOfConcept = "SELECT term FROM concepts WHERE id = ?";
 constexpr const char* kEdgeExists =
     "SELECT 1 FROM edges WHERE start_id = ? AND rel_id = ? AND end_id = ?";
 constexpr const char* kInsertConcept =
@@ -110,29 +109,21 @@ Concept& ConceptStore::Impl::conceptId(const std::string& uri) {
   return conceptIds.emplace(uri, c).first->second;
 }
 
-void ConceptStore::Impl::needRoot(Concept& c) {
+void ConceptStore::Impl::needRoot(Concept& c, const std::string& uri) {
   if (c.root != 0) {
     return;
   }
-  // A concept's root: the smallest id of its term (the senses of a term share it).
-  auto& termOf = hot(kTermOfConcept);
-  termOf.bind(1, c.id);
-  if (!termOf.step()) {
-    termOf.rewind();
-    throw InputError("the store is damaged: no concept " + std::to_string(c.id),
-                     Location(file.string()));
+  const auto parsed = ConceptUri::parse(uri);
+  if (!parsed) {
+    throw InputError(
+        "the store is damaged: concept " + std::to_string(c.id) + " has the URI '" + uri + "'",
+        Location(file.string()));
   }
-  const auto term = termOf.text(0);
-  termOf.rewind();
-  auto& find = hot(store::kRootOfTerm);
-  find.bind(1, term);
-  const bool found = find.step() && !find.isNull(0);
-  c.root = found ? find.integer(0) : c.id;
-  find.rewind();
+  c.root = rootOf(parsed->term(), c.id);
 }
 
-// The root of a new concept `id` of `term`: the smallest id of the term, `id` if it is the
-// term's first concept. A bulk writer's map holds every term of the store (concepts_uri is
+// The root of concept `id` of `term`: the smallest id of the term, `id` if it is the term's
+// first concept. A bulk writer's map holds every term of the store (concepts_uri is
 // dropped); other writers look up terms they have not seen.
 std::int64_t ConceptStore::Impl::rootOf(const std::string& term, std::int64_t id) {
   if (auto it = rootByTerm.find(term); it != rootByTerm.end()) {
@@ -140,7 +131,7 @@ std::int64_t ConceptStore::Impl::rootOf(const std::string& term, std::int64_t id
   }
   std::int64_t root = id;
   if (!bulk) {
-    auto& find = hot(store::kRootOfTerm);
+    auto& find = hot(store::rootOfTermSql());
     find.bind(1, term);
     if (find.step() && !find.isNull(0)) {
       root = find.integer(0);
@@ -168,8 +159,8 @@ bool ConceptStore::Impl::add(const Edge& e) {
     if (stored) {
       return false;
     }
-    needRoot(start);
-    needRoot(end);
+    needRoot(start, e.start);
+    needRoot(end, e.end);
   }
   return addWithIds(e, start, end);
 }

@@ -25,8 +25,7 @@ class Inbox {
   }
   // True when at least n items arrived within the timeout.
   bool waitFor(std::size_t n, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
-    std::unique_lock lock(mutex_);
-    return changed_.wait_for(lock, timeout, [&] { return items_.size() >= n; });
+    return waitUntil([n](const std::vector<T>& items) { return items.size() >= n; }, timeout);
   }
   // True when `holds(items)` became true within the timeout.
   template <typename Predicate>
