@@ -103,7 +103,9 @@ inline Changes flipChanges(EdgeWorld& world) {
 // assignment), assign_external, solve, copy the model's shown symbols.
 class RawCycle {
  public:
-  explicit RawCycle(int n) : world_(n) {
+  // `options`: clingo command-line options for its Control (e.g. "--configuration=frumpy").
+  explicit RawCycle(int n, const std::vector<const char*>& options = {})
+      : world_(n), control_(Clingo::StringSpan{options.data(), options.size()}) {
     const auto program = edgeFacts(world_.edges()) + kReachability;
     control_.add("base", {}, program.c_str());
     control_.ground({{"base", {}}});

@@ -1,7 +1,9 @@
 // Benchmark 1 of issue 3: externals scalability. A reachable/2 closure over N guarded edges;
 // one update cycle flips 1 % of the externals, solves and reads the model. Peers in the same run:
 // the naive way, a new clingo Control that adds, grounds and solves the current world from
-// scratch; and the same cycle with raw clingo calls (clingo's own floor for it).
+// scratch; and the same cycle with raw clingo calls (clingo's own floor for it), also with the
+// model not read, and so with clasp's fastest configuration for this program (frumpy), which
+// bounds what any cycle through clingo can reach.
 //   build/bin/bench/kb_externals [OUTDIR]
 // Goal: at N = 5000 a cycle takes at most 5 ms and at least 20 times less than the naive way.
 #include <cstdio>
@@ -21,7 +23,8 @@ struct Result {
   bench::Medians kb;
   bench::Medians raw;
   bench::Medians naive;
-  bench::Medians solveOnly;  // raw clingo: assign and solve, the model not read
+  bench::Medians solveOnly;        // raw clingo: assign and solve, the model not read
+  bench::Medians solveOnlyFrumpy;  // the same with --configuration=frumpy
 };
 
 // Medians of each variant's cycles.
@@ -39,6 +42,7 @@ Result measure(int n, std::size_t cycles) {
   kb.assignExternals(all);
   bench::RawCycle raw(n);
   bench::RawCycle solveOnly(n);
+  bench::RawCycle solveOnlyFrumpy(n, {"--configuration=frumpy"});
 
   const auto kbCycle = [&] {
     const auto result = kb.assignAndSolve(bench::flipChanges(world), 1);
@@ -46,6 +50,7 @@ Result measure(int n, std::size_t cycles) {
   };
   const auto rawCycle = [&] { sink = sink + raw.cycle(); };
   const auto solveOnlyCycle = [&] { sink = sink + solveOnly.cycle(false); };
+  const auto solveOnlyFrumpyCycle = [&] { sink = sink + solveOnlyFrumpy.cycle(false); };
   const auto naiveCycle = [&] {
     naiveWorld.flip();
     Clingo::Control control;
@@ -65,7 +70,7 @@ Result measure(int n, std::size_t cycles) {
   // refilling rather than the variant's own update cycle.
   constexpr std::size_t kBlock = 6;
   const std::vector<std::function<void()>> variants = {kbCycle, rawCycle, solveOnlyCycle,
-                                                       naiveCycle};
+                                                       naiveCycle, solveOnlyFrumpyCycle};
   std::vector<std::vector<bench::Sample>> samples(variants.size());
   for (std::size_t done = 0, round = 0; done < cycles; done += kBlock - 1, ++round) {
     for (std::size_t k = 0; k < variants.size(); ++k) {
@@ -79,7 +84,7 @@ Result measure(int n, std::size_t cycles) {
     }
   }
   return {bench::medians(samples[0]), bench::medians(samples[1]), bench::medians(samples[3]),
-          bench::medians(samples[2])};
+          bench::medians(samples[2]), bench::medians(samples[4])};
 }
 
 }  // namespace
@@ -108,6 +113,19 @@ int main(int argc, char** argv) {
     table.add({name("CPU"), "raw clingo calls", r.kb.cpuNs, r.raw.cpuNs});
     table.add({"cycle N=" + std::to_string(n) + " raw clingo, model not read, CPU",
                "naive: new Control from scratch", r.solveOnly.cpuNs, r.naive.cpuNs});
+    table.add({"cycle N=" + std::to_string(n) + " same, frumpy, CPU",
+               "naive: new Control from scratch", r.solveOnlyFrumpy.cpuNs, r.naive.cpuNs});
+    if (n == 5000) {
+      table.goal("at N = 5000 a cycle takes at most 5 ms (wall, median, ms)", r.kb.wallNs <= 5e6,
+                 r.kb.wallNs / 1e6);
+      // CPU time: on a loaded machine the naive cycles' wall clock grows with the waits for a
+      // core, which makes the ratio look better than it is.
+      table.goal("at N = 5000 at least 20 times less than the naive way (CPU, ratio)",
+                 r.naive.cpuNs >= 20 * r.kb.cpuNs, r.naive.cpuNs / r.kb.cpuNs);
+      table.goal("  clingo's floor: solving alone, frumpy, against naive (CPU, ratio)",
+                 r.naive.cpuNs >= 20 * r.solveOnlyFrumpy.cpuNs,
+                 r.naive.cpuNs / r.solveOnlyFrumpy.cpuNs);
+    }
   }
   table.report(bench::outputDir(argc, argv));
   return 0;
