@@ -52,6 +52,19 @@ knowteam_add_cli_test(cli.wumpus_generate LABEL wumpus EXIT 0 MATCH "\"playGroun
   COMMAND wumpus generate --size 5 --traps 2 --wumpi 2 --agents 3 --seed 4)
 knowteam_add_cli_test(cli.wumpus_generate_too_full LABEL wumpus EXIT 1 MATCH "cannot hold"
   COMMAND wumpus generate --size 3 --traps 5 --wumpi 4 --agents 2)
+# The original simulator's placement, and what it cannot draw.
+set(_gen ${CMAKE_BINARY_DIR}/cli-wumpus)
+file(MAKE_DIRECTORY ${_gen})
+knowteam_add_cli_test(cli.wumpus_generate_original LABEL wumpus EXIT 0
+  MATCH "\\(T trap, W wumpus, G gold[^\n]*\nworld: [^\n]+\nwrote [^\n]*original.wwf"
+  COMMAND wumpus generate --placement original --traps 3 --wumpi 3 --agents 2 --seed 3
+          -o ${_gen}/original.wwf)
+knowteam_add_cli_test(cli.wumpus_generate_no_quiet_cave LABEL wumpus EXIT 1
+  MATCH "2x2 world with 2 traps and 0 wumpi, too few caves without breeze and stench"
+  COMMAND wumpus generate --placement original --size 2 --traps 2 --wumpi 0)
+knowteam_add_cli_test(cli.wumpus_generate_bad_placement LABEL wumpus EXIT 2
+  MATCH "--placement: bogus not in \\{thesis,original\\}"
+  COMMAND wumpus generate --placement bogus)
 knowteam_add_cli_test(cli.wumpus_broken_tile LABEL wumpus EXIT 1
   MATCH "outside.wwf \\[playground\\[1\\] \\(7,1\\)\\]: tile is outside the 4x4 world"
   COMMAND wumpus classify ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/outside.wwf)

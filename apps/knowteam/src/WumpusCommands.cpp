@@ -160,8 +160,21 @@ struct ExperimentCli {
   std::uint64_t seed = 1;
   int threads = 2;
   std::string out = "wumpus-experiment";
+  std::string placement = "thesis";
   bool handy = false;
 };
+
+// --placement of `generate` and `experiment`: where the gold and the ladders may be drawn.
+constexpr const char* kPlacementHelp =
+    "Where gold and ladders may lie: 'thesis' (§12.1: a ladder on no trap, wumpus, gold or "
+    "ladder) or 'original' (as the thesis's simulator: also no breeze or stench at a ladder, "
+    "the gold on no wumpus)";
+
+Placement placementOption(const std::string& text) {
+  if (auto p = placementFromString(text))
+    return *p;
+  throw InputError(fmt::format("--placement: '{}' is neither 'thesis' nor 'original'", text));
+}
 
 void runExperimentCommand(const ExperimentCli& c) {
   ExperimentOptions o;
@@ -176,6 +189,7 @@ void runExperimentCommand(const ExperimentCli& c) {
   o.worlds = c.worlds;
   o.sharing = parseSharing(c.sharing);
   o.seed = c.seed;
+  o.placement = placementOption(c.placement);
   o.threads = c.threads;
   if (c.handy)
     o.clingoArgs = {"--configuration=handy"};
@@ -203,9 +217,10 @@ void runExperimentCommand(const ExperimentCli& c) {
   const auto plots = writePlots(summary, c.out);
   std::ofstream(std::filesystem::path(c.out) / "summary.md") << summaryTable(summary);
   std::cout << summaryTable(summary);
-  std::cout << fmt::format("{} runs in {:.1f} s on {} threads\nCSV: {}\nsummary: {}\n", rows.size(),
-                           seconds, o.threads, csv.string(),
-                           (std::filesystem::path(c.out) / "summary.md").string());
+  std::cout << fmt::format(
+      "{} runs in {:.1f} s on {} threads (placement {})\nCSV: {}\nsummary: {}\n", rows.size(),
+      seconds, o.threads, toString(o.placement), csv.string(),
+      (std::filesystem::path(c.out) / "summary.md").string());
   for (const auto& p : plots)
     std::cout << "plot: " << p.string() << "\n";
 }
@@ -220,6 +235,7 @@ void addWumpusCommands(CLI::App& app) {
   auto gen = std::make_shared<GeneratorOptions>();
   auto genSeed = std::make_shared<std::uint64_t>(1);
   auto genOut = std::make_shared<std::string>();
+  auto genPlacement = std::make_shared<std::string>("thesis");
   auto* generate = wumpus->add_subcommand(
       "generate", "Generate a random world (constraints 1-7 of §11.1.2) as .wwf");
   generate->add_option("--size", gen->size, "Width and height")->capture_default_str();
@@ -230,8 +246,12 @@ void addWumpusCommands(CLI::App& app) {
   generate->add_option("--seed", *genSeed, "Random seed: the same seed gives the same world")
       ->capture_default_str();
   generate->add_flag("!--no-arrow", gen->agentHasArrow, "Agents start without an arrow");
+  generate->add_option("--placement", *genPlacement, kPlacementHelp)
+      ->check(CLI::IsMember({"thesis", "original"}))
+      ->capture_default_str();
   generate->add_option("-o,--output", *genOut, "Write the world here (default: print it)");
-  generate->callback([gen, genSeed, genOut] {
+  generate->callback([gen, genSeed, genOut, genPlacement] {
+    gen->placement = placementOption(*genPlacement);
     const World w = generateWorld(*gen, *genSeed);
     if (genOut->empty()) {
       std::cout << worldFileText(w);
@@ -269,6 +289,9 @@ void addWumpusCommands(CLI::App& app) {
       ->capture_default_str();
   expCmd->add_option("--sharing", exp->sharing, "off, on, or off,on")->capture_default_str();
   expCmd->add_option("--seed", exp->seed, "Seed of all worlds")->capture_default_str();
+  expCmd->add_option("--placement", exp->placement, kPlacementHelp)
+      ->check(CLI::IsMember({"thesis", "original"}))
+      ->capture_default_str();
   expCmd->add_option("--threads", exp->threads, "Runs in parallel")->capture_default_str();
   expCmd->add_option("-o,--out", exp->out, "Directory for runs.csv, summary.md and the plots")
       ->capture_default_str();

@@ -46,12 +46,13 @@ std::uint64_t worldSeed(std::uint64_t seed, int size, int agents, int index) {
              mix(std::uint64_t(size) << 32 | std::uint64_t(agents) << 16 | std::uint64_t(index)));
 }
 
-ExperimentWorld worldFromSeed(int size, int agents, std::uint64_t seed) {
+ExperimentWorld worldFromSeed(int size, int agents, std::uint64_t seed, Placement placement) {
   const auto range = hazardsFor(size);
   std::mt19937_64 rng(seed);
   GeneratorOptions g;
   g.size = size;
   g.agents = agents;
+  g.placement = placement;
   g.wumpi = range.minWumpi + int(rng() % std::uint64_t(range.maxWumpi - range.minWumpi + 1));
   g.traps = range.minTraps + int(rng() % std::uint64_t(range.maxTraps - range.minTraps + 1));
   World world = generateWorld(g, rng());
@@ -60,8 +61,9 @@ ExperimentWorld worldFromSeed(int size, int agents, std::uint64_t seed) {
 
 }  // namespace
 
-ExperimentWorld experimentWorld(int size, int agents, int index, std::uint64_t seed) {
-  return worldFromSeed(size, agents, worldSeed(seed, size, agents, index));
+ExperimentWorld experimentWorld(int size, int agents, int index, std::uint64_t seed,
+                                Placement placement) {
+  return worldFromSeed(size, agents, worldSeed(seed, size, agents, index), placement);
 }
 
 std::vector<RunRow> runExperiment(const ExperimentOptions& o) {
@@ -91,7 +93,7 @@ std::vector<RunRow> runExperiment(const ExperimentOptions& o) {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       const Job& j = jobs[i];
       try {
-        const auto [world, wumpi, traps] = worldFromSeed(j.size, j.agents, j.seed);
+        const auto [world, wumpi, traps] = worldFromSeed(j.size, j.agents, j.seed, o.placement);
         GameOptions game;
         game.sharing = j.sharing;
         game.maxActionsPerAgent = o.maxActionsPerAgent;

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "knowteam/wumpus/Experiment.hpp"
+#include "knowteam/wumpus/Solvability.hpp"
 
 namespace knowteam::wumpus {
 namespace {
@@ -62,6 +63,40 @@ TEST(Experiment, ASmallRunIsDeterministicAndWritesCsvAndPlots) {
     EXPECT_EQ(first.rfind("<svg", 0), 0u) << p;
   }
   std::filesystem::remove_all(dir);
+}
+
+// Under the original simulator's placement every world of the thesis's experiment can be drawn
+// (the fullest: 6x6, 7 wumpi, 5 traps, 5 ladders on caves without breeze and stench), and the
+// runs play those worlds.
+TEST(Experiment, OriginalPlacementDrawsEveryWorldOfTheExperiment) {
+  for (int size : {5, 6}) {
+    for (int agents = 1; agents <= 5; ++agents) {
+      for (int index = 0; index < 100; ++index) {
+        const auto thesis = experimentWorld(size, agents, index, 1);
+        const auto original = experimentWorld(size, agents, index, 1, Placement::OriginalSimulator);
+        ASSERT_EQ(int(original.world.spawns.size()), agents);
+        EXPECT_EQ(original.wumpi, thesis.wumpi);  // the same hazards drawn, placed anew
+        EXPECT_EQ(original.traps, thesis.traps);
+        EXPECT_FALSE(original.world.wumpi.count(original.world.gold));
+        for (const auto& s : original.world.spawns) {
+          for (Cell n : neighbours(s.cell, size))
+            EXPECT_FALSE(original.world.traps.count(n) || original.world.wumpi.count(n))
+                << size << "x" << size << " agents " << agents << " world " << index;
+        }
+      }
+    }
+  }
+  auto o = small();
+  o.agents = {2};
+  o.sharing = {true};
+  o.placement = Placement::OriginalSimulator;
+  const auto rows = runExperiment(o);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    const auto w = experimentWorld(r.size, r.agents, r.world, o.seed, o.placement);
+    EXPECT_EQ(int(w.world.wumpi.size()), r.wumpi);
+    EXPECT_EQ(r.kind, toString(classify(w.world).world));
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 // wall time per knowledge-base solve, so a change of the agent can be checked for speed.
 //
 //   wumpus_costs [--size 5] [--worlds 100] [--seed 1] [--csv FILE] [--agents 1]
+//                [--placement thesis|original]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string csv, worldsJson;
   int trace = -1;
+  Placement placement = Placement::Thesis;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--size")
@@ -106,7 +108,15 @@ int main(int argc, char** argv) {
       worldsJson = argv[i + 1];
     else if (a == "--agents")
       agentsCount = std::atoi(argv[i + 1]);
-    else {
+    else if (a == "--placement") {
+      const auto p = placementFromString(argv[i + 1]);
+      if (!p) {
+        std::cerr << "wumpus_costs: --placement is 'thesis' or 'original', not '" << argv[i + 1]
+                  << "'\n";
+        return 2;
+      }
+      placement = *p;
+    } else {
       std::cerr << "unknown option " << a << "\n";
       return 1;
     }
@@ -118,7 +128,7 @@ int main(int argc, char** argv) {
   if (!worldsJson.empty())
     json.open(worldsJson);
   for (int wi = 0; wi < worlds; ++wi) {
-    const auto ew = experimentWorld(size, agentsCount, wi, seed);
+    const auto ew = experimentWorld(size, agentsCount, wi, seed, placement);
     World w = ew.world;
     w.spawns.resize(1);  // the first agent alone
     if (json) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "knowteam/wumpus/World.hpp"
+#include "knowteam/wumpus/WorldGenerator.hpp"
 
 namespace knowteam::wumpus {
 
@@ -19,6 +20,7 @@ struct ExperimentOptions {
   int worlds = 100;
   std::vector<bool> sharing{false, true};
   std::uint64_t seed = 1;
+  Placement placement = Placement::Thesis;  // where gold and ladders may be drawn
   int threads = 2;
   int maxActionsPerAgent = 0;
   std::vector<std::string> clingoArgs;
@@ -40,7 +42,8 @@ struct ExperimentWorld {
   int wumpi = 0;
   int traps = 0;
 };
-ExperimentWorld experimentWorld(int size, int agents, int index, std::uint64_t seed);
+ExperimentWorld experimentWorld(int size, int agents, int index, std::uint64_t seed,
+                                Placement placement = Placement::Thesis);
 
 struct RunRow {
   int world = 0;  // index within (size, agents)
