@@ -5,7 +5,8 @@ cheapest ways; ties broken differently), played on the worlds `wumpus_costs --wo
 writes, beside variants of it. The variant that matters for the goal of 23 actions is a
 cheating explorer that knows where the gold is and always explores the safe cave nearest to it
 first: no sound exploration order can beat it by much, so it shows how far ordering alone can
-bring the mean down.
+bring the mean down. Another shows the selection in the mean: an agent that is never brave
+solves only the worlds that need no brave move, and needs fewer actions on those.
 
   python3 policy_bounds.py worlds1.json [worlds2.json ...]
 """
@@ -125,7 +126,8 @@ def play(w, policy, trace=False):
         if changed: plan = []
     return dict(gold=False, died=False, actions=actions, log=log)
 
-def baseline(k, pos, h, gold, arrow, explore_key=None, brave_key=None, shoot_mode='useful'):
+def baseline(k, pos, h, gold, arrow, explore_key=None, brave_key=None, shoot_mode='useful',
+             never_brave=False):
     w = k.w
     if pos in k.glitter and not gold: return ['grab'], 'grab'
     if gold and pos == w.spawn: return ['climb'], 'climb'
@@ -184,7 +186,7 @@ def baseline(k, pos, h, gold, arrow, explore_key=None, brave_key=None, shoot_mod
             if hit: opts.append((d, c, hh))
         if opts:
             d, c, hh = min(opts); return go(c, hh, ['shoot']), 'shoot'
-    if brave:
+    if brave and not never_brave:
         opts = []
         for (c, hh), d in dist.items():
             f = (c[0]+DELTA[hh][0], c[1]+DELTA[hh][1])
@@ -263,6 +265,7 @@ POLICIES = {
     'explore: one-step look-ahead': with_keys(
         explore_key=lambda k, p, h, t: (t[0] + 0.5 * nearest_other(k, t[1]), t)),
     'brave: by probability of danger': with_keys(brave_key=by_danger),
+    'never brave: climbs out instead': with_keys(never_brave=True),
     'CHEAT: explore nearest to the gold first': with_keys(
         explore_key=lambda k, p, h, t: (manhattan(t[1], k.w.gold), t[0], t)),
 }
