@@ -127,7 +127,7 @@ def play(w, policy, trace=False):
     return dict(gold=False, died=False, actions=actions, log=log)
 
 def baseline(k, pos, h, gold, arrow, explore_key=None, brave_key=None, shoot_mode='useful',
-             never_brave=False):
+             never_brave=False, brave_below=None):
     w = k.w
     if pos in k.glitter and not gold: return ['grab'], 'grab'
     if gold and pos == w.spawn: return ['climb'], 'climb'
@@ -186,6 +186,9 @@ def baseline(k, pos, h, gold, arrow, explore_key=None, brave_key=None, shoot_mod
             if hit: opts.append((d, c, hh))
         if opts:
             d, c, hh = min(opts); return go(c, hh, ['shoot']), 'shoot'
+    if brave and brave_below is not None:
+        # Brave only while the least dangerous cave is likely enough to be empty; else climb out.
+        never_brave = min(by_danger(k, f, 0)[0] for f in brave) >= brave_below
     if brave and not never_brave:
         opts = []
         for (c, hh), d in dist.items():
@@ -265,6 +268,7 @@ POLICIES = {
     'explore: one-step look-ahead': with_keys(
         explore_key=lambda k, p, h, t: (t[0] + 0.5 * nearest_other(k, t[1]), t)),
     'brave: by probability of danger': with_keys(brave_key=by_danger),
+    'brave only below P(danger) 0.5, else out': with_keys(brave_key=by_danger, brave_below=0.5),
     'never brave: climbs out instead': with_keys(never_brave=True),
     'CHEAT: explore nearest to the gold first': with_keys(
         explore_key=lambda k, p, h, t: (manhattan(t[1], k.w.gold), t[0], t)),
