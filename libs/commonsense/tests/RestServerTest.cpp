@@ -27,8 +27,11 @@ class RestServerTest : public ::testing::Test {
   }
   void TearDown() override {
     // A request has been answered before this, so the server is running and stop() ends it.
-    server_->stop();
-    thread_.join();
+    // Nothing runs when SetUp failed (the shared data missing, say): the failure is reported then.
+    if (server_)
+      server_->stop();
+    if (thread_.joinable())
+      thread_.join();
   }
 
   nlohmann::json get(const std::string& path, int expectedStatus = 200) {
