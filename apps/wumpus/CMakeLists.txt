@@ -62,9 +62,12 @@ knowteam_add_cli_test(cli.wumpus_generate_original LABEL wumpus EXIT 0
 knowteam_add_cli_test(cli.wumpus_generate_no_quiet_cave LABEL wumpus EXIT 1
   MATCH "2x2 world with 2 traps and 0 wumpi, too few caves without breeze and stench"
   COMMAND wumpus generate --placement original --size 2 --traps 2 --wumpi 0)
-knowteam_add_cli_test(cli.wumpus_generate_bad_placement LABEL wumpus EXIT 2
-  MATCH "--placement: bogus not in \\{thesis,original\\}"
+knowteam_add_cli_test(cli.wumpus_generate_bad_placement LABEL wumpus EXIT 1
+  MATCH "--placement: 'bogus' is neither 'thesis' nor 'original'"
   COMMAND wumpus generate --placement bogus)
+knowteam_add_cli_test(cli.wumpus_experiment_bad_placement LABEL wumpus EXIT 1
+  MATCH "--placement: 'Original' is neither"
+  COMMAND wumpus experiment --placement Original)
 knowteam_add_cli_test(cli.wumpus_broken_tile LABEL wumpus EXIT 1
   MATCH "outside.wwf \\[playground\\[1\\] \\(7,1\\)\\]: tile is outside the 4x4 world"
   COMMAND wumpus classify ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/outside.wwf)

@@ -246,9 +246,7 @@ void addWumpusCommands(CLI::App& app) {
   generate->add_option("--seed", *genSeed, "Random seed: the same seed gives the same world")
       ->capture_default_str();
   generate->add_flag("!--no-arrow", gen->agentHasArrow, "Agents start without an arrow");
-  generate->add_option("--placement", *genPlacement, kPlacementHelp)
-      ->check(CLI::IsMember({"thesis", "original"}))
-      ->capture_default_str();
+  generate->add_option("--placement", *genPlacement, kPlacementHelp)->capture_default_str();
   generate->add_option("-o,--output", *genOut, "Write the world here (default: print it)");
   generate->callback([gen, genSeed, genOut, genPlacement] {
     gen->placement = placementOption(*genPlacement);
@@ -289,9 +287,7 @@ void addWumpusCommands(CLI::App& app) {
       ->capture_default_str();
   expCmd->add_option("--sharing", exp->sharing, "off, on, or off,on")->capture_default_str();
   expCmd->add_option("--seed", exp->seed, "Seed of all worlds")->capture_default_str();
-  expCmd->add_option("--placement", exp->placement, kPlacementHelp)
-      ->check(CLI::IsMember({"thesis", "original"}))
-      ->capture_default_str();
+  expCmd->add_option("--placement", exp->placement, kPlacementHelp)->capture_default_str();
   expCmd->add_option("--threads", exp->threads, "Runs in parallel")->capture_default_str();
   expCmd->add_option("-o,--out", exp->out, "Directory for runs.csv, summary.md and the plots")
       ->capture_default_str();
