@@ -61,11 +61,7 @@ SpawnKind classifySpawn(const World& w, const Spawn& spawn) {
   for (bool grew = true; grew;) {
     grew = false;
     for (Cell v : visited) {
-      bool breeze = false, stench = false;
-      for (Cell n : neighbours(v, w.size)) {
-        breeze = breeze || w.traps.count(n) > 0;
-        stench = stench || w.wumpi.count(n) > 0;
-      }
+      const bool breeze = breezeAt(w, v), stench = stenchAt(w, v);
       for (Cell n : neighbours(v, w.size)) {
         if (!breeze)
           noTrap.insert(n);

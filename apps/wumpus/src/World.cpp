@@ -12,6 +12,26 @@ const Spawn* World::spawnOf(int agentId) const {
   return nullptr;
 }
 
+namespace {
+
+bool nextTo(const World& world, const std::set<Cell>& cells, Cell c) {
+  for (Cell n : neighbours(c, world.size)) {
+    if (cells.count(n))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool breezeAt(const World& world, Cell c) {
+  return nextTo(world, world.traps, c);
+}
+
+bool stenchAt(const World& world, Cell c) {
+  return nextTo(world, world.wumpi, c);
+}
+
 std::vector<std::string> violations(const World& world) {
   std::vector<std::string> out;
   if (world.size < 2 || world.size > 64) {

@@ -189,11 +189,6 @@ std::string worldFileText(const World& w) {
   for (int y = 0; y < w.size; ++y) {
     for (int x = 0; x < w.size; ++x) {
       Cell c{x, y};
-      bool breeze = false, stench = false;
-      for (Cell n : neighbours(c, w.size)) {
-        breeze = breeze || w.traps.count(n) > 0;
-        stench = stench || w.wumpi.count(n) > 0;
-      }
       const Spawn* spawn = nullptr;
       for (const auto& s : w.spawns)
         if (s.cell == c)
@@ -203,8 +198,8 @@ std::string worldFileText(const World& w) {
       t["y"] = y;
       t["hasTrap"] = w.traps.count(c) > 0;
       t["hasGold"] = w.gold == c;
-      t["hasStench"] = stench;
-      t["hasBreeze"] = breeze;
+      t["hasStench"] = stenchAt(w, c);
+      t["hasBreeze"] = breezeAt(w, c);
       t["isStartpoint"] = spawn != nullptr;
       t["startAgentID"] = spawn ? spawn->agentId : -1;
       t["movableType"] = w.wumpi.count(c) ? "WUMPUS" : spawn ? "AGENT" : "NONE";

@@ -27,15 +27,6 @@ Cell takeRandom(std::vector<Cell>& free, std::mt19937_64& rng) {
   return c;
 }
 
-// A cave without breeze and stench: no trap and no wumpus next to it.
-bool quiet(const World& w, Cell c) {
-  for (Cell n : neighbours(c, w.size)) {
-    if (w.traps.count(n) || w.wumpi.count(n))
-      return false;
-  }
-  return true;
-}
-
 // One draw of every cave's content; nullopt when too few caves are left for the ladders.
 std::optional<World> drawWorld(const GeneratorOptions& o, std::mt19937_64& rng) {
   std::vector<Cell> free;
@@ -59,7 +50,7 @@ std::optional<World> drawWorld(const GeneratorOptions& o, std::mt19937_64& rng) 
   w.gold = goldCandidates[draw(rng, goldCandidates.size())];
   std::erase(free, w.gold);
   if (original)
-    std::erase_if(free, [&](Cell c) { return !quiet(w, c); });
+    std::erase_if(free, [&](Cell c) { return breezeAt(w, c) || stenchAt(w, c); });
   if (free.size() < std::size_t(o.agents))
     return std::nullopt;
   for (int id = 1; id <= o.agents; ++id) {

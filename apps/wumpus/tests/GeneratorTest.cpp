@@ -140,6 +140,20 @@ World empty4() {
   return w;
 }
 
+TEST(World, BreezeNextToATrapStenchNextToAWumpus) {
+  World w = empty4();
+  w.traps = {{1, 1}};
+  w.wumpi = {{3, 0}};
+  EXPECT_TRUE(breezeAt(w, {1, 0}));
+  EXPECT_TRUE(breezeAt(w, {0, 1}));
+  EXPECT_FALSE(breezeAt(w, {1, 1}));  // the trap's own cave
+  EXPECT_FALSE(breezeAt(w, {2, 2}));  // diagonal
+  EXPECT_TRUE(stenchAt(w, {2, 0}));
+  EXPECT_TRUE(stenchAt(w, {3, 1}));
+  EXPECT_FALSE(stenchAt(w, {1, 0}));
+  EXPECT_FALSE(breezeAt(w, {0, 3}) || stenchAt(w, {0, 3}));
+}
+
 TEST(Solvability, ClassifiesSpawnsAndWorlds) {
   World w = empty4();
   EXPECT_EQ(classifySpawn(w, w.spawns[0]), SpawnKind::Solvable);

@@ -29,6 +29,11 @@ struct World {
   const Spawn* spawnOf(int agentId) const;
 };
 
+// What is perceived in a cave before anything has changed (thesis Table 11.2): a breeze next to a
+// trap, a stench next to a wumpus.
+bool breezeAt(const World& world, Cell c);
+bool stenchAt(const World& world, Cell c);
+
 // The constraints 1-7 of thesis §11.1.2 and the experiment's spawning rule (§12.1), as
 // sentences a person can act on; empty when the world keeps them all.
 //   1 square (size >= 2)           5 one gold cave, inside the world
