@@ -78,11 +78,9 @@ TEST(Experiment, OriginalPlacementDrawsEveryWorldOfTheExperiment) {
         EXPECT_EQ(original.wumpi, thesis.wumpi);  // the same hazards drawn, placed anew
         EXPECT_EQ(original.traps, thesis.traps);
         EXPECT_FALSE(original.world.wumpi.count(original.world.gold));
-        for (const auto& s : original.world.spawns) {
-          for (Cell n : neighbours(s.cell, size))
-            EXPECT_FALSE(original.world.traps.count(n) || original.world.wumpi.count(n))
-                << size << "x" << size << " agents " << agents << " world " << index;
-        }
+        for (const auto& s : original.world.spawns)
+          EXPECT_FALSE(breezeAt(original.world, s.cell) || stenchAt(original.world, s.cell))
+              << size << "x" << size << " agents " << agents << " world " << index;
       }
     }
   }

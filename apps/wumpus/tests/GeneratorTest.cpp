@@ -62,12 +62,9 @@ TEST(WorldGenerator, ThesisPlacementDrawsArePinned) {
   EXPECT_EQ(text, kPinnedWorld);
 }
 
+// breezeAt/stenchAt have a test of their own (World.BreezeNextToATrapStenchNextToAWumpus).
 bool quietCave(const World& w, Cell c) {
-  for (Cell n : neighbours(c, w.size)) {
-    if (w.traps.count(n) || w.wumpi.count(n))
-      return false;
-  }
-  return true;
+  return !breezeAt(w, c) && !stenchAt(w, c);
 }
 
 TEST(WorldGenerator, OriginalPlacementPutsLaddersWhereNothingIsPerceived) {
