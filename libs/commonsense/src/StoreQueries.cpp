@@ -350,7 +350,8 @@ std::vector<Edge> ConceptStore::Impl::run(const EdgeQuery& q) {
     binds.push_back(relationUri(q.rel));
   }
   if (!q.node.empty()) {
-    // Two indexed halves instead of one OR, so each half uses its (concept, rel) index.
+    // Two indexed halves instead of one OR, so each half uses an index of its side (edges_key,
+    // or edges_end_root for an end side alone).
     std::string both = "e.id IN (";
     for (int half = 0; half < 2; ++half) {
       const std::string here = half == 0 ? "start" : "end";
