@@ -3,12 +3,16 @@ knowteam_add_library(kb
     src/ClingoText.cpp
     src/ExtensionRewriter.cpp
     src/FilterQuery.cpp
+    src/PatternIndex.cpp
     src/IndexedModel.cpp
     src/Journal.cpp
     src/KnowledgeBase.cpp
     src/KnowledgeBaseCore.cpp
+    src/KnowledgeBaseLessons.cpp
     src/KnowledgeBaseQueries.cpp
+    src/LiveProgram.cpp
     src/Operation.cpp
+    src/ProgramDependencies.cpp
     src/Snapshot.cpp
     src/Statistics.cpp
     src/Worker.cpp
@@ -28,6 +32,7 @@ knowteam_add_test(kb_tests LABEL kb
     tests/FilterQueryTest.cpp
     tests/JournalTest.cpp
     tests/KnowledgeBaseTest.cpp
+    tests/OrderIndependenceTest.cpp
     tests/QueryRegistryTest.cpp
     tests/ThesisListingsTest.cpp
     tests/UpdateCycleTest.cpp

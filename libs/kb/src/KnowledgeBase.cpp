@@ -54,6 +54,18 @@ void KnowledgeBase::releaseExternal(Clingo::Symbol atom) {
   worker_->run([&] { core_->releaseExternal(atom); });
 }
 
+LessonOutcome KnowledgeBase::teach(const Lesson& lesson) {
+  return worker_->run([&] { return core_->teach(lesson); });
+}
+
+void KnowledgeBase::forget(Clingo::Symbol guard, const std::string& note) {
+  worker_->run([&] { core_->forget(guard, note); });
+}
+
+std::vector<TaughtLesson> KnowledgeBase::lessons() const {
+  return worker_->run([&] { return core_->lessons(); });
+}
+
 SolveResult KnowledgeBase::solve(const SolveOptions& options) {
   return worker_->run([&] { return core_->solve(options); });
 }

@@ -83,6 +83,8 @@ KnowledgeBaseCore::KnowledgeBaseCore(KnowledgeBaseOptions options)
     return;
   }
   auto contents = Journal::read(options_.journal);
+  // Records are folded into the live program without clingo, then grounded in one step: a
+  // restart costs in proportion to what is live, not to the history.
   replaying_ = true;
   for (std::size_t i = 0; i < contents.records.size(); ++i) {
     try {
@@ -94,6 +96,12 @@ KnowledgeBaseCore::KnowledgeBaseCore(KnowledgeBaseOptions options)
     }
   }
   replaying_ = false;
+  try {
+    rebuild();
+  } catch (const Error& e) {
+    throw InputError("the journal's program cannot be grounded: " + e.message(),
+                     Location{options_.journal.string()});
+  }
   if (contents.tornTail) {
     tornTail_ = contents.tornTail;
     log_.warn("{}: dropped a torn last record ({}); everything before it was replayed",
@@ -161,6 +169,12 @@ void KnowledgeBaseCore::add(const std::string& section, const std::vector<std::s
     control.add(section.c_str(), Clingo::StringSpan{paramPtrs.data(), paramPtrs.size()},
                 text.c_str());
   };
+  Operation op{
+      .kind = Kind::Add, .section = section, .params = params, .text = text, .origin = origin};
+  if (replaying_) {
+    live_.push(op);
+    return;
+  }
   check(addTo, origin, section);
   messages_.clear();
   try {
@@ -173,17 +187,7 @@ void KnowledgeBaseCore::add(const std::string& section, const std::vector<std::s
   for (const auto& m : messages_.messages()) {
     log_.warn("{}", renameOrigin(m, origin));
   }
-  Operation op{
-      .kind = Kind::Add, .section = section, .params = params, .text = text, .origin = origin};
-  sections_.emplace(section, params.size());
-  // `#program name(params).` inside the text opens further sections.
-  Clingo::parse_program(text.c_str(), [this](const Clingo::AST::Statement& statement) {
-    if (statement.data.is<Clingo::AST::Program>()) {
-      const auto& program = statement.data.get<Clingo::AST::Program>();
-      sections_.emplace(program.name, program.parameters.size());
-    }
-  });
-  program_.push_back(op);
+  live_.push(op);
   record(op);
 }
 
@@ -209,8 +213,9 @@ std::string partsText(const std::vector<ProgramPart>& parts) {
 }
 }  // namespace
 
-void KnowledgeBaseCore::failGround(const std::exception& e, const std::vector<ProgramPart>& parts) {
-  std::string message = messages_.joined(e.what());
+InputError KnowledgeBaseCore::groundError(const std::string& clingoMessage,
+                                          const std::vector<ProgramPart>& parts) {
+  std::string message = clingoMessage;
   Location where{{}, 0, 0, "ground " + partsText(parts)};
   // clingo says "redefinition of atom <'a(1)',7>" without a position: find the rule that
   // defines it in the sections being grounded, newest text first.
@@ -221,17 +226,16 @@ void KnowledgeBaseCore::failGround(const std::exception& e, const std::vector<Pr
   if (found != std::string::npos && close != std::string::npos && close > found) {
     const auto begin = found + kRedefinition.size();
     const std::string atom = message.substr(begin, close - begin);
-    message = "error: " + message +
-              " (it is defined in an earlier grounding step, and clingo's module property "
-              "forbids defining it again)";
+    message = "error: " + message;
     try {
       const auto wanted = Signature::of(Clingo::parse_term(atom.c_str()));
       const auto grounded = [&](const std::string& section) {
         return std::any_of(parts.begin(), parts.end(),
                            [&](const ProgramPart& p) { return p.section == section; });
       };
-      for (auto it = program_.rbegin(); it != program_.rend(); ++it) {
-        if (it->kind != Kind::Add || !grounded(it->section)) {
+      const auto& ops = live_.operations();
+      for (auto it = ops.rbegin(); it != ops.rend(); ++it) {
+        if ((it->kind != Kind::Add && it->kind != Kind::Teach) || !grounded(it->section)) {
           continue;
         }
         if (const auto at = definitionOf(it->text, wanted)) {
@@ -244,23 +248,37 @@ void KnowledgeBaseCore::failGround(const std::exception& e, const std::vector<Pr
       // The message stays as clingo wrote it.
     }
   }
-  rebuild();  // clingo's state after a failed ground is undefined: go back to the last good one
-  throw InputError(message, where);
+  return InputError(message, where);
 }
 
-void KnowledgeBaseCore::ground(const std::vector<ProgramPart>& parts) {
-  for (const auto& p : parts) {
-    if (p.section != "base" && !sections_.contains({p.section, p.args.size()})) {
-      throw StateError("no section '" + p.section + "' with " + std::to_string(p.args.size()) +
-                       " parameter(s) has been added");
-    }
-  }
+void KnowledgeBaseCore::groundNewest(const std::vector<ProgramPart>& parts,
+                                     const std::function<void()>& undo) {
   messages_.clear();
   const auto start = Clock::now();
-  try {
-    control_->ground(clingoParts(parts));
-  } catch (const std::exception& e) {
-    failGround(e, parts);
+  std::string failure;
+  // Once clasp has found the program unsatisfiable whatever the externals, clingo ignores what
+  // later steps would add (no new atoms, no new externals): only a fresh Control grounds them.
+  bool oneStep = lastSolveUnsatisfiable_ || live_.needsOneStep(parts);
+  if (!oneStep) {
+    try {
+      control_->ground(clingoParts(parts));
+      live_.grounded(parts);
+    } catch (const std::exception& e) {
+      // clingo's state after a failed ground is undefined. An atom defined in an earlier step
+      // may not be defined again in a later one, which is no error in one step: try that.
+      failure = messages_.joined(e.what());
+      oneStep = true;
+    }
+  }
+  if (oneStep) {
+    try {
+      rebuild();
+      ++oneStepGroundings_;
+    } catch (const Error& e) {
+      undo();
+      rebuild();  // what was live before grounded in one step before, so it does again
+      throw groundError(failure.empty() ? e.message() : failure, parts);
+    }
   }
   groundSeconds_ += secondsSince(start);
   externalLiterals_.clear();
@@ -268,9 +286,33 @@ void KnowledgeBaseCore::ground(const std::vector<ProgramPart>& parts) {
   for (const auto& m : messages_.messages()) {
     log_.debug("{}", m);
   }
+}
+
+void KnowledgeBaseCore::ground(const std::vector<ProgramPart>& parts) {
+  for (const auto& p : parts) {
+    if (p.section != "base" && !live_.knows({p.section, p.args.size()})) {
+      throw StateError("no section '" + p.section + "' with " + std::to_string(p.args.size()) +
+                       " parameter(s) has been added");
+    }
+  }
   Operation op{.kind = Kind::Ground, .parts = parts};
-  program_.push_back(op);
+  live_.push(op);
+  if (replaying_) {
+    return;
+  }
+  groundNewest(parts, [this] { live_.popLast(); });
   record(op);
+}
+
+void KnowledgeBaseCore::checkNewSection(const std::string& section) const {
+  if (!isIdentifier(section)) {
+    throw InputError("a lesson's section name must be an identifier, not '" + section + "'");
+  }
+  if (section == "base" || live_.knows({section, 0}) ||
+      (section.rfind("query", 0) == 0 && section.size() > 5 &&
+       std::all_of(section.begin() + 5, section.end(), ::isdigit))) {
+    throw InputError("a lesson needs a section of its own; '" + section + "' is taken");
+  }
 }
 
 // ---- externals -------------------------------------------------------------------------------
@@ -301,6 +343,10 @@ Clingo::literal_t KnowledgeBaseCore::externalLiteral(Clingo::Symbol atom, const 
 }
 
 void KnowledgeBaseCore::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
+  if (replaying_) {
+    externals_[atom] = value;  // the rebuild after replaying assigns it
+    return;
+  }
   control_->assign_external(externalLiteral(atom, "setQueryActive"), value);
   externals_[atom] = value;
   record(Operation{.kind = Kind::Assign, .symbols = {atom}, .truth = value});
@@ -324,11 +370,13 @@ void KnowledgeBaseCore::assignExternals(
 }
 
 void KnowledgeBaseCore::releaseExternal(Clingo::Symbol atom) {
-  control_->release_external(externalLiteral(atom, "unregister"));
+  if (!replaying_) {
+    control_->release_external(externalLiteral(atom, "unregister"));
+  }
   externals_.erase(atom);
   externalLiterals_.erase(atom);
   Operation op{.kind = Kind::Release, .symbols = {atom}};
-  program_.push_back(op);
+  live_.push(op);
   record(op);
 }
 
@@ -359,7 +407,7 @@ void KnowledgeBaseCore::configure(const std::string& key, const std::string& val
   }
   solveMode_.clear();  // the user may have changed what solve() keeps in step
   Operation op{.kind = Kind::Configure, .key = key, .value = value};
-  program_.push_back(op);
+  live_.push(op);
   record(op);
 }
 
@@ -373,48 +421,18 @@ void KnowledgeBaseCore::addRewritten(Clingo::Control& control, const RewrittenQu
   });
 }
 
-void KnowledgeBaseCore::replay(Clingo::Control& control, const Operation& op) {
-  switch (op.kind) {
-    case Kind::Configure: {
-      auto entry = control.configuration();
-      std::size_t start = 0;
-      while (start <= op.key.size()) {
-        const auto end = std::min(op.key.find('.', start), op.key.size());
-        entry = entry[op.key.substr(start, end - start).c_str()];
-        start = end + 1;
-      }
-      entry = op.value.c_str();
-      break;
-    }
-    case Kind::Add: {
-      auto params = cStrings(op.params);
-      control.add(op.section.c_str(), Clingo::StringSpan{params.data(), params.size()},
-                  op.text.c_str());
-      break;
-    }
-    case Kind::Ground:
-      control.ground(clingoParts(op.parts));
-      break;
-    case Kind::Release:
-      control.release_external(op.symbols.at(0));
-      break;
-    case Kind::Extend: {
-      const auto& q = query(op.id);
-      addRewritten(control, *q.rewritten);
-      control.ground({{q.rewritten->section.c_str(), {}}});
-      break;
-    }
-    default:
-      break;
-  }
+void KnowledgeBaseCore::groundExtension(Clingo::Control& control, const Operation& op) {
+  const auto& q = query(op.id);
+  addRewritten(control, *q.rewritten);
+  control.ground({{q.rewritten->section.c_str(), {}}});
 }
 
 void KnowledgeBaseCore::rebuild() {
   auto fresh = makeControl();
   try {
-    for (const auto& op : program_) {
-      replay(*fresh, op);
-    }
+    live_.replayInOneStep(*fresh, [this](Clingo::Control& control, const Operation& op) {
+      groundExtension(control, op);
+    });
     for (const auto& [atom, value] : externals_) {
       fresh->assign_external(atom, value);
     }
@@ -425,10 +443,11 @@ void KnowledgeBaseCore::rebuild() {
       }
     }
   } catch (const std::exception& e) {
-    // Every operation replayed here once succeeded, so this is a bug, not bad input.
-    throw StateError(std::string("rebuilding the knowledge base failed: ") + e.what());
+    throw StateError(std::string("grounding the live program failed: ") +
+                     messages_.joined(e.what()));
   }
   control_ = std::move(fresh);
+  lastSolveUnsatisfiable_ = false;
   freeSlots_.insert(releasedSlots_.begin(), releasedSlots_.end());
   releasedSlots_.clear();
   solveMode_.clear();
@@ -468,7 +487,7 @@ void KnowledgeBaseCore::record(const Operation& op) {
 
 std::vector<Operation> KnowledgeBaseCore::liveRecords() const {
   std::vector<Operation> out;
-  for (auto op : program_) {
+  for (auto op : live_.operations()) {
     if (op.kind == Kind::Extend) {
       const auto& q = query(op.id);
       op.active = q.active;
@@ -574,6 +593,12 @@ void KnowledgeBaseCore::apply(const Operation& op, std::map<QueryId, QueryId>* r
       record(op);
       break;
     }
+    case Kind::Teach:
+      applyLesson(op);
+      break;
+    case Kind::Forget:
+      forget(op.symbols.at(0), op.note);
+      break;
   }
 }
 

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "Journal.hpp"
+#include "LiveProgram.hpp"
 #include "Operation.hpp"
 #include "knowteam/kb/ClingoText.hpp"
 #include "knowteam/kb/ExtensionRewriter.hpp"
@@ -31,6 +32,9 @@ class KnowledgeBaseCore {
   void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
   void assignExternals(const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values);
   void releaseExternal(Clingo::Symbol atom);
+  LessonOutcome teach(const Lesson& lesson);
+  void forget(Clingo::Symbol guard, const std::string& note);
+  std::vector<TaughtLesson> lessons() const { return live_.lessons(); }
   SolveResult solve(const SolveOptions& options);
   QueryId extend(const std::string& rules, const FilterQuery& templates, Lifetime lifetime,
                  QueryCallback callback, const std::string& origin);
@@ -68,15 +72,25 @@ class KnowledgeBaseCore {
   };
 
   std::unique_ptr<Clingo::Control> makeControl();
-  // Replays the live program into a fresh Control and swaps it in.
+  // Replays the live program into a fresh Control, in one grounding step, and swaps it in.
   void rebuild();
-  void replay(Clingo::Control& control, const Operation& op);
+  // Grounds `parts`, whose operation is the newest in live_: in a step of its own when that gives
+  // the models of grounding everything in one step, else by a rebuild. On failure `undo` takes the
+  // operation out again, the knowledge base is as before, and InputError says why.
+  void groundNewest(const std::vector<ProgramPart>& parts, const std::function<void()>& undo);
+  void groundExtension(Clingo::Control& control, const Operation& op);
+  void checkNewSection(const std::string& section) const;
+  bool consistent();
+  void setGuard(Clingo::Symbol guard, Clingo::TruthValue value);
+  LessonOutcome overrideConflicts(const Lesson& lesson);
+  void dropLesson(Clingo::Symbol guard);
+  void applyLesson(const Operation& op);
   void addRewritten(Clingo::Control& control, const RewrittenQuery& query);
   // Checks a program on a scratch Control (safety is checked when grounding starts), so that the
   // real one never sees a program it would refuse.
   void check(const std::function<void(Clingo::Control&)>& addTo, const std::string& origin,
              const std::string& section);
-  [[noreturn]] void failGround(const std::exception& e, const std::vector<ProgramPart>& parts);
+  InputError groundError(const std::string& clingoMessage, const std::vector<ProgramPart>& parts);
   void record(const Operation& op);
   std::vector<Operation> liveRecords() const;
   void apply(const Operation& op, std::map<QueryId, QueryId>* remap);
@@ -100,11 +114,10 @@ class KnowledgeBaseCore {
   std::unique_ptr<Clingo::Control> scratch_;  // see check()
   std::size_t scratchUses_ = 0;
 
-  std::vector<Operation> program_;  // Configure, Add, Ground, Release, Extend: in order
+  LiveProgram live_;  // Configure, Add, Ground, Release, Extend, Teach: in order
   // Hashed: ordering clingo symbols costs a call into clingo per comparison.
   std::unordered_map<Clingo::Symbol, Clingo::TruthValue> externals_;
   std::map<QueryId, RegisteredQuery> queries_;
-  std::set<std::pair<std::string, std::size_t>> sections_;  // name, number of parameters
   QueryId nextId_ = 1;
   std::uint64_t releasedSections_ = 0;
   std::uint64_t releasedAtoms_ = 0;  // atoms that removed queries' sections brought in
@@ -118,6 +131,8 @@ class KnowledgeBaseCore {
   double groundSeconds_ = 0;
   double solveSeconds_ = 0;
   std::uint64_t groundCalls_ = 0;
+  std::uint64_t oneStepGroundings_ = 0;  // grounding steps done by a rebuild
+  bool lastSolveUnsatisfiable_ = false;
 
   // What solve() last wrote to clingo's solve configuration; empty after a new Control.
   std::string solveMode_;

@@ -129,6 +129,7 @@ SolveResult KnowledgeBaseCore::solve(const SolveOptions& options) {
     }
     const auto summary = handle.get();
     result.satisfiable = summary.is_satisfiable();
+    lastSolveUnsatisfiable_ = summary.is_unsatisfiable();
     result.exhausted = summary.is_exhausted();
   } catch (const std::exception& e) {
     throw StateError("clingo failed to solve: " + messages_.joined(e.what()));
@@ -159,8 +160,10 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
   const bool reused = !freeSlots_.empty();
   const std::uint64_t slot = reused ? *freeSlots_.begin() : nextSlot_;
   auto rewritten = rewriteExtensionQuery(rules, slot, origin);
-  check([&](Clingo::Control& scratch) { addRewritten(scratch, rewritten); }, origin,
-        rewritten.section);
+  if (!replaying_) {
+    check([&](Clingo::Control& scratch) { addRewritten(scratch, rewritten); }, origin,
+          rewritten.section);
+  }
 
   RegisteredQuery q;
   q.id = id;
@@ -183,16 +186,21 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
                .id = id,
                .active = active,
                .lifetime = lifetime.solves};
-  program_.push_back(op);
+  live_.push(op);
+  if (replaying_) {
+    nextId_ = id + 1;
+    (reused ? freeSlots_.erase(slot) : ++nextSlot_);
+    return id;  // the rebuild after replaying grounds it
+  }
   messages_.clear();
   const auto atomsBefore = control_->symbolic_atoms().length();
   try {
-    replay(*control_, op);
+    groundExtension(*control_, op);
     control_->assign_external(added.rewritten->guard,
                               active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
   } catch (const std::exception& e) {
     const auto message = messages_.joined(e.what());
-    program_.pop_back();
+    live_.popLast();
     queries_.erase(id);
     rebuild();
     throw InputError("extension query refused: " + message, Location::ofElement(origin));
@@ -227,8 +235,10 @@ void KnowledgeBaseCore::setQueryActive(QueryId id, bool active) {
                      " is a filter query; only extension "
                      "queries are turned on and off");
   }
-  control_->assign_external(q.rewritten->guard,
-                            active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+  if (!replaying_) {
+    control_->assign_external(q.rewritten->guard,
+                              active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+  }
   q.active = active;
   record(Operation{.kind = Kind::SetActive, .id = id, .active = active});
 }
@@ -287,18 +297,19 @@ void KnowledgeBaseCore::subscribe(QueryId id, QueryCallback callback) {
 void KnowledgeBaseCore::removeQuery(QueryId id) {
   auto& q = query(id);
   if (q.rewritten) {
-    control_->release_external(q.rewritten->guard);
-    program_.erase(std::remove_if(program_.begin(), program_.end(),
-                                  [id](const Operation& op) {
-                                    return op.kind == Kind::Extend && op.id == id;
-                                  }),
-                   program_.end());
+    if (!replaying_) {
+      control_->release_external(q.rewritten->guard);
+    }
+    live_.removeQuery(id);
     ++releasedSections_;
     releasedAtoms_ += q.atoms;
     releasedSlots_.push_back(q.slot);
   }
   queries_.erase(id);
   record(Operation{.kind = Kind::Unregister, .id = id});
+  if (replaying_) {
+    return;
+  }
   const auto atoms = control_->symbolic_atoms().length();
   const bool garbageOutgrewLive =
       releasedAtoms_ >= options_.compactionMinAtoms &&
@@ -389,6 +400,7 @@ Statistics KnowledgeBaseCore::statistics() const {
   s.groundSeconds = groundSeconds_;
   s.solveSeconds = solveSeconds_;
   s.groundCalls = groundCalls_;
+  s.oneStepGroundings = oneStepGroundings_;
   s.solveCalls = solveNumber_;
   s.atoms = control_->symbolic_atoms().length();
   try {
@@ -404,8 +416,8 @@ Statistics KnowledgeBaseCore::statistics() const {
     }
   }
   std::set<std::pair<std::string, std::size_t>> live;
-  for (const auto& op : program_) {
-    if (op.kind == Kind::Add) {
+  for (const auto& op : live_.operations()) {
+    if (op.kind == Kind::Add || op.kind == Kind::Teach) {
       live.emplace(op.section, op.params.size());
     }
   }

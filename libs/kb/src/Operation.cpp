@@ -12,7 +12,7 @@ namespace {
 
 using Kind = Operation::Kind;
 
-constexpr std::array<std::pair<Kind, const char*>, 10> kKinds{{
+constexpr std::array<std::pair<Kind, const char*>, 12> kKinds{{
     {Kind::Configure, "configure"},
     {Kind::Add, "add"},
     {Kind::Ground, "ground"},
@@ -23,6 +23,8 @@ constexpr std::array<std::pair<Kind, const char*>, 10> kKinds{{
     {Kind::RegisterFilter, "register-filter"},
     {Kind::Unregister, "unregister"},
     {Kind::Lifetime, "lifetime"},
+    {Kind::Teach, "teach"},
+    {Kind::Forget, "forget"},
 }};
 
 const char* kindName(Kind kind) {
@@ -124,6 +126,18 @@ nlohmann::json toJson(const Operation& op) {
     case Kind::Lifetime:
       j["id"] = op.id;
       break;
+    case Kind::Teach:
+      j["section"] = op.section;
+      j["text"] = op.text;
+      j["origin"] = op.origin;
+      j["guard"] = op.symbols.at(0).to_string();
+      j["released"] = symbolsJson(op.released);
+      j["note"] = op.note;
+      break;
+    case Kind::Forget:
+      j["guard"] = op.symbols.at(0).to_string();
+      j["note"] = op.note;
+      break;
   }
   if (op.kind == Kind::Extend || op.kind == Kind::RegisterFilter || op.kind == Kind::Lifetime) {
     j["solves"] = op.lifetime ? nlohmann::json(*op.lifetime) : nlohmann::json(nullptr);
@@ -186,6 +200,18 @@ Operation operationFromJson(const nlohmann::json& j) {
       case Kind::Unregister:
       case Kind::Lifetime:
         op.id = j.at("id").get<QueryId>();
+        break;
+      case Kind::Teach:
+        op.section = j.at("section").get<std::string>();
+        op.text = j.at("text").get<std::string>();
+        op.origin = j.at("origin").get<std::string>();
+        op.symbols = {parseSymbol(j.at("guard").get<std::string>(), "journal guard")};
+        op.released = symbolsFrom(j.at("released"));
+        op.note = j.at("note").get<std::string>();
+        break;
+      case Kind::Forget:
+        op.symbols = {parseSymbol(j.at("guard").get<std::string>(), "journal guard")};
+        op.note = j.at("note").get<std::string>();
         break;
     }
     if (op.kind == Kind::Extend || op.kind == Kind::RegisterFilter || op.kind == Kind::Lifetime) {

@@ -26,6 +26,8 @@ struct Operation {
     RegisterFilter,  // id, symbols = templates, lifetime
     Unregister,      // id
     Lifetime,        // id, lifetime = solves left
+    Teach,           // section, text, origin, symbols[0] = guard, released, note: a lesson
+    Forget,          // symbols[0] = guard of a lesson taken back
   };
 
   Kind kind = Kind::Add;
@@ -41,6 +43,8 @@ struct Operation {
   QueryId id = 0;
   bool active = true;
   std::optional<std::uint64_t> lifetime;
+  std::vector<Clingo::Symbol> released;  // Teach: earlier lessons it switched off for good
+  std::string note;                      // Teach, Forget: the caller's, kept as it is
 };
 
 nlohmann::json toJson(const Operation& op);

@@ -138,21 +138,20 @@ TEST(KnowledgeBaseErrors, SyntaxErrorIsRefused) {
   expectUnchanged(kb, before);
 }
 
-TEST(KnowledgeBaseErrors, RedefinitionBreaksTheModulePropertyAndIsRefused) {
+TEST(KnowledgeBaseErrors, ADefinitionInALaterStepIsGroundedWithTheEarlierOneInOneStep) {
+  // clingo alone refuses to define an atom again in a later step (the module property); the
+  // knowledge base grounds the live program in one step instead, where two rules for `a` are fine.
   KnowledgeBase kb;
   populate(kb);
-  const auto before = answerSets(kb.solve());
+  const auto before = kb.statistics().groundCalls;
   kb.add("later", {}, "% a second definition of a\nx.\na :- x.", "later.lp");
-  try {
-    kb.ground("later");
-    FAIL() << "clingo refuses to redefine an atom of an earlier step";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("redefinition of atom"), std::string::npos) << e.what();
-    EXPECT_EQ(e.where().file, "later.lp");
-    EXPECT_EQ(e.where().line, 3u);
-    EXPECT_EQ(e.where().column, 1u);
+  kb.ground("later");
+  EXPECT_EQ(kb.statistics().groundCalls, before + 1);
+  const auto models = answerSets(kb.solve());
+  ASSERT_FALSE(models.empty());
+  for (const auto& m : models) {
+    EXPECT_NE(m.find("x"), std::string::npos) << m;
   }
-  expectUnchanged(kb, before);
 }
 
 TEST(KnowledgeBaseErrors, UnknownSectionsAndExternalsAreStateErrors) {

@@ -162,16 +162,17 @@ darkness(X,Z) :- #count{ Y : contains(X,Y), is(Y,dark) } = Z;
   EXPECT_GE(kb.solve(all).models.size(), 1u);
 }
 
-TEST(ThesisListings, Listing410AddingLaterMakesItUnsatisfiable) {
+TEST(ThesisListings, Listing410AFactAddedLaterReachesTheEarlierRule) {
+  // In the thesis, clingo grounds the rule once, when -mobile(leonardo) is unknown, so adding it
+  // later makes the program unsatisfiable. The knowledge base means the live program grounded in
+  // one step, whatever the order: the rule sees the later fact and leonardo is not mobile.
   KnowledgeBase kb;
   kb.add("base", {}, "robot(leonardo).\nmobile(X) :- robot(X), not -mobile(X).");
   kb.ground("base");
   EXPECT_EQ(answerSets(kb.solve()), Sets{"mobile(leonardo) robot(leonardo)"});
   kb.add("later", {}, "-mobile(leonardo).");
   kb.ground("later");
-  const auto result = kb.solve();
-  EXPECT_FALSE(result.satisfiable);
-  EXPECT_TRUE(result.models.empty());
+  EXPECT_EQ(answerSets(kb.solve()), Sets{"-mobile(leonardo) robot(leonardo)"});
 }
 
 TEST(ThesisListings, Listing411SectionsAreGroundedPerInstance) {

@@ -15,6 +15,7 @@
 
 #include "knowteam/core/Logger.hpp"
 #include "knowteam/kb/FilterQuery.hpp"
+#include "knowteam/kb/Lesson.hpp"
 #include "knowteam/kb/Model.hpp"
 #include "knowteam/kb/Query.hpp"
 #include "knowteam/kb/Statistics.hpp"
@@ -103,6 +104,17 @@ class KnowledgeBase {
   void assignExternals(const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values);
   // Makes the external permanently false and no longer an external.
   void releaseExternal(Clingo::Symbol atom);
+
+  // --- taught knowledge (Lesson.hpp) --------------------------------------------------------
+  // Adds a lesson to the live program and keeps it only if the knowledge base stays consistent
+  // (an exception may switch off earlier lessons instead); then solves once, so the latest models
+  // include it or, refused, are as before. Accepted: one journal record. Refused: nothing changed
+  // and no record. Bad text: InputError with clingo's message, nothing changed.
+  LessonOutcome teach(const Lesson& lesson);
+  // Takes a lesson back for good (one journal record); StateError if it is not in force.
+  void forget(Clingo::Symbol guard, const std::string& note = {});
+  // The lessons in force, in teaching order (after a restart: as the journal kept them).
+  std::vector<TaughtLesson> lessons() const;
 
   // --- solving ------------------------------------------------------------------------------
   SolveResult solve(const SolveOptions& options);

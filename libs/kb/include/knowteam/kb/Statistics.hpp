@@ -9,6 +9,9 @@ struct Statistics {
   double groundSeconds = 0;  // wall time in ground(), all calls
   double solveSeconds = 0;   // wall time in solve(), all calls
   std::uint64_t groundCalls = 0;
+  // Grounding steps done by grounding the whole live program anew in one step, because the new
+  // step defined atoms that rules grounded earlier read (the rest are steps of their own).
+  std::uint64_t oneStepGroundings = 0;
   std::uint64_t solveCalls = 0;
   std::uint64_t atoms = 0;             // symbolic atoms clingo knows
   std::uint64_t rules = 0;             // rules of the ground program (clingo's problem.lp.rules)
