@@ -3,17 +3,20 @@ knowteam_add_library(core
     src/AgentId.cpp
     src/Error.cpp
     src/Logger.cpp
+    src/RecordFile.cpp
     src/SimulatedClock.cpp
     src/SystemClock.cpp
     src/Timer.cpp
     src/TimerQueue.cpp
-  DEPS fmt::fmt Threads::Threads)
+  DEPS fmt::fmt Threads::Threads
+  PRIVATE_DEPS ZLIB::ZLIB)
 
 knowteam_add_test(core_tests LABEL core
   SOURCES
     tests/AgentIdTest.cpp
     tests/ErrorTest.cpp
     tests/LoggerTest.cpp
+    tests/RecordFileTest.cpp
     tests/RingBufferTest.cpp
     tests/SimulatedClockTest.cpp
     tests/SystemClockTest.cpp

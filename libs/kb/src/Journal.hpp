@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Operation.hpp"
+#include "knowteam/core/RecordFile.hpp"
 
 namespace knowteam::kb {
 
@@ -13,36 +14,36 @@ namespace knowteam::kb {
 struct JournalContents {
   std::vector<Operation> records;
   std::vector<std::size_t> lines;  // the file line of each record, for errors
-  std::uintmax_t goodBytes = 0;    // length of the intact prefix
-  // Set when the last record was torn (a crash while it was written): why, and on which line.
-  std::optional<std::string> tornTail;
+  // Set when reading stopped early (a torn last record, a damaged or missing record anywhere):
+  // what, where and what was kept. The file as it was is kept aside before anything is cut.
+  std::optional<std::string> damage;
+  RecordFileContents file;  // for opening it for appending
+  bool oldFormat = false;   // version 1 (no sequence numbers): rewritten as version 2 on open
 };
 
-// An append-only file of operations, one checksummed JSON record per line. A torn last record is
-// detected and dropped; damage anywhere else is an error, so nothing silently goes missing.
+// The knowledge base's journal: one checksummed, numbered JSON record per change, on RecordFile.
 class Journal {
  public:
-  // Reads `path` (a missing or empty file is an empty journal). Throws InputError naming the file
-  // and line of a damaged record that is not the last.
+  // Reads `path` (a missing, empty or header-only file is an empty journal). Throws InputError
+  // naming the file and line for a file that is no journal.
   static JournalContents read(const std::filesystem::path& path);
-  // Writes `records` as a complete journal, replacing `path` atomically (temporary + rename).
+  // Writes `records` as a complete journal to `path`, replacing it atomically.
   static void write(const std::filesystem::path& path, const std::vector<Operation>& records,
                     bool sync);
 
-  // Opens for appending; truncates to `goodBytes` first (dropping a torn tail) and writes the
-  // header if the file is new.
-  Journal(std::filesystem::path path, std::uintmax_t goodBytes, bool sync);
-  ~Journal();
-  Journal(const Journal&) = delete;
-  Journal& operator=(const Journal&) = delete;
+  // Opens for appending after read(): a damaged file is kept aside first, then cut to what was
+  // kept; a version 1 journal is rewritten as version 2.
+  Journal(std::filesystem::path path, const JournalContents& contents, bool sync);
 
-  void append(const Operation& op);
-  const std::filesystem::path& path() const { return path_; }
+  void append(const Operation& op, bool sync = true);
+  // Replaces the file by `records` (a snapshot of what is live), numbered on from the last
+  // record, atomically.
+  void rewrite(const std::vector<Operation>& records);
+  std::uintmax_t size() const { return file_.size(); }
+  const std::filesystem::path& path() const { return file_.path(); }
 
  private:
-  std::filesystem::path path_;
-  int fd_ = -1;
-  bool sync_ = true;
+  RecordFile file_;
 };
 
 }  // namespace knowteam::kb

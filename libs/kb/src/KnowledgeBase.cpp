@@ -173,8 +173,8 @@ void KnowledgeBase::loadJournal(const std::filesystem::path& path) {
   worker_->run([&] { core_->loadJournal(path); });
 }
 
-std::optional<std::string> KnowledgeBase::journalTornTail() const {
-  return worker_->run([&] { return core_->journalTornTail(); });
+std::optional<std::string> KnowledgeBase::journalDamage() const {
+  return worker_->run([&] { return core_->journalDamage(); });
 }
 
 }  // namespace knowteam::kb

@@ -102,12 +102,12 @@ KnowledgeBaseCore::KnowledgeBaseCore(KnowledgeBaseOptions options)
     throw InputError("the journal's program cannot be grounded: " + e.message(),
                      Location{options_.journal.string()});
   }
-  if (contents.tornTail) {
-    tornTail_ = contents.tornTail;
-    log_.warn("{}: dropped a torn last record ({}); everything before it was replayed",
-              options_.journal.string(), *contents.tornTail);
+  if (contents.damage) {
+    tornTail_ = contents.damage;
+    log_.warn("journal damaged: {}", *contents.damage);
   }
-  journal_ = std::make_unique<Journal>(options_.journal, contents.goodBytes, options_.syncJournal);
+  journal_ = std::make_unique<Journal>(options_.journal, contents, options_.syncJournal);
+  snapshotBytes_ = journal_->size();
 }
 
 KnowledgeBaseCore::~KnowledgeBaseCore() = default;
@@ -461,11 +461,7 @@ void KnowledgeBaseCore::compact() {
   releasedAtoms_ = 0;
   ++compactions_;
   if (journal_) {
-    const auto path = journal_->path();
-    journal_.reset();
-    Journal::write(path, liveRecords(), options_.syncJournal);
-    journal_ =
-        std::make_unique<Journal>(path, std::filesystem::file_size(path), options_.syncJournal);
+    compactJournal();
   }
   log_.debug("compacted: freed {} released sections", released);
 }
@@ -482,7 +478,20 @@ std::shared_ptr<const Snapshot> KnowledgeBaseCore::snapshot() const {
 void KnowledgeBaseCore::record(const Operation& op) {
   if (journal_ && !replaying_) {
     journal_->append(op);
+    // A snapshot of what is live replaces the history once the history is much larger than
+    // the last snapshot: restarts then cost in proportion to the live program, and the
+    // rewrites, each in proportion to it too, come ever more rarely.
+    if (options_.journalCompactionBytes != 0 &&
+        journal_->size() > std::max(options_.journalCompactionBytes, 2 * snapshotBytes_)) {
+      compactJournal();
+    }
   }
+}
+
+void KnowledgeBaseCore::compactJournal() {
+  journal_->rewrite(liveRecords());
+  snapshotBytes_ = journal_->size();
+  ++journalSnapshots_;
 }
 
 std::vector<Operation> KnowledgeBaseCore::liveRecords() const {
@@ -530,8 +539,8 @@ void KnowledgeBaseCore::loadJournal(const std::filesystem::path& path) {
                        Location{path.string(), contents.lines[i]});
     }
   }
-  if (contents.tornTail) {
-    log_.warn("{}: ignored a torn last record ({})", path.string(), *contents.tornTail);
+  if (contents.damage) {
+    log_.warn("{}: read only up to the damage ({})", path.string(), *contents.damage);
   }
 }
 

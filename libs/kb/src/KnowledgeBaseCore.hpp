@@ -50,7 +50,7 @@ class KnowledgeBaseCore {
   void compact();
   void saveJournal(const std::filesystem::path& path) const;
   void loadJournal(const std::filesystem::path& path);
-  std::optional<std::string> journalTornTail() const { return tornTail_; }
+  std::optional<std::string> journalDamage() const { return tornTail_; }
 
   // Safe from any thread.
   std::shared_ptr<const Snapshot> snapshot() const;
@@ -92,6 +92,7 @@ class KnowledgeBaseCore {
              const std::string& section);
   InputError groundError(const std::string& clingoMessage, const std::vector<ProgramPart>& parts);
   void record(const Operation& op);
+  void compactJournal();
   std::vector<Operation> liveRecords() const;
   void apply(const Operation& op, std::map<QueryId, QueryId>* remap);
   QueryId doExtend(QueryId id, const std::string& rules, const FilterQuery& templates,
@@ -143,6 +144,8 @@ class KnowledgeBaseCore {
   std::size_t modelCapacity_ = 1024;
 
   std::unique_ptr<Journal> journal_;
+  std::uintmax_t snapshotBytes_ = 0;  // the journal's size after its last snapshot
+  std::uint64_t journalSnapshots_ = 0;
   bool replaying_ = false;
   std::optional<std::string> tornTail_;
 

@@ -401,6 +401,7 @@ Statistics KnowledgeBaseCore::statistics() const {
   s.solveSeconds = solveSeconds_;
   s.groundCalls = groundCalls_;
   s.oneStepGroundings = oneStepGroundings_;
+  s.journalSnapshots = journalSnapshots_;
   s.solveCalls = solveNumber_;
   s.atoms = control_->symbolic_atoms().length();
   try {

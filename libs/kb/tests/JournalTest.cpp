@@ -77,7 +77,7 @@ TEST_F(JournalTest, ReplayReproducesTheSameModelsAndQueries) {
     fine = strings(kb.extensionAnswer(3).inAll);
   }
   KnowledgeBase again(options());
-  EXPECT_FALSE(again.journalTornTail().has_value());
+  EXPECT_FALSE(again.journalDamage().has_value());
   EXPECT_EQ(again.registeredQueries(), (std::vector<QueryId>{1, 3, 4}));
   EXPECT_EQ(answerSets(again.solve()), before);
   EXPECT_EQ(strings(again.extensionAnswer(3).inAll), fine);
@@ -103,16 +103,17 @@ TEST_F(JournalTest, TornLastRecordIsDetectedReportedAndDropped) {
   for (std::size_t cut = lastStart + 1; cut < full.size(); cut += 7) {
     writeJournal(full.substr(0, cut));
     KnowledgeBase kb(options());
-    ASSERT_TRUE(kb.journalTornTail().has_value()) << cut;
-    EXPECT_NE(kb.journalTornTail()->find("line 4"), std::string::npos) << *kb.journalTornTail();
+    ASSERT_TRUE(kb.journalDamage().has_value()) << cut;
+    EXPECT_NE(kb.journalDamage()->find("line 4"), std::string::npos) << *kb.journalDamage();
     EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"a"});
     EXPECT_THROW(kb.ground("more"), StateError);  // the torn add is gone ...
     kb.add("more", {}, "c.");                     // ... and the journal continues cleanly
     kb.ground("more");
   }
   KnowledgeBase kb(options());
-  EXPECT_FALSE(kb.journalTornTail().has_value());
+  EXPECT_FALSE(kb.journalDamage().has_value());
   EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"a c"});
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "kb.journal.damaged-1"));  // kept aside, not cut away
 }
 
 TEST_F(JournalTest, FlippedByteInTheLastRecordIsATornTail) {
@@ -125,30 +126,123 @@ TEST_F(JournalTest, FlippedByteInTheLastRecordIsATornTail) {
   text[text.size() - 5] ^= 0x20;
   writeJournal(text);
   KnowledgeBase kb(options());
-  ASSERT_TRUE(kb.journalTornTail().has_value());
-  EXPECT_NE(kb.journalTornTail()->find("checksum"), std::string::npos);
+  ASSERT_TRUE(kb.journalDamage().has_value());
+  EXPECT_NE(kb.journalDamage()->find("checksum"), std::string::npos);
   EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{""});  // added, never grounded
 }
 
-TEST_F(JournalTest, DamageBeforeTheEndIsAnErrorNamingTheLine) {
+TEST_F(JournalTest, DamageBeforeTheEndKeepsWhatCameBeforeAndTheFileAside) {
   {
     KnowledgeBase kb(options());
     kb.add("base", {}, "a.");
     kb.ground("base");
+    kb.add("more", {}, "b.");
+    kb.ground("more");
   }
   auto text = journalText();
-  const auto second = text.find('\n') + 1;
-  text[second + 12] ^= 0x01;
+  const auto third = text.find('\n', text.find('\n') + 1) + 1;  // the ground record, line 3
+  text[third + 20] ^= 0x01;
   writeJournal(text);
-  try {
+  {
     KnowledgeBase kb(options());
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where().line, 2u);
-    EXPECT_NE(std::string(e.what()).find("damaged journal record"), std::string::npos);
+    ASSERT_TRUE(kb.journalDamage().has_value());
+    EXPECT_NE(kb.journalDamage()->find("kb.journal:3"), std::string::npos) << *kb.journalDamage();
+    EXPECT_NE(kb.journalDamage()->find("kept"), std::string::npos) << *kb.journalDamage();
+    EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{""});  // only the add survived
   }
+  std::ifstream aside(dir_ / "kb.journal.damaged-1", std::ios::binary);
+  ASSERT_TRUE(aside) << "the damaged file is kept aside";
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(aside), {}), text);
   writeJournal("not a journal\n");
   EXPECT_THROW(KnowledgeBase kb(options()), InputError);
+  EXPECT_EQ(journalText(), "not a journal\n");  // left as it was
+}
+
+TEST_F(JournalTest, ADeletedMiddleRecordIsNoticedByItsSequenceNumber) {
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "a.");
+    kb.add("base", {}, "b.");
+    kb.ground("base");
+  }
+  auto text = journalText();
+  const auto third = text.find('\n', text.find('\n') + 1) + 1;  // the second add, line 3
+  const auto fourth = text.find('\n', third) + 1;
+  text.erase(third, fourth - third);
+  writeJournal(text);
+  KnowledgeBase kb(options());
+  ASSERT_TRUE(kb.journalDamage().has_value());
+  EXPECT_NE(kb.journalDamage()->find("sequence"), std::string::npos) << *kb.journalDamage();
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{""});  // a, added, never grounded
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "kb.journal.damaged-1"));
+}
+
+TEST_F(JournalTest, AHeaderOnlyJournalAndBlankLinesAreHarmless) {
+  writeJournal("knowteam-kb-journal 2\n");
+  {
+    KnowledgeBase kb(options());
+    EXPECT_FALSE(kb.journalDamage().has_value());
+    kb.add("base", {}, "a.");
+    kb.ground("base");
+  }
+  writeJournal(journalText() + "\n\n");
+  KnowledgeBase kb(options());
+  EXPECT_FALSE(kb.journalDamage().has_value());
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"a"});
+}
+
+TEST_F(JournalTest, AVersionOneJournalIsReadAndRewrittenAsVersionTwo) {
+  writeJournal(
+      "knowteam-kb-journal 1\n"
+      "e6c0bf1d {\"op\":\"add\",\"origin\":\"<robot>\",\"params\":[\"n\"],\"section\":\"robot\","
+      "\"text\":\"#external -mobile(n). robot(n). mobile(n) :- robot(n), not -mobile(n).\"}\n"
+      "67b1320b {\"op\":\"ground\",\"parts\":[{\"args\":[\"leonardo\"],\"section\":\"robot\"}]}\n");
+  {
+    KnowledgeBase kb(options());
+    EXPECT_FALSE(kb.journalDamage().has_value());
+    EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"mobile(leonardo) robot(leonardo)"});
+  }
+  EXPECT_EQ(journalText().rfind("knowteam-kb-journal 2\n", 0), 0u);
+  KnowledgeBase kb(options());
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"mobile(leonardo) robot(leonardo)"});
+}
+
+TEST_F(JournalTest, ARestartGroundsTheLiveProgramInOneStep) {
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "cup(c1).");
+    kb.ground("base");
+    kb.add("rule", {}, "graspable(X) :- cup(X).");
+    kb.ground("rule");
+    kb.add("later", {}, "cup(c2).");
+    kb.ground("later");
+  }
+  KnowledgeBase kb(options());
+  EXPECT_EQ(kb.statistics().groundCalls, 0u);  // no step replayed one by one
+  EXPECT_EQ(answerSets(kb.solve()),
+            std::vector<std::string>{"cup(c1) cup(c2) graspable(c1) graspable(c2)"});
+}
+
+TEST_F(JournalTest, AGrowingJournalIsReplacedByASnapshotOfWhatIsLive) {
+  auto o = options();
+  o.journalCompactionBytes = 2000;
+  {
+    KnowledgeBase kb(o);
+    kb.add("base", {}, "#external on(1..3).");
+    kb.ground("base");
+    for (int i = 0; i < 300; ++i) {
+      kb.assignExternal(sym("on(1)"), i % 2 ? Clingo::TruthValue::True : Clingo::TruthValue::False);
+    }
+    EXPECT_GT(kb.statistics().journalSnapshots, 0u);
+  }
+  EXPECT_LT(std::filesystem::file_size(dir_ / "kb.journal"), 4000u);
+  const auto text = journalText();
+  const auto second = text.find('\n') + 1;
+  EXPECT_GT(std::stoul(text.substr(second, text.find(' ', second) - second)), 1u)
+      << "sequence numbers go on across snapshots";
+  KnowledgeBase kb(o);
+  EXPECT_FALSE(kb.journalDamage().has_value());
+  EXPECT_EQ(answerSets(kb.solve()), std::vector<std::string>{"on(1)"});
 }
 
 TEST_F(JournalTest, RefusedChangesAreNotJournaled) {

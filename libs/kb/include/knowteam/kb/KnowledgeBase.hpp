@@ -30,6 +30,9 @@ struct KnowledgeBaseOptions {
   // Append-only journal of every change; replayed when the knowledge base opens. Empty: none.
   std::filesystem::path journal;
   bool syncJournal = true;  // fdatasync after every record, so a power cut loses at most one
+  // Once the journal is larger than this and twice its last snapshot, it is replaced by a
+  // snapshot of what is live (docs/formats/journal.md). 0: only by compact().
+  std::uintmax_t journalCompactionBytes = 1 << 20;
   // Compact automatically once this many sections of removed queries are held by clingo, or
   // earlier once their atoms outnumber the live ones (at least `compactionMinAtoms`): every solve
   // step costs in proportion to all atoms, and a rebuild in proportion to the live ones, so this
@@ -171,9 +174,10 @@ class KnowledgeBase {
   // Replays a journal into this knowledge base, record by record; stops at the first record that
   // fails (InputError naming the file and record line) with the earlier ones applied.
   void loadJournal(const std::filesystem::path& path);
-  // Why the journal's last record was dropped when this knowledge base opened (a torn write), or
+  // What was wrong with the journal when this knowledge base opened (a torn last record, a
+  // damaged or missing record: where, and what was kept; the damaged file is kept aside), or
   // nullopt if it was intact.
-  std::optional<std::string> journalTornTail() const;
+  std::optional<std::string> journalDamage() const;
 
  private:
   std::unique_ptr<KnowledgeBaseCore> core_;  // used only on the worker thread
