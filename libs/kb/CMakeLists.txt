@@ -3,6 +3,7 @@ knowteam_add_library(kb
     src/ClingoText.cpp
     src/ExtensionRewriter.cpp
     src/FilterQuery.cpp
+    src/GroundBudget.cpp
     src/PatternIndex.cpp
     src/IndexedModel.cpp
     src/Journal.cpp
@@ -26,6 +27,7 @@ target_precompile_headers(knowteam_kb PRIVATE <clingo.hh>)
 
 knowteam_add_test(kb_tests LABEL kb
   SOURCES
+    tests/BudgetTest.cpp
     tests/CompactionTest.cpp
     tests/ConcurrencyTest.cpp
     tests/ExtensionRewriterTest.cpp

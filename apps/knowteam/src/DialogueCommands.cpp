@@ -4,6 +4,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -68,7 +69,70 @@ struct AgentConfig {
   Directory peers;
   AccessPolicy policy;
   std::optional<net::CurveKeyPair> teamKey;
+  AdmissionOptions admission;      // act log, freshness window, per-peer rate
+  DialogueManagerOptions manager;  // what one Inform or Query may cost
 };
+
+// `requestBudget`: what one Inform or Query may cost the knowledge base (docs/USER_GUIDE.md).
+DialogueManagerOptions loadRequestBudget(const json& j, const fs::path& file) {
+  DialogueManagerOptions o;
+  if (!j.contains("requestBudget")) {
+    return o;
+  }
+  const auto& b = j["requestBudget"];
+  if (!b.is_object()) {
+    throw InputError("'requestBudget' must be an object", Location(file.string()));
+  }
+  const auto positive = [&](const char* key) -> std::optional<std::uint64_t> {
+    if (!b.contains(key)) {
+      return std::nullopt;
+    }
+    if (!b[key].is_number_unsigned() || b[key].get<std::uint64_t>() == 0) {
+      throw InputError(std::string("'requestBudget.") + key + "' must be a whole number above 0",
+                       Location(file.string()));
+    }
+    return b[key].get<std::uint64_t>();
+  };
+  for (kb::Budget* budget : {&o.inform, &o.query}) {
+    if (const auto rules = positive("groundRules")) {
+      budget->groundRules = *rules;
+    }
+    if (const auto ms = positive("groundMilliseconds")) {
+      budget->groundTime = std::chrono::milliseconds(*ms);
+    }
+    if (const auto ms = positive("solveMilliseconds")) {
+      budget->solveTime = std::chrono::milliseconds(*ms);
+    }
+  }
+  return o;
+}
+
+// The replay protection and rate keys of an agent configuration (docs/USER_GUIDE.md).
+AdmissionOptions loadAdmission(const json& j, const fs::path& file, const fs::path& journal,
+                               const std::function<fs::path(const std::string&)>& path) {
+  const auto number = [&](const char* key, double fallback, double least) {
+    if (!j.contains(key)) {
+      return fallback;
+    }
+    if (!j[key].is_number() || j[key].get<double>() < least) {
+      throw InputError(
+          std::string("'") + key + "' must be a number of at least " + fmt::format("{:g}", least),
+          Location(file.string()));
+    }
+    return j[key].get<double>();
+  };
+  AdmissionOptions a;
+  if (j.contains("actLog") && !j["actLog"].is_string()) {
+    throw InputError("'actLog' must be a string", Location(file.string()));
+  }
+  a.actLog = j.contains("actLog") ? path(j["actLog"].get<std::string>())
+                                  : fs::path(journal.string() + ".acts");
+  a.window = fromSeconds(number("freshnessWindowSeconds", toSeconds(a.window), 1));
+  a.skew = fromSeconds(number("clockSkewSeconds", toSeconds(a.skew), 0));
+  a.rate.perSecond = number("requestsPerSecond", a.rate.perSecond, 0);
+  a.rate.burst = number("requestBurst", a.rate.burst, 1);
+  return a;
+}
 
 AgentConfig loadAgentConfig(const fs::path& file) {
   std::ifstream in(file);
@@ -128,6 +192,8 @@ AgentConfig loadAgentConfig(const fs::path& file) {
                     .load(j["team"].get<std::string>())
                     .keys;
   }
+  c.admission = loadAdmission(j, file, c.journal, path);
+  c.manager = loadRequestBudget(j, file);
   return c;
 }
 
@@ -142,13 +208,16 @@ void runAgent(const std::string& configFile) {
   const AgentConfig config = loadAgentConfig(configFile);
   auto sink = std::make_shared<StreamSink>();
   const Logger log(config.identity.name, sink);
-  const bool firstStart = !fs::exists(config.journal) || fs::file_size(config.journal) == 0;
-
   kb::KnowledgeBaseOptions kbOptions;
   kbOptions.journal = config.journal;
   kbOptions.log = log.child("kb");
   kb::KnowledgeBase kb(kbOptions);
-  if (firstStart) {
+  if (const auto damage = kb.journalDamage()) {
+    std::cout << "journal damaged: " << *damage << std::endl;
+  }
+  // The programs go in once, with the first start; afterwards the journal holds them (a journal
+  // that holds nothing, a header-only one too, is a first start).
+  if (kb.statistics().sections == 0) {
     for (const auto& program : config.programs) {
       kb.add("base", {}, readTextFile(program.string()), program.string());
     }
@@ -156,11 +225,12 @@ void runAgent(const std::string& configFile) {
   }
   SystemClock clock;
   TaskQueue tasks;
-  DialogueManager manager(config.identity.id, kb, config.policy, tasks, clock,
+  DialogueManager manager(config.identity.id, kb, config.policy, tasks, clock, config.manager,
                           log.child("dialogue"));
   net::Context context(log.child("net"));
   DialogueAgentOptions options;
   options.teamKey = config.teamKey;
+  options.admission = config.admission;
   // The knowledge-base console for the teachers (knowteam studio --kb-connect, knowteam teach
   // console ...), on the same sockets as the speech acts.
   AgentConsole console(kb, config.identity.name, config.policy.teachers);

@@ -55,6 +55,11 @@ start_agent
 expect 0 '^accepted: taught' teach alice inform 'graspable(X) :- cup(X).'
 expect 0 'in all models: graspable\(c1\) graspable\(c2\)' teach alice query 'graspable(wildcard)'
 expect 1 'refused: .*syntax error' teach alice inform 'broken(X :- cup(X).'
+# The guide's example: what is taught means the same in any order.
+expect 0 '^accepted: taught' teach alice inform 'cup(c3).'
+expect 0 'in all models: graspable\(c1\) graspable\(c2\) graspable\(c3\)' teach alice query 'graspable(wildcard)'
+expect 0 '^accepted: taught' teach alice inform ':- broken(m1).'
+expect 1 'refused: .*inconsistent' teach alice inform 'broken(m1).'
 # The agent by id and key instead of its .pub file.
 shown=$("$knowteam" identity show "$work/leonardo.pub")
 id=$(awk '/^id /{print $2}' <<<"$shown"); key=$(awk '/^public key /{print $3}' <<<"$shown")

@@ -40,6 +40,7 @@ DialogueAgent::DialogueAgent(net::Context& context, Identity self, Directory pee
       options_(std::move(options)),
       log_(std::move(log)),
       open_(clock),
+      admission_(clock, options_.wallClock, options_.admission, log_),
       publisher_(context, publisherOptions(self_, options_)),
       subscriber_(context, subscriberOptions(self_, options_, log_)),
       ids_(std::random_device{}()) {
@@ -113,25 +114,29 @@ void DialogueAgent::send(const SpeechAct& act) {
   }
 }
 
-SpeechAct DialogueAgent::consoleReply(const SpeechAct& request, ConsoleReply reply) {
+std::int64_t DialogueAgent::wallNow() const {
+  return options_.wallClock ? options_.wallClock() : wallClockNs();
+}
+
+SpeechAct DialogueAgent::replyTo(const SpeechAct& request, Content content) {
   SpeechAct act;
   act.id = nextId();
   act.answers = request.id;
   act.sender = self_.id;
   act.receivers = {request.sender};
   act.performative = Performative::Inform;
-  act.timeNs = wallClockNs();
-  act.content = std::move(reply);
+  act.timeNs = wallNow();
+  act.content = std::move(content);
   return act;
 }
 
-SpeechAct DialogueAgent::makeAct(AgentId to, Performative performative, Content content) {
+SpeechAct DialogueAgent::makeRequest(AgentId to, Performative performative, Content content) {
   SpeechAct act;
   act.id = nextId();
   act.sender = self_.id;
   act.receivers = {to};
   act.performative = performative;
-  act.timeNs = wallClockNs();
+  act.timeNs = wallNow();
   act.content = std::move(content);
   checkShape(act);
   return act;
@@ -139,25 +144,69 @@ SpeechAct DialogueAgent::makeAct(AgentId to, Performative performative, Content 
 
 std::future<SpeechAct> DialogueAgent::request(AgentId to, Performative performative,
                                               Content content, std::optional<Duration> timeout) {
-  const SpeechAct act = makeAct(to, performative, std::move(content));
+  const SpeechAct act = makeRequest(to, performative, std::move(content));
   auto future = open_.open(act.id, timeout.value_or(options_.defaultTimeout));
   send(act);
   return future;
 }
 
+std::stop_token DialogueAgent::awaitReply(std::uint64_t requestId) {
+  std::lock_guard lock(waitersMutex_);
+  return waiters_[requestId].get_token();
+}
+
+void DialogueAgent::wakeWaiter(std::uint64_t requestId) {
+  std::lock_guard lock(waitersMutex_);
+  if (const auto it = waiters_.find(requestId); it != waiters_.end()) {
+    it->second.request_stop();
+  }
+}
+
+void DialogueAgent::forgetWaiter(std::uint64_t requestId) {
+  std::lock_guard lock(waitersMutex_);
+  waiters_.erase(requestId);
+}
+
 SpeechAct DialogueAgent::requestReliably(AgentId to, Performative performative, Content content,
                                          Duration timeout, Duration resend) {
-  const SpeechAct act = makeAct(to, performative, std::move(content));
+  return resendReliably(makeRequest(to, performative, std::move(content)), timeout, resend);
+}
+
+SpeechAct DialogueAgent::resendReliably(const SpeechAct& act, Duration timeout, Duration resend) {
+  const Location where = Location::ofElement(self_.name);
+  if (resend <= Duration::zero()) {
+    throw InputError("the resend interval must be positive", where);
+  }
+  if (act.sender != self_.id || act.answers != 0) {
+    throw InputError("act " + std::to_string(act.id) + " is no request of " + self_.name +
+                         (act.answers != 0 ? " (it answers act " + std::to_string(act.answers) + ")"
+                                           : " (its sender is " + act.sender.toString() + ")"),
+                     where);
+  }
+  checkShape(act);
+  // Registered before the first send, so that no reply can come before its waiter.
   auto future = open_.open(act.id, timeout);
+  const std::stop_token replied = awaitReply(act.id);
+  struct Forget {
+    DialogueAgent& agent;
+    std::uint64_t id;
+    ~Forget() { agent.forgetWaiter(id); }
+  } forget{*this, act.id};
   const TimePoint deadline = clock_.now() + timeout;
   send(act);
+  TimePoint resendAt = clock_.now() + resend;
   // Bounded by the timeout: the future is ready (reply or DialogueTimeout) by the deadline.
-  while (future.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready &&
-         clock_.now() < deadline) {
-    clock_.sleepFor(resend);
-    if (future.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
-      send(act);
+  // The receiver answers a resend with the reply it recorded, so resending never does harm.
+  while (future.wait_for(Duration::zero()) != std::future_status::ready) {
+    const TimePoint now = clock_.now();
+    if (now >= deadline) {
+      break;
     }
+    if (now >= resendAt) {
+      send(act);
+      resendAt = now + resend;
+    }
+    clock_.sleepUntil(std::min(resendAt, deadline), replied);
   }
   return future.get();
 }
@@ -180,8 +229,7 @@ void DialogueAgent::receive(const net::MessageInfo&, schema::SealedAct::Reader s
     ConsoleReply refusal;
     refusal.error = "refused: your key " + opened.senderKey + " is not known to " + self_.name +
                     "; only its teachers may use its console";
-    publishSealed(consoleReply(opened.act, std::move(refusal)), opened.act.sender,
-                  opened.senderKey);
+    publishSealed(replyTo(opened.act, std::move(refusal)), opened.act.sender, opened.senderKey);
     return;
   }
   if (from == nullptr) {
@@ -195,36 +243,82 @@ void DialogueAgent::receive(const net::MessageInfo&, schema::SealedAct::Reader s
     log_.warn("dropped a speech act from {} claiming to be {}", from->name, act.sender.toString());
     return;
   }
-  if (act.answers != 0 && open_.resolve(act)) {
+  if (act.answers != 0) {
+    receiveReply(act, *from);
     return;
   }
-  if (act.answers != 0 && std::holds_alternative<Status>(act.content)) {
-    log_.debug("late or unknown reply {} to {} from {}", act.id, act.answers, from->name);
+  if (!consoleRequest && manager_ == nullptr) {
+    log_.info("{} from {} ignored: no knowledge base here", toString(act.performative), from->name);
     return;
   }
+  try {
+    answer(act, *from, consoleRequest);
+  } catch (const Error& e) {
+    log_.error("cannot answer {} {} from {}: {}", toString(act.performative), act.id, from->name,
+               e.what());
+  }
+}
+
+void DialogueAgent::receiveReply(const SpeechAct& reply, const Peer& from) {
+  if (!admission_.admitReply(reply, from)) {
+    return;
+  }
+  if (open_.resolve(reply)) {
+    wakeWaiter(reply.answers);
+    return;
+  }
+  // A reply is never answered: the dialogue it belongs to timed out, or never was ours.
+  log_.debug("late or unknown reply {} to {} from {}", reply.id, reply.answers, from.name);
+}
+
+void DialogueAgent::answer(const SpeechAct& request, const Peer& from, bool consoleRequest) {
+  Admission admission = admission_.admitRequest(request, from);
+  switch (admission.verdict) {
+    case Admission::Verdict::Stale:
+      return;
+    case Admission::Verdict::Duplicate:
+      send(*admission.reply);
+      return;
+    case Admission::Verdict::RateLimited:
+      if (consoleRequest) {
+        ConsoleReply refusal;
+        refusal.error = std::move(admission.reason);
+        send(replyTo(request, std::move(refusal)));
+      } else {
+        send(replyTo(request, Status{false, std::move(admission.reason)}));
+      }
+      return;
+    case Admission::Verdict::Admitted:
+      break;
+  }
+  const SpeechAct reply = replyOf(request, from, consoleRequest);
+  try {
+    admission_.answered(request, from, reply);
+  } catch (const Error& e) {
+    // A reply its sender may act on must be in the log first, or a replay would be carried out
+    // again after a restart. Unanswered, the sender resends.
+    log_.error("cannot record the reply to {} {} from {}, so it is not sent: {}",
+               toString(request.performative), request.id, from.name, e.what());
+    return;
+  }
+  send(reply);
+}
+
+SpeechAct DialogueAgent::replyOf(const SpeechAct& request, const Peer& from, bool consoleRequest) {
   if (consoleRequest) {
     ConsoleReply reply;
     if (console_) {
       try {
-        reply = console_(act, *from);
+        reply = console_(request, from);
       } catch (const Error& e) {
         reply.error = e.what();
       }
     } else {
       reply.error = "refused: " + self_.name + " serves no knowledge-base console";
     }
-    send(consoleReply(act, std::move(reply)));
-    return;
+    return replyTo(request, std::move(reply));
   }
-  if (manager_ == nullptr) {
-    log_.info("{} from {} ignored: no knowledge base here", toString(act.performative), from->name);
-    return;
-  }
-  try {
-    send(manager_->handle(act, *from));
-  } catch (const Error& e) {
-    log_.error("cannot answer {} from {}: {}", act.id, from->name, e.what());
-  }
+  return manager_->handle(request, from);
 }
 
 std::size_t DialogueAgent::askTeam(const std::string& templates, BeliefStore& beliefs,
@@ -246,7 +340,7 @@ std::size_t DialogueAgent::askTeam(const std::string& templates, BeliefStore& be
       }
       ++answered;
       // The teammate's clock says when it knew it; translate to our clock by the age of the act.
-      const auto age = std::chrono::nanoseconds(wallClockNs() - reply.timeNs);
+      const auto age = std::chrono::nanoseconds(wallNow() - reply.timeNs);
       const TimePoint knownAt = clock_.now() - std::max(age, std::chrono::nanoseconds(0));
       for (const auto& text : answer->inAll) {
         beliefs.told(Clingo::parse_term(text.c_str()), peer->id, knownAt);

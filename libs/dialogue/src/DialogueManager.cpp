@@ -1,5 +1,7 @@
 #include "knowteam/dialogue/DialogueManager.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <random>
@@ -30,33 +32,90 @@ std::string sectionOf(AgentId sender, std::uint64_t actId) {
   return "inform_" + sender.toString() + "_" + std::to_string(actId);
 }
 
+std::string informKey(AgentId sender, std::uint64_t actId) {
+  return sender.toString() + "-" + std::to_string(actId);
+}
+
+bool isInformGuard(Clingo::Symbol guard) {
+  return guard.type() == Clingo::SymbolType::Function &&
+         std::string_view(guard.name()) == "informed" && guard.arguments().size() == 2 &&
+         guard.arguments()[0].type() == Clingo::SymbolType::Number &&
+         guard.arguments()[1].type() == Clingo::SymbolType::String;
+}
+
+std::string keyOf(Clingo::Symbol guard) {
+  return guard.arguments()[1].string();
+}
+
+Status statusOf(const kb::LessonOutcome& outcome) {
+  if (!outcome.accepted) {
+    return Status{false, "refused: " + outcome.reason};
+  }
+  if (outcome.overridden.empty()) {
+    return Status{true, "taught"};
+  }
+  std::string names;
+  for (auto g : outcome.overridden) {
+    names += (names.empty() ? "" : ", ") + g.to_string();
+  }
+  return Status{true, "taught as an exception, overriding " + names};
+}
+
+// What the journal keeps with a lesson: who taught it, when, and the reply they got.
+std::string noteOf(const Peer& from, const SpeechAct& request, const Status& reply) {
+  return nlohmann::json{{"sender", from.id.toString()},
+                        {"act", request.id},
+                        {"timeNs", request.timeNs},
+                        {"accepted", reply.accepted},
+                        {"reason", reply.reason}}
+      .dump();
+}
+
+Status statusFromNote(const std::string& note) {
+  try {
+    const auto j = nlohmann::json::parse(note);
+    return Status{j.at("accepted").get<bool>(), j.at("reason").get<std::string>()};
+  } catch (const std::exception&) {
+    return Status{true, "taught"};  // a lesson without a note: taught before notes were kept
+  }
+}
+
 }  // namespace
 
 Clingo::Symbol informGuard(std::uint64_t sequence, AgentId sender, std::uint64_t actId) {
-  const std::string key = sender.toString() + "-" + std::to_string(actId);
+  const std::string key = informKey(sender, actId);
   return Clingo::Function(
       "informed", {Clingo::Number(static_cast<int>(sequence)), Clingo::String(key.c_str())});
 }
 
 DialogueManager::DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy,
                                  TaskQueue& tasks, const Clock& clock, Logger log)
+    : DialogueManager(self, kb, std::move(policy), tasks, clock, DialogueManagerOptions{},
+                      std::move(log)) {}
+
+DialogueManager::DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy,
+                                 TaskQueue& tasks, const Clock& clock,
+                                 DialogueManagerOptions options, Logger log)
     : self_(self),
       kb_(kb),
       policy_(std::move(policy)),
       tasks_(tasks),
       clock_(clock),
+      options_(options),
       log_(std::move(log)),
       nextReplyId_(std::random_device{}() | 1ULL) {
-  // After a restart the knowledge base's journal has brought the taught sections back; their
-  // guards that are true tell which Informs are still in force.
-  kb_.solve(kb::SolveOptions{1, false, {}});
-  const auto inForce =
-      kb_.filter(kb::FilterQuery({Clingo::Function("informed", {kb::wildcard(), kb::wildcard()})}));
-  taught_ = inForce.inAll;  // sorted: by sequence number, which is teaching order
-  for (auto guard : taught_) {
+  // After a restart the knowledge base's journal has brought the lessons back, each with the
+  // reply its teacher got: a resent Inform is answered with it again.
+  for (const auto& lesson : kb_.lessons()) {
+    if (!isInformGuard(lesson.guard)) {
+      continue;
+    }
+    taught_.push_back(lesson.guard);
+    replies_.emplace(keyOf(lesson.guard), statusFromNote(lesson.note));
     nextSequence_ = std::max<std::uint64_t>(
-        nextSequence_, static_cast<std::uint64_t>(guard.arguments()[0].number()) + 1);
+        nextSequence_, static_cast<std::uint64_t>(lesson.guard.arguments()[0].number()) + 1);
   }
+  kb_.solve(1);  // the first snapshot, for queries
 }
 
 std::vector<Clingo::Symbol> DialogueManager::taught() const {
@@ -67,7 +126,7 @@ std::vector<Clingo::Symbol> DialogueManager::taught() const {
 SpeechAct DialogueManager::handle(const SpeechAct& request, const Peer& from) {
   std::lock_guard lock(mutex_);
   const auto key = std::make_pair(from.id, request.id);
-  if (auto it = replies_.find(key); it != replies_.end()) {
+  if (auto it = requestReplies_.find(key); it != requestReplies_.end()) {
     return it->second;
   }
   SpeechAct reply;
@@ -95,10 +154,10 @@ SpeechAct DialogueManager::handle(const SpeechAct& request, const Peer& from) {
   } catch (const Error& e) {
     reply.content = Status{false, e.what()};
   }
-  replies_.emplace(key, reply);
+  requestReplies_.emplace(key, reply);
   replyOrder_.push_back(key);
   if (replyOrder_.size() > kRememberedReplies) {
-    replies_.erase(replyOrder_.front());
+    requestReplies_.erase(replyOrder_.front());
     replyOrder_.pop_front();
   }
   const auto* status = std::get_if<Status>(&reply.content);
@@ -108,87 +167,63 @@ SpeechAct DialogueManager::handle(const SpeechAct& request, const Peer& from) {
   return reply;
 }
 
-bool DialogueManager::consistent() {
-  return kb_.solve(kb::SolveOptions{1, false, {}}).satisfiable;
-}
-
 Status DialogueManager::inform(const Program& program, const SpeechAct& request, const Peer& from) {
-  const Clingo::Symbol key = informGuard(0, from.id, request.id).arguments()[1];
-  if (std::any_of(taught_.begin(), taught_.end(),
-                  [&](Clingo::Symbol g) { return g.arguments()[1] == key; })) {
-    return Status{true, "already taught"};  // resent after a restart
+  const std::string key = informKey(from.id, request.id);
+  if (const auto it = replies_.find(key); it != replies_.end()) {
+    return it->second;  // resent, also after a restart: taught once, answered as the first time
   }
   const Clingo::Symbol guard = informGuard(nextSequence_++, from.id, request.id);
   const std::string origin = "inform " + std::to_string(request.id) + " from " + from.name;
   const GuardedProgram guarded = guardProgram(program.text, guard, origin);
-  if (auto reason = policy_.checkInform(from, guarded.heads)) {
+  if (auto reason = policy_.checkInform(from, guarded)) {
     return Status{false, *reason};
   }
-  // add() and ground() refuse bad input and leave the knowledge base as it was.
-  const std::string section = sectionOf(from.id, request.id);
-  kb_.add(section, {}, guarded.text, origin);
-  kb_.ground(section);
-  kb_.assignExternal(guard, Clingo::TruthValue::True);
-  if (consistent()) {
+  kb::Lesson lesson;
+  lesson.section = sectionOf(from.id, request.id);
+  lesson.guard = guard;
+  lesson.text = guarded.text;
+  lesson.origin = origin;
+  lesson.exception = program.exception;
+  lesson.budget = options_.inform;
+  if (!policy_.teachers.contains(from.id)) {
+    // Who is no teacher may take back only what they taught themselves.
+    const std::string own = from.id.toString() + "-";
+    lesson.mayOverride = [own](Clingo::Symbol g) {
+      return isInformGuard(g) && keyOf(g).rfind(own, 0) == 0;
+    };
+  }
+  lesson.note = [&](const kb::LessonOutcome& outcome) {
+    return noteOf(from, request, statusOf(outcome));
+  };
+  // Refused input throws InputError and leaves the knowledge base as it was.
+  const kb::LessonOutcome outcome = kb_.teach(lesson);
+  const Status status = statusOf(outcome);
+  if (outcome.accepted) {
+    for (auto g : outcome.overridden) {
+      std::erase(taught_, g);
+    }
     taught_.push_back(guard);
-    return Status{true, "taught"};
+    replies_.emplace(key, status);
   }
-  if (program.exception) {
-    return overrideConflicts(guard, taught_);
-  }
-  kb_.releaseExternal(guard);
-  consistent();  // the latest models are those without the refused rules again
-  return Status{false,
-                "refused: it would make the knowledge base inconsistent (no answer set); send it "
-                "as an exception to let it override earlier taught knowledge"};
-}
-
-Status DialogueManager::overrideConflicts(Clingo::Symbol guard,
-                                          const std::vector<Clingo::Symbol>& earlier) {
-  // Switch earlier Informs off, newest first, until the knowledge base is consistent; then switch
-  // back on every one that is not needed off.
-  std::vector<Clingo::Symbol> off;
-  bool restored = false;
-  for (auto it = earlier.rbegin(); it != earlier.rend() && !restored; ++it) {
-    kb_.assignExternal(*it, Clingo::TruthValue::False);
-    off.push_back(*it);
-    restored = consistent();
-  }
-  if (!restored) {
-    for (auto g : off) {
-      kb_.assignExternal(g, Clingo::TruthValue::True);
-    }
-    kb_.releaseExternal(guard);
-    consistent();
-    return Status{false,
-                  "refused: it contradicts knowledge that was not taught, so no exception helps"};
-  }
-  std::vector<Clingo::Symbol> overridden;
-  for (auto g : off) {
-    kb_.assignExternal(g, Clingo::TruthValue::True);
-    if (!consistent()) {
-      kb_.assignExternal(g, Clingo::TruthValue::False);
-      overridden.push_back(g);
-    }
-  }
-  consistent();
-  std::string names;
-  for (auto g : overridden) {
-    kb_.releaseExternal(g);
-    taught_.erase(std::remove(taught_.begin(), taught_.end(), g), taught_.end());
-    names += (names.empty() ? "" : ", ") + g.to_string();
-  }
-  taught_.push_back(guard);
-  return Status{true, "taught as an exception, overriding " + names};
+  return status;
 }
 
 Content DialogueManager::query(const SpeechAct& request, const Peer& from) {
   if (auto reason = policy_.checkQuery(from)) {
     return Status{false, *reason};
   }
+  kb::SolveOptions solve;
+  solve.timeLimit = options_.query.solveTime;
+  const auto solved = [&] {
+    if (kb_.solve(solve).interrupted) {
+      throw kb::BudgetExceeded("refused: answering it takes longer than " +
+                               std::to_string(solve.timeLimit->count()) +
+                               " ms (the budget of a request)");
+    }
+  };
   if (const auto* filter = std::get_if<FilterRequest>(&request.content)) {
     const auto q = kb::FilterQuery::parse(filter->templates);
-    kb_.solve();
+    solved();
     return toAnswer(kb_.filter(q));
   }
   const auto& extension = std::get<ExtensionRequest>(request.content);
@@ -196,10 +231,10 @@ Content DialogueManager::query(const SpeechAct& request, const Peer& from) {
       extension.templates.empty() ? kb::FilterQuery{} : kb::FilterQuery::parse(extension.templates);
   const kb::QueryId id =
       kb_.extend(extension.rules, templates, kb::Lifetime::untilUnregistered(), {},
-                 "query " + std::to_string(request.id) + " from " + from.name);
+                 "query " + std::to_string(request.id) + " from " + from.name, options_.query);
   Answer answer;
   try {
-    kb_.solve();
+    solved();
     answer = toAnswer(kb_.extensionAnswer(id));
   } catch (...) {
     kb_.unregister(id);

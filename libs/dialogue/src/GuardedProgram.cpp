@@ -82,6 +82,8 @@ GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::s
               "and optimisation statements",
           Location(std::string(origin), s.location.begin_line(), s.location.begin_column()));
     }
+    const auto mentioned = mentionsOf(s, origin);  // before the guard joins the body
+    out.mentions.insert(out.mentions.end(), mentioned.begin(), mentioned.end());
     if (s.data.is<ast::Rule>()) {
       auto& rule = s.data.get<ast::Rule>();
       for (const auto& sig : kb::headSignatures(rule)) {

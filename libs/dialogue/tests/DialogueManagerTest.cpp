@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <thread>
+#include <unistd.h>
 
 #include "DialogueTestSupport.hpp"
 #include "knowteam/core/SimulatedClock.hpp"
@@ -78,7 +81,7 @@ TEST_F(DialogueManagerTest, ASyntaxErrorIsRefusedWithClingosMessageAndChangesNot
   EXPECT_EQ(models(kb), before);
 }
 
-TEST_F(DialogueManagerTest, UnsafeAndRedefiningRulesAreRefusedAndChangeNothing) {
+TEST_F(DialogueManagerTest, UnsafeRulesAreRefusedAndChangeNothingWhileASecondDefinitionIsFine) {
   auto m = manager();
   const auto before = models(kb);
   const Status unsafe =
@@ -89,9 +92,12 @@ TEST_F(DialogueManagerTest, UnsafeAndRedefiningRulesAreRefusedAndChangeNothing) 
   const Status redefined =
       status(m.handle(act(Performative::Inform, Program{"movable(c1) :- room(kitchen).", false}),
                       peerOf(human, PeerRole::Human)));
-  EXPECT_FALSE(redefined.accepted) << "movable(c1) is defined in base: clingo's module property";
-  EXPECT_EQ(models(kb), before);
-  EXPECT_TRUE(m.taught().empty());
+  // movable(c1) is defined in base too: clingo's module property forbids that in a later step,
+  // the knowledge base grounds the live program in one step instead.
+  EXPECT_TRUE(redefined.accepted) << redefined.reason;
+  EXPECT_TRUE(holds(kb, "movable(c1)"));
+  EXPECT_NE(models(kb), before);
+  EXPECT_EQ(m.taught().size(), 1u);
 }
 
 TEST_F(DialogueManagerTest, AccessControlRefusesWithAReason) {
@@ -222,4 +228,148 @@ TEST_F(DialogueManagerTest, TaughtKnowledgeSurvivesARestart) {
   EXPECT_TRUE(holds(reopened, "graspable(c1)"));
   EXPECT_EQ(m.taught().size(), 1u);
   std::filesystem::remove(journal);
+}
+
+TEST_F(DialogueManagerTest, ATeammatesConstraintOverAPrivatePredicateIsRefusedAndChangesNothing) {
+  auto m = manager();
+  const auto before = models(kb);
+  const Status s = status(m.handle(act(Performative::Inform, Program{":- open.", false}),
+                                   peerOf(teammate, PeerRole::Teammate)));
+  EXPECT_FALSE(s.accepted);
+  EXPECT_NE(s.reason.find("teammate donatello may not share open/0 (in the constraint at inform "),
+            std::string::npos)
+      << s.reason;
+  EXPECT_NE(s.reason.find(" from donatello:1:1; shared predicates: at/2)"), std::string::npos)
+      << s.reason;
+  EXPECT_EQ(models(kb), before);
+  EXPECT_TRUE(m.taught().empty());
+}
+
+TEST_F(DialogueManagerTest, ARuleTaughtBeforeAFactAppliesToItAndAContradictionIsRefused) {
+  auto m = manager();
+  const Peer alice = peerOf(human, PeerRole::Human);
+  ASSERT_TRUE(
+      status(m.handle(act(Performative::Inform, Program{"graspable(X) :- cup(X).", false}), alice))
+          .accepted);
+  ASSERT_TRUE(
+      status(m.handle(act(Performative::Inform, Program{"cup(c3).", false}), alice)).accepted);
+  EXPECT_TRUE(holds(kb, "graspable(c3)"));
+
+  ASSERT_TRUE(status(m.handle(act(Performative::Inform, Program{":- broken(m1).", false}), alice))
+                  .accepted);
+  const auto before = models(kb);
+  const Status broken =
+      status(m.handle(act(Performative::Inform, Program{"broken(m1).", false}), alice));
+  EXPECT_FALSE(broken.accepted) << "the constraint taught first sees the fact taught later";
+  EXPECT_NE(broken.reason.find("inconsistent"), std::string::npos) << broken.reason;
+  EXPECT_EQ(models(kb), before);
+  EXPECT_EQ(m.taught().size(), 3u);
+}
+
+TEST_F(DialogueManagerTest, AnExceptionFromATeammateSwitchesOffOnlyItsOwnInforms) {
+  auto m = manager();
+  const Peer alice = peerOf(human, PeerRole::Human);
+  const Peer mate = peerOf(teammate, PeerRole::Teammate);
+  ASSERT_TRUE(status(m.handle(act(Performative::Inform, Program{":- at(c1, hall).", false}), alice))
+                  .accepted);
+  const Status overAlice =
+      status(m.handle(act(Performative::Inform, Program{"at(c1, hall).", true}), mate));
+  EXPECT_FALSE(overAlice.accepted) << "a teammate may not switch off its teacher's knowledge";
+  EXPECT_EQ(m.taught().size(), 1u);
+
+  ASSERT_TRUE(status(m.handle(act(Performative::Inform, Program{":- at(c2, hall).", false}), mate))
+                  .accepted);
+  const Status overOwn =
+      status(m.handle(act(Performative::Inform, Program{"at(c2, hall).", true}), mate));
+  EXPECT_TRUE(overOwn.accepted) << overOwn.reason;
+  EXPECT_TRUE(holds(kb, "at(c2,hall)"));
+  EXPECT_EQ(m.taught().size(), 2u);  // alice's constraint and the exception
+}
+
+TEST_F(DialogueManagerTest, AnInformResentAfterARestartGetsItsOriginalReplyAndIsTaughtOnce) {
+  const auto journal = std::filesystem::temp_directory_path() /
+                       ("knowteam-dialogue-resend-" + std::to_string(::getpid()) + ".journal");
+  std::filesystem::remove(journal);
+  const Peer alice = peerOf(human, PeerRole::Human);
+  const SpeechAct clean = act(Performative::Inform, Program{"clean(c1).", false});
+  const SpeechAct exception = act(Performative::Inform, Program{":- clean(c1).", true});
+  Status first;
+  {
+    kb::KnowledgeBaseOptions options;
+    options.journal = journal;
+    kb::KnowledgeBase robotKb(options);
+    DialogueManager m(robot, robotKb, policy, tasks, clock);
+    ASSERT_TRUE(status(m.handle(clean, alice)).accepted);
+    first = status(m.handle(exception, alice));
+    ASSERT_TRUE(first.accepted) << first.reason;
+  }
+  kb::KnowledgeBaseOptions options;
+  options.journal = journal;
+  kb::KnowledgeBase reopened(options);
+  DialogueManager m(robot, reopened, policy, tasks, clock);
+  const Status again = status(m.handle(exception, alice));
+  EXPECT_EQ(again.accepted, first.accepted);
+  EXPECT_EQ(again.reason, first.reason);
+  EXPECT_NE(again.reason.find("overriding"), std::string::npos) << again.reason;
+  EXPECT_EQ(reopened.lessons().size(), 1u);
+  EXPECT_FALSE(holds(reopened, "clean(c1)"));
+  std::filesystem::remove(journal);
+}
+
+namespace {
+// Resident memory of this process, in bytes.
+std::size_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+}  // namespace
+
+TEST_F(DialogueManagerTest, AQueryOverItsGroundingBudgetIsRefusedAndOthersAreStillAnswered) {
+  auto m = manager();
+  const Peer mate = peerOf(teammate, PeerRole::Teammate);
+  const auto before = models(kb);
+  const auto memoryBefore = residentBytes();
+  Status big;
+  Answer other;
+  // Two peers at once: the big query is stopped at its budget, the other one is answered.
+  std::thread asking([&] {
+    big = status(m.handle(
+        act(Performative::Query, ExtensionRequest{"big(X,Y) :- X=1..1500, Y=1..1500.", "big(1,1)"}),
+        mate));
+  });
+  const SpeechAct cups = act(Performative::Query, FilterRequest{"cup(wildcard)"});
+  other = std::get<Answer>(m.handle(cups, peerOf(human, PeerRole::Human)).content);
+  asking.join();
+  EXPECT_FALSE(big.accepted);
+  EXPECT_NE(big.reason.find("budget"), std::string::npos) << big.reason;
+  EXPECT_EQ(other.inAll, (std::vector<std::string>{"cup(c1)", "cup(c2)"}));
+  EXPECT_EQ(models(kb), before);
+  // Before budgets the query kept about 280 MB; what the refused grounding took is given back.
+  EXPECT_LT(residentBytes(), memoryBefore + 64 * 1024 * 1024);
+}
+
+TEST_F(DialogueManagerTest, AnInformOverItsBudgetIsRefusedAndChangesNothing) {
+  auto m = manager();
+  const auto before = models(kb);
+  const Status s = status(
+      m.handle(act(Performative::Inform, Program{"big(X,Y) :- X=1..1500, Y=1..1500.", false}),
+               peerOf(human, PeerRole::Human)));
+  EXPECT_FALSE(s.accepted);
+  EXPECT_NE(s.reason.find("budget"), std::string::npos) << s.reason;
+  EXPECT_EQ(models(kb), before);
+  EXPECT_TRUE(m.taught().empty());
+}
+
+TEST_F(DialogueManagerTest, AQueryOverItsSolvingTimeIsRefused) {
+  DialogueManagerOptions options;
+  options.query.solveTime = std::chrono::milliseconds(50);
+  kb.add("many", {}, "{ bit(1..40) }.");  // 2^40 models: no filter query lists them in 50 ms
+  kb.ground("many");
+  DialogueManager m(robot, kb, policy, tasks, clock, options);
+  const Status s = status(m.handle(act(Performative::Query, FilterRequest{"bit(wildcard)"}),
+                                   peerOf(teammate, PeerRole::Teammate)));
+  EXPECT_FALSE(s.accepted);
+  EXPECT_NE(s.reason.find("takes longer than 50 ms"), std::string::npos) << s.reason;
 }

@@ -106,10 +106,11 @@ Truth KnowledgeBase::truthValue(Clingo::Symbol literal) const {
 }
 
 QueryId KnowledgeBase::extend(std::string_view rules, const FilterQuery& templates,
-                              Lifetime lifetime, QueryCallback callback, std::string_view origin) {
+                              Lifetime lifetime, QueryCallback callback, std::string_view origin,
+                              const Budget& budget) {
   return worker_->run([&] {
     return core_->extend(std::string(rules), templates, lifetime, std::move(callback),
-                         std::string(origin));
+                         std::string(origin), budget);
   });
 }
 

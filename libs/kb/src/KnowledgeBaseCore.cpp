@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <malloc.h>
 
 namespace knowteam::kb {
 
@@ -114,12 +115,16 @@ KnowledgeBaseCore::~KnowledgeBaseCore() = default;
 
 std::unique_ptr<Clingo::Control> KnowledgeBaseCore::makeControl() {
   auto args = cStrings(options_.clingoArgs);
+  std::unique_ptr<Clingo::Control> control;
   try {
-    return std::make_unique<Clingo::Control>(Clingo::StringSpan{args.data(), args.size()},
-                                             messages_.logger(), 20);
+    control = std::make_unique<Clingo::Control>(Clingo::StringSpan{args.data(), args.size()},
+                                                messages_.logger(), 20);
   } catch (const std::exception& e) {
     throw InputError(std::string("clingo refused its options: ") + e.what());
   }
+  groundBudget_.newControl();
+  control->register_observer(groundBudget_);
+  return control;
 }
 
 // ---- program sections ------------------------------------------------------------------------
@@ -252,33 +257,46 @@ InputError KnowledgeBaseCore::groundError(const std::string& clingoMessage,
 }
 
 void KnowledgeBaseCore::groundNewest(const std::vector<ProgramPart>& parts,
-                                     const std::function<void()>& undo) {
+                                     const std::function<void()>& undo, const Budget& budget) {
   messages_.clear();
   const auto start = Clock::now();
-  std::string failure;
   // Once clasp has found the program unsatisfiable whatever the externals, clingo ignores what
   // later steps would add (no new atoms, no new externals): only a fresh Control grounds them.
-  bool oneStep = lastSolveUnsatisfiable_ || live_.needsOneStep(parts);
+  const bool oneStep = lastSolveUnsatisfiable_ || live_.needsOneStep(parts);
+  groundBudget_.arm(budget, oneStep ? 4 * lastRebuild_ : std::chrono::milliseconds(0));
+  std::string failure;
+  bool done = false;
   if (!oneStep) {
     try {
       control_->ground(clingoParts(parts));
       live_.grounded(parts);
+      done = true;
     } catch (const std::exception& e) {
       // clingo's state after a failed ground is undefined. An atom defined in an earlier step
       // may not be defined again in a later one, which is no error in one step: try that.
       failure = messages_.joined(e.what());
-      oneStep = true;
     }
   }
-  if (oneStep) {
+  if (!done && !groundBudget_.exceeded()) {
     try {
       rebuild();
       ++oneStepGroundings_;
+      done = true;
     } catch (const Error& e) {
-      undo();
-      rebuild();  // what was live before grounded in one step before, so it does again
-      throw groundError(failure.empty() ? e.message() : failure, parts);
+      failure = failure.empty() ? e.message() : failure;
     }
+  }
+  groundBudget_.disarm();
+  if (!done) {
+    const auto overBudget = groundBudget_.exceeded();
+    undo();
+    rebuild();  // what was live before grounded in one step before, so it does again
+    if (overBudget) {
+      ::malloc_trim(0);  // give what the stopped grounding took back to the system
+      throw BudgetExceeded("refused: " + *overBudget,
+                           Location{{}, 0, 0, "ground " + partsText(parts)});
+    }
+    throw groundError(failure, parts);
   }
   groundSeconds_ += secondsSince(start);
   externalLiterals_.clear();
@@ -428,6 +446,7 @@ void KnowledgeBaseCore::groundExtension(Clingo::Control& control, const Operatio
 }
 
 void KnowledgeBaseCore::rebuild() {
+  const auto start = Clock::now();
   auto fresh = makeControl();
   try {
     live_.replayInOneStep(*fresh, [this](Clingo::Control& control, const Operation& op) {
@@ -448,6 +467,7 @@ void KnowledgeBaseCore::rebuild() {
   }
   control_ = std::move(fresh);
   lastSolveUnsatisfiable_ = false;
+  lastRebuild_ = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start);
   freeSlots_.insert(releasedSlots_.begin(), releasedSlots_.end());
   releasedSlots_.clear();
   solveMode_.clear();

@@ -9,6 +9,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "GroundBudget.hpp"
 #include "Journal.hpp"
 #include "LiveProgram.hpp"
 #include "Operation.hpp"
@@ -37,7 +38,7 @@ class KnowledgeBaseCore {
   std::vector<TaughtLesson> lessons() const { return live_.lessons(); }
   SolveResult solve(const SolveOptions& options);
   QueryId extend(const std::string& rules, const FilterQuery& templates, Lifetime lifetime,
-                 QueryCallback callback, const std::string& origin);
+                 QueryCallback callback, const std::string& origin, const Budget& budget);
   std::string extensionProgram(QueryId id) const;
   void setQueryActive(QueryId id, bool active);
   FilterQuery extensionTemplates(QueryId id) const;
@@ -77,10 +78,12 @@ class KnowledgeBaseCore {
   // Grounds `parts`, whose operation is the newest in live_: in a step of its own when that gives
   // the models of grounding everything in one step, else by a rebuild. On failure `undo` takes the
   // operation out again, the knowledge base is as before, and InputError says why.
-  void groundNewest(const std::vector<ProgramPart>& parts, const std::function<void()>& undo);
+  void groundNewest(const std::vector<ProgramPart>& parts, const std::function<void()>& undo,
+                    const Budget& budget = {});
   void groundExtension(Clingo::Control& control, const Operation& op);
   void checkNewSection(const std::string& section) const;
-  bool consistent();
+  // Solves for one model (within the time limit): true, false, or nullopt if it ran out of time.
+  std::optional<bool> consistent(std::optional<std::chrono::milliseconds> timeLimit = {});
   void setGuard(Clingo::Symbol guard, Clingo::TruthValue value);
   LessonOutcome overrideConflicts(const Lesson& lesson);
   void dropLesson(Clingo::Symbol guard);
@@ -97,7 +100,7 @@ class KnowledgeBaseCore {
   void apply(const Operation& op, std::map<QueryId, QueryId>* remap);
   QueryId doExtend(QueryId id, const std::string& rules, const FilterQuery& templates,
                    Lifetime lifetime, bool active, QueryCallback callback,
-                   const std::string& origin);
+                   const std::string& origin, const Budget& budget = {});
   void removeQuery(QueryId id);
   RegisteredQuery& query(QueryId id);
   const RegisteredQuery& query(QueryId id) const;
@@ -110,6 +113,8 @@ class KnowledgeBaseCore {
   KnowledgeBaseOptions options_;
   Logger log_;
   MessageLog messages_;
+  GroundBudget groundBudget_;  // observes every Control, so it outlives them
+  std::chrono::milliseconds lastRebuild_{0};
   std::unique_ptr<Clingo::Control> control_;
   MessageLog scratchLog_;
   std::unique_ptr<Clingo::Control> scratch_;  // see check()

@@ -9,8 +9,14 @@ using Kind = Operation::Kind;
 
 }  // namespace
 
-bool KnowledgeBaseCore::consistent() {
-  return solve(SolveOptions{1, false, {}}).satisfiable;
+std::optional<bool> KnowledgeBaseCore::consistent(
+    std::optional<std::chrono::milliseconds> timeLimit) {
+  SolveOptions options{1, false, {}, timeLimit};
+  const auto result = solve(options);
+  if (result.interrupted) {
+    return std::nullopt;
+  }
+  return result.satisfiable;
 }
 
 namespace {
@@ -69,12 +75,18 @@ LessonOutcome KnowledgeBaseCore::teach(const Lesson& lesson) {
                .origin = lesson.origin,
                .symbols = {lesson.guard}};
   live_.push(op);
-  groundNewest({ProgramPart{lesson.section, {}}}, [&] { live_.removeLesson(lesson.guard); });
+  groundNewest(
+      {ProgramPart{lesson.section, {}}}, [&] { live_.removeLesson(lesson.guard); }, lesson.budget);
   setGuard(lesson.guard, Clingo::TruthValue::True);
 
   LessonOutcome outcome;
-  outcome.accepted = consistent();
-  if (!outcome.accepted && lesson.exception) {
+  const auto sat = consistent(lesson.budget.solveTime);
+  outcome.accepted = sat.value_or(false);
+  if (!sat) {
+    outcome.reason = "checking that it keeps the knowledge base consistent takes longer than " +
+                     std::to_string(lesson.budget.solveTime->count()) +
+                     " ms (the budget of a request)";
+  } else if (!outcome.accepted && lesson.exception) {
     outcome = overrideConflicts(lesson);
   } else if (!outcome.accepted) {
     outcome.reason =
@@ -107,7 +119,7 @@ LessonOutcome KnowledgeBaseCore::overrideConflicts(const Lesson& lesson) {
   for (auto it = candidates.rbegin(); it != candidates.rend() && !restored; ++it) {
     setGuard(*it, Clingo::TruthValue::False);
     off.push_back(*it);
-    restored = consistent();
+    restored = consistent(lesson.budget.solveTime).value_or(false);
   }
   LessonOutcome outcome;
   if (!restored) {
@@ -122,7 +134,7 @@ LessonOutcome KnowledgeBaseCore::overrideConflicts(const Lesson& lesson) {
   }
   for (auto g : off) {
     setGuard(g, Clingo::TruthValue::True);
-    if (!consistent()) {
+    if (!consistent(lesson.budget.solveTime).value_or(false)) {
       setGuard(g, Clingo::TruthValue::False);
       outcome.overridden.push_back(g);
     }

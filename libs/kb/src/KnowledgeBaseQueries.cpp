@@ -1,6 +1,7 @@
 // The solving and query half of KnowledgeBaseCore: solve, extension queries, the query registry.
 #include <algorithm>
 #include <chrono>
+#include <malloc.h>
 #include <unordered_map>
 
 #include "KnowledgeBaseCore.hpp"
@@ -86,51 +87,89 @@ SolveResult KnowledgeBaseCore::solve(const SolveOptions& options) {
   }
   SolveResult result;
   Snapshot::ExtensionAtoms extensionAtoms;
-  messages_.clear();
-  try {
-    auto handle =
-        control_->solve(Clingo::SymbolicLiteralSpan{assumptions.data(), assumptions.size()});
-    for (const auto& m : handle) {
-      auto costs = m.cost();
-      if (options.optimalOnly && !costs.empty() && !m.optimality_proven()) {
-        continue;  // an intermediate model on the way to the optimum
-      }
-      Model model;
-      model.costs.assign(costs.begin(), costs.end());
-      model.optimal = costs.empty() || m.optimality_proven();
-      model.number = m.number();
-      auto shown = shownSymbols(m, modelCapacity_);
-      if (queryNames.empty()) {
-        model.symbols = std::move(shown);
-      } else {
-        for (auto s : shown) {
-          if (!internal(s)) {
-            model.symbols.push_back(s);
-          }
-        }
-        for (auto& [id, q] : queries_) {
-          if (q.rewritten) {
-            extensionAtoms[id].emplace_back();
-          }
-        }
-        for (auto s : m.symbols(Clingo::ShowType::Atoms)) {
-          if (s.type() == Clingo::SymbolType::Function && s.arguments().size() == 1) {
-            const auto it = queryNames.find(s.name());
-            if (it != queryNames.end()) {
-              extensionAtoms[it->second].back().push_back(s.arguments()[0]);
-            }
-          }
+  const auto readModel = [&](const Clingo::Model& m) {
+    auto costs = m.cost();
+    if (options.optimalOnly && !costs.empty() && !m.optimality_proven()) {
+      return;  // an intermediate model on the way to the optimum
+    }
+    Model model;
+    model.costs.assign(costs.begin(), costs.end());
+    model.optimal = costs.empty() || m.optimality_proven();
+    model.number = m.number();
+    auto shown = shownSymbols(m, modelCapacity_);
+    if (queryNames.empty()) {
+      model.symbols = std::move(shown);
+    } else {
+      for (auto s : shown) {
+        if (!internal(s)) {
+          model.symbols.push_back(s);
         }
       }
-      result.models.push_back(std::move(model));
-      if (options.models != 0 && result.models.size() >= options.models) {
-        break;
+      for (auto& [id, q] : queries_) {
+        if (q.rewritten) {
+          extensionAtoms[id].emplace_back();
+        }
+      }
+      for (auto s : m.symbols(Clingo::ShowType::Atoms)) {
+        if (s.type() == Clingo::SymbolType::Function && s.arguments().size() == 1) {
+          const auto it = queryNames.find(s.name());
+          if (it != queryNames.end()) {
+            extensionAtoms[it->second].back().push_back(s.arguments()[0]);
+          }
+        }
       }
     }
-    const auto summary = handle.get();
-    result.satisfiable = summary.is_satisfiable();
-    lastSolveUnsatisfiable_ = summary.is_unsatisfiable();
-    result.exhausted = summary.is_exhausted();
+    result.models.push_back(std::move(model));
+  };
+  const auto enough = [&] { return options.models != 0 && result.models.size() >= options.models; };
+  const Clingo::SymbolicLiteralSpan assumed{assumptions.data(), assumptions.size()};
+  messages_.clear();
+  try {
+    if (options.timeLimit) {
+      // Solved on clingo's own thread, so that this one can stop it at the deadline.
+      const auto deadline = Clock::now() + *options.timeLimit;
+      auto handle = control_->solve(assumed, nullptr, true, true);
+      for (;;) {
+        handle.resume();  // starts the search, or goes on after the last model
+        const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+        if (left <= 0 || !handle.wait(left)) {
+          // Not SolveHandle::cancel(): in clingo.hh 5.4.1 it closes the handle, which its
+          // destructor then closes again.
+          clingo_solve_handle_cancel(handle.to_c());
+          result.interrupted = true;
+          break;
+        }
+        const auto& m = handle.model();
+        if (!m) {
+          break;
+        }
+        readModel(m);
+        if (enough()) {
+          break;
+        }
+      }
+      if (result.interrupted) {
+        result.satisfiable = !result.models.empty();  // what is known of a cancelled search
+        lastSolveUnsatisfiable_ = false;
+      } else {
+        const auto summary = handle.get();
+        result.satisfiable = summary.is_satisfiable();
+        result.exhausted = summary.is_exhausted();
+        lastSolveUnsatisfiable_ = summary.is_unsatisfiable();
+      }
+    } else {
+      auto handle = control_->solve(assumed);
+      for (const auto& m : handle) {
+        readModel(m);
+        if (enough()) {
+          break;
+        }
+      }
+      const auto summary = handle.get();
+      result.satisfiable = summary.is_satisfiable();
+      lastSolveUnsatisfiable_ = summary.is_unsatisfiable();
+      result.exhausted = summary.is_exhausted();
+    }
   } catch (const std::exception& e) {
     throw StateError("clingo failed to solve: " + messages_.joined(e.what()));
   }
@@ -150,13 +189,14 @@ SolveResult KnowledgeBaseCore::solve(const SolveOptions& options) {
 
 QueryId KnowledgeBaseCore::extend(const std::string& rules, const FilterQuery& templates,
                                   Lifetime lifetime, QueryCallback callback,
-                                  const std::string& origin) {
-  return doExtend(nextId_, rules, templates, lifetime, true, std::move(callback), origin);
+                                  const std::string& origin, const Budget& budget) {
+  return doExtend(nextId_, rules, templates, lifetime, true, std::move(callback), origin, budget);
 }
 
 QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
                                     const FilterQuery& templates, Lifetime lifetime, bool active,
-                                    QueryCallback callback, const std::string& origin) {
+                                    QueryCallback callback, const std::string& origin,
+                                    const Budget& budget) {
   const bool reused = !freeSlots_.empty();
   const std::uint64_t slot = reused ? *freeSlots_.begin() : nextSlot_;
   auto rewritten = rewriteExtensionQuery(rules, slot, origin);
@@ -194,15 +234,23 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
   }
   messages_.clear();
   const auto atomsBefore = control_->symbolic_atoms().length();
+  groundBudget_.arm(budget, std::chrono::milliseconds(0));
   try {
     groundExtension(*control_, op);
+    groundBudget_.disarm();
     control_->assign_external(added.rewritten->guard,
                               active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
   } catch (const std::exception& e) {
+    groundBudget_.disarm();
     const auto message = messages_.joined(e.what());
+    const auto overBudget = groundBudget_.exceeded();
     live_.popLast();
     queries_.erase(id);
     rebuild();
+    if (overBudget) {
+      ::malloc_trim(0);  // give what the stopped grounding took back to the system
+      throw BudgetExceeded("extension query refused: " + *overBudget, Location::ofElement(origin));
+    }
     throw InputError("extension query refused: " + message, Location::ofElement(origin));
   }
   queries_.at(id).atoms = control_->symbolic_atoms().length() - atomsBefore;

@@ -328,7 +328,7 @@ std::optional<dialogue::SpeechAct> RobotAgent::shareSightings(const dialogue::Sp
   const AgentId self = dialogueId();
   // Sightings change no knowledge base (clingo keeps every fact it was ever given, and they
   // change every second): the access policy decides, the BeliefStore merges.
-  if (auto reason = policy_.checkInform(from, heads)) {
+  if (auto reason = policy_.checkFacts(from, heads)) {
     ++teachingErrors_;
     return replyTo(act, self, nextActId_++, dialogue::Status{false, *reason});
   }

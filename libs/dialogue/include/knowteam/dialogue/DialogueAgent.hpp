@@ -3,14 +3,17 @@
 #include <atomic>
 #include <functional>
 #include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
+#include <stop_token>
 #include <string>
 #include <vector>
 
 #include "knowteam/core/Clock.hpp"
 #include "knowteam/core/Logger.hpp"
+#include "knowteam/dialogue/AdmissionControl.hpp"
 #include "knowteam/dialogue/BeliefStore.hpp"
 #include "knowteam/dialogue/DialogueManager.hpp"
 #include "knowteam/dialogue/Identity.hpp"
@@ -26,13 +29,21 @@ namespace knowteam::dialogue {
 struct DialogueAgentOptions {
   std::optional<net::CurveKeyPair> teamKey;  // encrypt the transport too (libs/net CURVE)
   Duration defaultTimeout = std::chrono::seconds(5);
+  // Replay protection and per-peer rate limits for every request this agent answers (the act
+  // log, the freshness window, the rate), and the freshness window for the replies it receives.
+  AdmissionOptions admission;
+  // Stamps the acts this agent sends and measures the age of those it receives (tests set it).
+  WallClock wallClock = wallClockNs;
 };
 
 // One participant in dialogues over the middleware: a robot with a knowledge base (give it a
 // DialogueManager) or a human at `knowteam teach` (no manager: it only asks and listens).
 // It publishes sealed speech acts on the topic "act/<receiver id>" and subscribes to its own,
-// opens every act it receives, drops those from unknown keys or with a forged sender, hands
-// replies to the dialogue they answer and requests to the manager, whose reply it sends back.
+// opens every act it receives, drops those from unknown keys or with a forged sender, and those
+// sealed outside the freshness window, hands replies to the dialogue they answer and requests to
+// the manager (or the console handler), whose reply it records in its act log and then sends
+// back. A request seen before gets that reply again and is not handed on twice, also after a
+// restart; a peer over its rate is refused (AdmissionControl).
 class DialogueAgent {
  public:
   DialogueAgent(net::Context& context, Identity self, Directory peers, Clock& clock,
@@ -68,9 +79,22 @@ class DialogueAgent {
                                  std::optional<Duration> timeout = {});
   // Like request(), but sends the act again every `resend` until the reply arrives, for links
   // that may still be coming up (PUB/SUB drops what it sends before a subscription arrives).
-  // The receiver answers a resent act once and repeats its first reply.
+  // Returns as soon as the reply arrives; waits on the clock, so a SimulatedClock's time passes
+  // only when it is advanced. The receiver answers a resent act once and repeats its first reply.
   SpeechAct requestReliably(AgentId to, Performative performative, Content content,
                             Duration timeout, Duration resend);
+  // A request from this agent to `to`, with a fresh id and the time now, not sent yet: keep it
+  // to send it again later with resendReliably(), e.g. after this process or the receiver
+  // restarted (InputError if performative and content do not fit).
+  SpeechAct makeRequest(AgentId to, Performative performative, Content content);
+  // requestReliably() for an act made before (by makeRequest, or by an earlier incarnation of
+  // this agent: same id, same time): sends it now and every `resend` until its reply arrives,
+  // or throws DialogueTimeout after `timeout`. The receiver answers every copy with its first
+  // reply, so a client that lost the reply (or its receiver's restart lost the link) asks again
+  // with the same act and learns what became of it. InputError for an act that is no request
+  // of this agent (another sender, or one that answers an act); StateError while a dialogue for
+  // the act is open already.
+  SpeechAct resendReliably(const SpeechAct& act, Duration timeout, Duration resend);
   // Sends without waiting for a reply.
   void send(const SpeechAct& act);
 
@@ -82,13 +106,25 @@ class DialogueAgent {
 
   const Identity& identity() const { return self_; }
   std::uint64_t dropped() const { return dropped_.load(); }
+  // Acts sealed outside the freshness window; requests answered again from the act log; and
+  // requests refused for their sender's rate.
+  std::uint64_t staleDropped() const { return admission_.staleDropped(); }
+  std::uint64_t duplicatesAnswered() const { return admission_.duplicatesAnswered(); }
+  std::uint64_t rateLimited() const { return admission_.rateLimited(); }
 
  private:
   void receive(const net::MessageInfo& info, schema::SealedAct::Reader sealed);
+  void receiveReply(const SpeechAct& reply, const Peer& from);
+  void answer(const SpeechAct& request, const Peer& from, bool consoleRequest);
+  SpeechAct replyOf(const SpeechAct& request, const Peer& from, bool consoleRequest);
   void publishSealed(const SpeechAct& act, AgentId receiver, const std::string& publicKey);
-  SpeechAct consoleReply(const SpeechAct& request, ConsoleReply reply);
+  SpeechAct replyTo(const SpeechAct& request, Content content);
   std::uint64_t nextId();
-  SpeechAct makeAct(AgentId to, Performative performative, Content content);
+  std::int64_t wallNow() const;
+  // resendReliably() sleeps on the clock with this token; receive() stops it with the reply.
+  std::stop_token awaitReply(std::uint64_t requestId);
+  void wakeWaiter(std::uint64_t requestId);
+  void forgetWaiter(std::uint64_t requestId);
 
   Identity self_;
   Directory peers_;
@@ -98,6 +134,9 @@ class DialogueAgent {
   DialogueAgentOptions options_;
   Logger log_;
   OpenDialogues open_;
+  AdmissionControl admission_;
+  std::mutex waitersMutex_;
+  std::map<std::uint64_t, std::stop_source> waiters_;  // by request id
   net::Publisher publisher_;
   net::Subscriber subscriber_;
   std::mutex idMutex_;

@@ -18,14 +18,22 @@
 
 namespace knowteam::dialogue {
 
+// What one request may cost the knowledge base (kb::Budget): over it, the request is refused
+// with the reason, and the knowledge base is as it was.
+struct DialogueManagerOptions {
+  kb::Budget inform{200'000, std::chrono::milliseconds(2000), std::chrono::milliseconds(2000)};
+  kb::Budget query{200'000, std::chrono::milliseconds(2000), std::chrono::milliseconds(2000)};
+};
+
 // Answers the speech acts an agent receives (thesis §9.2, Figure 9.2):
-//  - Inform with rules: checked against the access policy, added to the knowledge base in a
-//    section of its own behind a guard external (so it survives restarts through the knowledge
-//    base's journal, and can be taken back), and kept only if the knowledge base stays
-//    consistent. An Inform marked as exception may override earlier taught knowledge: the
-//    newest conflicting Informs are switched off until the knowledge base is consistent again.
-//    Answered with an accepting Status, or a refusing one carrying clingo's message or the reason;
-//    a refused Inform leaves the models exactly as they were.
+//  - Inform with rules: checked against the access policy over the whole text, taught to the
+//    knowledge base as a lesson (kb::Lesson: part of the live program, whose models are those of
+//    grounding all of it in one step, whatever the order of teaching), kept only if the knowledge
+//    base stays consistent, and journaled as one record with its reply. An Inform marked as
+//    exception may override earlier taught knowledge (a teacher's any, anyone else's only their
+//    own): the newest conflicting Informs are switched off until the knowledge base is
+//    consistent again. Answered with an accepting Status, or a refusing one carrying clingo's
+//    message or the reason; a refused Inform leaves the models exactly as they were.
 //  - Query (filter or extension query): answered with an Inform of the matches.
 //  - Command: put into the task queue and acknowledged.
 // Thread-safe; requests are handled one at a time.
@@ -33,10 +41,13 @@ class DialogueManager {
  public:
   DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy, TaskQueue& tasks,
                   const Clock& clock, Logger log = {});
+  DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPolicy policy, TaskQueue& tasks,
+                  const Clock& clock, DialogueManagerOptions options, Logger log = {});
 
   // The reply to a request from `from` (whose identity the transport has proven). A request that
   // arrives again (a sender resending until it hears back) gets the same reply and is not carried
-  // out twice: the last kRememberedReplies replies are kept.
+  // out twice: an Inform's reply is kept with it in the journal; of the others the last
+  // kRememberedReplies are kept here (DialogueAgent's act log keeps every reply persistently).
   SpeechAct handle(const SpeechAct& request, const Peer& from);
   static constexpr std::size_t kRememberedReplies = 1024;
 
@@ -45,21 +56,23 @@ class DialogueManager {
 
  private:
   Status inform(const Program& program, const SpeechAct& request, const Peer& from);
-  Status overrideConflicts(Clingo::Symbol guard, const std::vector<Clingo::Symbol>& earlier);
   Content query(const SpeechAct& request, const Peer& from);
   Status command(const Task& task, const SpeechAct& request, const Peer& from);
-  bool consistent();
 
   AgentId self_;
   kb::KnowledgeBase& kb_;
   AccessPolicy policy_;
   TaskQueue& tasks_;
   const Clock& clock_;
+  DialogueManagerOptions options_;
   Logger log_;
   mutable std::mutex mutex_;
   std::vector<Clingo::Symbol> taught_;  // guards in force, in teaching order
-  std::map<std::pair<AgentId, std::uint64_t>, SpeechAct> replies_;  // by (sender, request id)
-  std::deque<std::pair<AgentId, std::uint64_t>> replyOrder_;        // oldest first
+  // The reply to every Inform taught, by "<sender>-<act id>": kept in the journal with the
+  // lesson, so a resent Inform is answered the same way after a restart too.
+  std::map<std::string, Status> replies_;
+  std::map<std::pair<AgentId, std::uint64_t>, SpeechAct> requestReplies_;  // by (sender, id)
+  std::deque<std::pair<AgentId, std::uint64_t>> replyOrder_;               // oldest first
   std::uint64_t nextReplyId_ = 1;
   std::uint64_t nextSequence_ = 1;  // of the next Inform's guard
 };

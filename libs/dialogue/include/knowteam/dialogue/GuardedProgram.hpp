@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "knowteam/dialogue/ProgramMentions.hpp"
 #include "knowteam/kb/IndexedModel.hpp"
 
 namespace knowteam::dialogue {
@@ -16,12 +17,15 @@ namespace knowteam::dialogue {
 // remove rules). Rewritten on clingo's AST, never on strings.
 struct GuardedProgram {
   std::string text;                  // "#external guard. rule, guard. ..."
-  std::vector<kb::Signature> heads;  // signatures the rules define, for access control
+  std::vector<kb::Signature> heads;  // signatures the rules define
+  // Every predicate every statement mentions, heads and bodies, statement by statement, for
+  // access control (the guard itself is none of them).
+  std::vector<Mention> mentions;
 };
 
 // Throws knowteam::InputError with clingo's message, line and column (naming `origin`) for syntax
 // errors, and for what cannot be taught: #program, #external, #const, #script, #show, theory
-// definitions, heuristics, edges and projections.
+// definitions and atoms, CSP literals, heuristics, edges and projections.
 GuardedProgram guardProgram(std::string_view rules, Clingo::Symbol guard, std::string_view origin);
 
 // What a caller may allow beyond rules: the knowledge-base console (a teacher's own session) keeps

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <variant>
@@ -74,6 +75,8 @@ struct SpeechAct {
 
 // Now on the wall clock, ns since the Unix epoch: what SpeechAct::timeNs holds.
 std::int64_t wallClockNs();
+// A source of wall-clock time like wallClockNs, so that tests can set the time.
+using WallClock = std::function<std::int64_t()>;
 
 // Cap'n Proto bytes of a speech act, and back. decode() throws InputError for bytes that are no
 // speech act, or whose performative does not fit its content.

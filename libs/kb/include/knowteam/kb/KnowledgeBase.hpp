@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "knowteam/core/Logger.hpp"
+#include "knowteam/kb/Budget.hpp"
 #include "knowteam/kb/FilterQuery.hpp"
 #include "knowteam/kb/Lesson.hpp"
 #include "knowteam/kb/Model.hpp"
@@ -142,9 +143,10 @@ class KnowledgeBase {
   // Adds `rules` temporarily in their own section, rewritten on clingo's AST so that the module
   // property holds; `templates` filter its (unwrapped) results, empty: all of them. The query is
   // on after this call and lives until unregistered or its lifetime ends.
+  // Over `budget` (its grounding too large or too slow): BudgetExceeded, nothing changed.
   QueryId extend(std::string_view rules, const FilterQuery& templates = {},
                  Lifetime lifetime = Lifetime::untilUnregistered(), QueryCallback callback = {},
-                 std::string_view origin = "<query>");
+                 std::string_view origin = "<query>", const Budget& budget = {});
   // The rewritten program of an extension query, in clingo syntax (Listing 7.9).
   std::string extensionProgram(QueryId id) const;
   // Off: its guard is false and its rules take no part; on again: guard true.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "knowteam/kb/Budget.hpp"
+
 namespace knowteam::kb {
 
 struct LessonOutcome;
@@ -26,6 +28,8 @@ struct Lesson {
   // Kept with the lesson in the journal (e.g. who taught it and the reply they got); made from
   // the outcome just before the lesson is written, so it survives exactly when the lesson does.
   std::function<std::string(const LessonOutcome&)> note;
+  // What grounding it and checking that the knowledge base stays consistent may cost.
+  Budget budget;
 };
 
 struct LessonOutcome {

@@ -2,7 +2,9 @@
 
 #include <clingo.hh>
 
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,12 +33,15 @@ struct SolveOptions {
   bool optimalOnly = true;
   // Solve under these assumptions (literals that must hold in the models), as clingo does.
   std::vector<std::pair<Clingo::Symbol, bool>> assumptions;
+  // Stop searching after this long (the models found so far are kept; `interrupted` tells).
+  std::optional<std::chrono::milliseconds> timeLimit;
 };
 
 struct SolveResult {
   std::vector<Model> models;
   bool satisfiable = false;
   bool exhausted = false;         // the search space was fully explored
+  bool interrupted = false;       // stopped by SolveOptions::timeLimit
   std::uint64_t solveNumber = 0;  // how many solves this knowledge base has done, this included
 };
 

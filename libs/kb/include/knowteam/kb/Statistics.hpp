@@ -19,8 +19,9 @@ struct Statistics {
   std::uint64_t sections = 0;          // program sections with text added and still live
   std::uint64_t releasedSections = 0;  // sections of removed queries still held by clingo
   std::uint64_t compactions = 0;
-  std::uint64_t journalSnapshots = 0;  // times the journal was replaced by a snapshot of what is live
-  std::uint64_t filterQueries = 0;     // registered
+  std::uint64_t journalSnapshots =
+      0;                            // times the journal was replaced by a snapshot of what is live
+  std::uint64_t filterQueries = 0;  // registered
   std::uint64_t extensionQueries = 0;  // registered (active or off)
 
   // One "name value" pair per line, in a fixed order.
