@@ -101,4 +101,11 @@ expect 0 'undone: add mine' teach alice undo
 expect 1 "console: 'load' names files" teach alice console 'load base /etc/hostname'
 expect 1 'refused: bob is not a teacher of leonardo' teach bob console solve
 TIMEOUT=5 expect 1 'refused: your key .* is not known to leonardo' teach mallory console solve
+# A request over the agent's budget is refused with the reason, and the agent goes on answering.
+expect 1 '^refused: grounding it produces more than 200000 rules and atoms' teach alice inform 'big(X,Y) :- X=1..1500, Y=1..1500.'
+expect 0 'in all models: cup\(c1\)' teach alice query 'cup(c1)'
+# A bad budget in the configuration is refused with the key and the file.
+sed 's/"teachers"/"requestBudget": {"groundRules": 0}, "teachers"/' "$work/agent.json" >"$work/bad.json"
+expect 1 "bad.json: 'requestBudget.groundRules' must be a whole number above 0" \
+  "$knowteam" agent --config "$work/bad.json"
 echo "teach: all good"

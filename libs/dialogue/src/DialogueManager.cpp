@@ -216,7 +216,7 @@ Content DialogueManager::query(const SpeechAct& request, const Peer& from) {
   solve.timeLimit = options_.query.solveTime;
   const auto solved = [&] {
     if (kb_.solve(solve).interrupted) {
-      throw kb::BudgetExceeded("refused: answering it takes longer than " +
+      throw kb::BudgetExceeded("answering it takes longer than " +
                                std::to_string(solve.timeLimit->count()) +
                                " ms (the budget of a request)");
     }

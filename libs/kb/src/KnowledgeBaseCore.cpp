@@ -293,8 +293,7 @@ void KnowledgeBaseCore::groundNewest(const std::vector<ProgramPart>& parts,
     rebuild();  // what was live before grounded in one step before, so it does again
     if (overBudget) {
       ::malloc_trim(0);  // give what the stopped grounding took back to the system
-      throw BudgetExceeded("refused: " + *overBudget,
-                           Location{{}, 0, 0, "ground " + partsText(parts)});
+      throw BudgetExceeded(*overBudget);
     }
     throw groundError(failure, parts);
   }
