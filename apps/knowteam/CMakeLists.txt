@@ -144,4 +144,32 @@ if(KNOWTEAM_BUILD_TESTS)
   add_test(NAME cli.team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/team.sh $<TARGET_FILE:knowteam>
     ${CMAKE_SOURCE_DIR}/examples/plans/team)
   set_tests_properties(cli.team PROPERTIES LABELS net TIMEOUT 60)
+
+  # The crash test of teaching (issue 19): a fault injector, LD_PRELOAD'ed into the real
+  # `knowteam agent`, kills it at every durable write of a teaching session; the test restarts
+  # it and checks that what was acknowledged is there, once. One CTest test per crash mode.
+  add_library(knowteam_crash_injector SHARED tests/crash/CrashInjector.cpp)
+  # Without sanitizers: it is preloaded ahead of their runtime (ASan is told not to mind).
+  set_target_properties(knowteam_crash_injector PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
+  knowteam_target_options(knowteam_crash_injector)
+  target_link_libraries(knowteam_crash_injector PRIVATE ${CMAKE_DL_LIBS})
+  add_executable(teach_crash_tests
+    tests/TeachCrashTest.cpp
+    tests/crash/AgentSandbox.cpp
+    tests/crash/ChildProcess.cpp
+    tests/crash/CrashRun.cpp
+    tests/crash/TeacherClient.cpp
+    tests/crash/TeachingSession.cpp)
+  target_link_libraries(teach_crash_tests PRIVATE knowteam::dialogue nlohmann_json::nlohmann_json
+    GTest::gtest GTest::gtest_main)
+  target_compile_definitions(teach_crash_tests PRIVATE
+    KNOWTEAM_BINARY="$<TARGET_FILE:knowteam>"
+    KNOWTEAM_CRASH_INJECTOR="$<TARGET_FILE:knowteam_crash_injector>")
+  knowteam_target_options(teach_crash_tests)
+  add_dependencies(teach_crash_tests knowteam knowteam_crash_injector)
+  foreach(_mode BeforeSync Torn)
+    add_test(NAME dialogue.teach_crash.${_mode}
+      COMMAND teach_crash_tests --gtest_filter=*/${_mode})
+    set_tests_properties(dialogue.teach_crash.${_mode} PROPERTIES LABELS dialogue TIMEOUT 180)
+  endforeach()
 endif()

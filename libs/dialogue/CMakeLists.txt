@@ -41,4 +41,5 @@ knowteam_add_test(dialogue_tests LABEL dialogue
     tests/OpenDialoguesTest.cpp
     tests/RateLimiterTest.cpp
     tests/SpeechActTest.cpp
+    tests/TaskQueueTest.cpp
   DEPS knowteam::dialogue)

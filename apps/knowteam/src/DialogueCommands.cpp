@@ -65,6 +65,7 @@ struct AgentConfig {
   Identity identity;
   std::string inbox, outbox;
   fs::path journal;
+  fs::path taskLog;  // the tasks Commands queued and not yet handed on
   std::vector<fs::path> programs;
   Directory peers;
   AccessPolicy policy;
@@ -193,8 +194,34 @@ AgentConfig loadAgentConfig(const fs::path& file) {
                     .keys;
   }
   c.admission = loadAdmission(j, file, c.journal, path);
+  if (j.contains("taskLog") && !j["taskLog"].is_string()) {
+    throw InputError("'taskLog' must be a string", Location(file.string()));
+  }
+  c.taskLog = j.contains("taskLog") ? path(j["taskLog"].get<std::string>())
+                                    : fs::path(c.journal.string() + ".tasks");
   c.manager = loadRequestBudget(j, file);
   return c;
+}
+
+// The configured programs go in once, with the first start (a journal that holds nothing, a
+// header-only one too, is a first start), as one record: a crash cannot leave half of them. Each
+// is checked on its own first, so that an error names its file and line. Grounded until it was:
+// a crash between the two records is made good at the next start.
+void addPrograms(kb::KnowledgeBase& kb, const std::vector<fs::path>& programs) {
+  if (kb.statistics().sections == 0 && !programs.empty()) {
+    kb::KnowledgeBase scratch;
+    std::string all, origins;
+    for (const auto& program : programs) {
+      const std::string text = readTextFile(program.string());
+      scratch.add("base", {}, text, program.string());
+      all += text + "\n";
+      origins += (origins.empty() ? "" : ", ") + program.string();
+    }
+    kb.add("base", {}, all, origins);
+  }
+  if (!kb.grounded("base")) {
+    kb.ground("base");
+  }
 }
 
 void runAgent(const std::string& configFile) {
@@ -215,16 +242,12 @@ void runAgent(const std::string& configFile) {
   if (const auto damage = kb.journalDamage()) {
     std::cout << "journal damaged: " << *damage << std::endl;
   }
-  // The programs go in once, with the first start; afterwards the journal holds them (a journal
-  // that holds nothing, a header-only one too, is a first start).
-  if (kb.statistics().sections == 0) {
-    for (const auto& program : config.programs) {
-      kb.add("base", {}, readTextFile(program.string()), program.string());
-    }
-    kb.ground("base");
-  }
+  addPrograms(kb, config.programs);
   SystemClock clock;
-  TaskQueue tasks;
+  TaskQueue tasks(config.taskLog);
+  if (tasks.damage()) {
+    std::cout << "task log damaged: " << *tasks.damage() << std::endl;
+  }
   DialogueManager manager(config.identity.id, kb, config.policy, tasks, clock, config.manager,
                           log.child("dialogue"));
   net::Context context(log.child("net"));
@@ -248,13 +271,15 @@ void runAgent(const std::string& configFile) {
 
   const timespec tick{0, 100'000'000};
   for (;;) {
-    while (auto task = tasks.tryPop()) {
+    // Taken only once handed on: a crash in between hands it on again, with the same number.
+    while (auto task = tasks.next()) {
       std::cout << "task " << task->number << " from " << config.peers.find(task->from)->name
                 << ": " << task->task.name;
       for (const auto& [k, v] : task->task.parameters) {
         std::cout << " " << k << "=" << v;
       }
       std::cout << std::endl;
+      tasks.taken(task->number);
     }
     if (sigtimedwait(&stopSignals, nullptr, &tick) > 0) {
       break;

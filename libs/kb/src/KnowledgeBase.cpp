@@ -41,6 +41,10 @@ void KnowledgeBase::ground(const std::vector<ProgramPart>& parts) {
   worker_->run([&] { core_->ground(parts); });
 }
 
+bool KnowledgeBase::grounded(std::string_view section) const {
+  return worker_->run([&] { return core_->grounded(std::string(section)); });
+}
+
 void KnowledgeBase::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
   worker_->run([&] { core_->assignExternal(atom, value); });
 }

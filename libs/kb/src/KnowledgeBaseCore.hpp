@@ -30,6 +30,7 @@ class KnowledgeBaseCore {
   void add(const std::string& section, const std::vector<std::string>& params,
            const std::string& text, const std::string& origin);
   void ground(const std::vector<ProgramPart>& parts);
+  bool grounded(const std::string& section) const { return live_.everGrounded({section, 0}); }
   void assignExternal(Clingo::Symbol atom, Clingo::TruthValue value);
   void assignExternals(const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values);
   void releaseExternal(Clingo::Symbol atom);

@@ -119,6 +119,12 @@ void LiveProgram::removeQuery(QueryId id) {
   }
 }
 
+bool LiveProgram::everGrounded(const Section& section) const {
+  return std::any_of(operations_.begin(), operations_.end(), [&](const Operation& op) {
+    return grounds(op, section.first, section.second);
+  });
+}
+
 std::vector<TaughtLesson> LiveProgram::lessons() const {
   std::vector<TaughtLesson> out;
   for (const auto& op : operations_) {

@@ -40,6 +40,8 @@ class LiveProgram {
   void setNote(Clingo::Symbol guard, const std::string& note);
 
   bool knows(const Section& section) const { return sections_.contains(section); }
+  // True if a grounding step has grounded this section.
+  bool everGrounded(const Section& section) const;
   // True unless grounding `parts` in a step of its own, on top of what is grounded, is known to
   // give what grounding everything in one step gives.
   bool needsOneStep(const std::vector<ProgramPart>& parts) const;

@@ -96,6 +96,8 @@ class KnowledgeBase {
            std::string_view program, std::string_view origin = "<program>");
   // Grounds a section with arguments for its parameters.
   void ground(std::string_view section, const std::vector<Clingo::Symbol>& args = {});
+  // True once a grounding step has grounded this section (without parameters).
+  bool grounded(std::string_view section) const;
   // Grounds several sections in one step, so rules of each see the atoms of all (thesis §7.1
   // grounds `tasks`, `robots` and `query` together).
   void ground(const std::vector<ProgramPart>& parts);
