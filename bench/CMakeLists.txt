@@ -23,6 +23,11 @@ foreach(_kb_bench kb_externals kb_wrapper kb_filter kb_extension)
   target_link_libraries(${_kb_bench} PRIVATE knowteam::kb)
 endforeach()
 
+# kb teaching (issue 19): Inform throughput and latency end to end over libs/dialogue, restart
+# on the journal, and the cost of order independence against one section per Inform.
+knowteam_add_bench(kb_teach kb_teach.cpp kb_teach_agent.cpp)
+target_link_libraries(kb_teach PRIVATE knowteam::dialogue)
+
 # net: round-trip time against raw ZeroMQ, ROS 1 and Fast DDS (bench/net_rtt*, libs/net never links
 # the peers). The peers live in bin/bench-peers so that `make bench` runs only net_rtt itself.
 set(CAPNPC_SRC_PREFIX ${CMAKE_CURRENT_SOURCE_DIR})

@@ -250,25 +250,17 @@ void LiveProgram::reindex() {
     state.textAfterGrounding = false;
   }
   grounded(partsToGround());
-  // Text added after the last grounding of its section is not grounded yet.
+  const auto pending = pendingAdds();
   for (std::size_t i = 0; i < operations_.size(); ++i) {
-    const auto& op = operations_[i];
-    if (op.kind != Kind::Add) {
+    if (!pending[i]) {
       continue;
     }
-    const bool groundedLater =
-        std::any_of(operations_.begin() + static_cast<std::ptrdiff_t>(i) + 1, operations_.end(),
-                    [&](const Operation& o) { return grounds(o, op.section, op.params.size()); });
-    auto& state = sections_[Section{op.section, op.params.size()}];
-    if (!groundedLater && !state.groundedWith.empty()) {
-      state.textAfterGrounding = true;
-    }
+    auto& state = sections_[Section{operations_[i].section, operations_[i].params.size()}];
+    state.textAfterGrounding = !state.groundedWith.empty();  // its text is not grounded yet
   }
 }
 
-void LiveProgram::replayInOneStep(
-    Clingo::Control& control,
-    const std::function<void(Clingo::Control&, const Operation&)>& extend) {
+std::vector<bool> LiveProgram::pendingAdds() const {
   std::vector<bool> pending(operations_.size(), false);
   std::set<Section> groundedLater;
   for (std::size_t i = operations_.size(); i-- > 0;) {
@@ -281,6 +273,13 @@ void LiveProgram::replayInOneStep(
       pending[i] = !groundedLater.contains(Section{op.section, op.params.size()});
     }
   }
+  return pending;
+}
+
+void LiveProgram::replayInOneStep(
+    Clingo::Control& control,
+    const std::function<void(Clingo::Control&, const Operation&)>& extend) {
+  const auto pending = pendingAdds();
   const auto addText = [&](const Operation& op) {
     auto params = cStrings(op.params);
     control.add(op.section.c_str(), Clingo::StringSpan{params.data(), params.size()},

@@ -68,6 +68,8 @@ class LiveProgram {
   void addGrounded(const std::vector<StatementDependencies>& statements,
                    const std::vector<Clingo::Symbol>& args, bool asReads);
   std::vector<ProgramPart> partsToGround() const;
+  // Per operation: an Add whose section is not grounded after it (its text waits for that).
+  std::vector<bool> pendingAdds() const;
   std::vector<AtomPattern> defines(const ProgramPart& part, bool& opaque) const;
 
   std::vector<Operation> operations_;

@@ -205,6 +205,13 @@ std::size_t Subscriber::drain(std::size_t maxMessages) {
     }
     detail::handOffAcquire();
     handle(std::span<const zmq::message_t>(frames.data(), count));
+    // ZeroMQ takes in that a publisher which had nothing has messages again only when it
+    // processes its commands: when a receive finds nothing, or every 100th message. Asking for
+    // the socket's events processes them now, so a quiet peer's message is not kept waiting
+    // behind up to 100 of each busy peer's.
+    int events = 0;
+    std::size_t length = sizeof events;
+    zmq_getsockopt(socket_.handle(), ZMQ_EVENTS, &events, &length);
   }
   return taken;
 }
