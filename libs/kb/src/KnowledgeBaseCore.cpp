@@ -279,7 +279,9 @@ void KnowledgeBaseCore::groundNewest(const std::vector<ProgramPart>& parts,
   }
   if (!done && !groundBudget_.exceeded()) {
     try {
-      rebuild();
+      // What was live before stays indexed as it was: only the new parts are grounded anew.
+      rebuild(Reindex::No);
+      live_.grounded(parts);
       ++oneStepGroundings_;
       done = true;
     } catch (const Error& e) {
@@ -444,7 +446,7 @@ void KnowledgeBaseCore::groundExtension(Clingo::Control& control, const Operatio
   control.ground({{q.rewritten->section.c_str(), {}}});
 }
 
-void KnowledgeBaseCore::rebuild() {
+void KnowledgeBaseCore::rebuild(Reindex reindex) {
   const auto start = Clock::now();
   auto fresh = makeControl();
   try {
@@ -463,6 +465,9 @@ void KnowledgeBaseCore::rebuild() {
   } catch (const std::exception& e) {
     throw StateError(std::string("grounding the live program failed: ") +
                      messages_.joined(e.what()));
+  }
+  if (reindex == Reindex::Yes) {
+    live_.reindex();
   }
   control_ = std::move(fresh);
   lastSolveUnsatisfiable_ = false;

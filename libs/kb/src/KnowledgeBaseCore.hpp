@@ -74,8 +74,10 @@ class KnowledgeBaseCore {
   };
 
   std::unique_ptr<Clingo::Control> makeControl();
-  // Replays the live program into a fresh Control, in one grounding step, and swaps it in.
-  void rebuild();
+  // Replays the live program into a fresh Control, in one grounding step, and swaps it in;
+  // indexes it anew unless the caller marks what it grounded (Reindex::No).
+  enum class Reindex { Yes, No };
+  void rebuild(Reindex reindex = Reindex::Yes);
   // Grounds `parts`, whose operation is the newest in live_: in a step of its own when that gives
   // the models of grounding everything in one step, else by a rebuild. On failure `undo` takes the
   // operation out again, the knowledge base is as before, and InputError says why.

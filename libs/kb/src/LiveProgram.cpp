@@ -285,13 +285,20 @@ void LiveProgram::replayInOneStep(
     control.add(op.section.c_str(), Clingo::StringSpan{params.data(), params.size()},
                 op.text.c_str());
   };
+  // Lessons are many small texts: clingo parses them as one, each under its own #program.
+  std::string lessons;
   for (std::size_t i = 0; i < operations_.size(); ++i) {
     const auto& op = operations_[i];
     if (op.kind == Kind::Configure) {
       configureControl(control, op.key, op.value);
-    } else if ((op.kind == Kind::Add && !pending[i]) || op.kind == Kind::Teach) {
+    } else if (op.kind == Kind::Add && !pending[i]) {
       addText(op);
+    } else if (op.kind == Kind::Teach) {
+      lessons += "#program " + op.section + ".\n" + op.text + "\n";
     }
+  }
+  if (!lessons.empty()) {
+    control.add("base", {}, lessons.c_str());
   }
   const auto parts = partsToGround();
   if (!parts.empty()) {
@@ -310,7 +317,6 @@ void LiveProgram::replayInOneStep(
       extend(control, op);
     }
   }
-  reindex();
 }
 
 }  // namespace knowteam::kb

@@ -51,9 +51,11 @@ class LiveProgram {
   // Replays everything into a fresh Control: configuration, then the texts and one grounding
   // step for every part grounded so far (lessons included), then releases and what is added but
   // not yet grounded; `extend` grounds each extension query in a step of its own afterwards
-  // (a query only reads). Indexes what is grounded anew.
+  // (a query only reads).
   void replayInOneStep(Clingo::Control& control,
                        const std::function<void(Clingo::Control&, const Operation&)>& extend);
+  // Indexes what a replay grounded anew, forgetting what taken-out operations read and defined.
+  void reindex();
 
  private:
   struct SectionState {
@@ -64,7 +66,6 @@ class LiveProgram {
   using Analysis = std::shared_ptr<const std::vector<StatementDependencies>>;
   static Analysis analyse(const Operation& op);
   void index(std::size_t i);
-  void reindex();
   void addGrounded(const std::vector<StatementDependencies>& statements,
                    const std::vector<Clingo::Symbol>& args, bool asReads);
   std::vector<ProgramPart> partsToGround() const;
