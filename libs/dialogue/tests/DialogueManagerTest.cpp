@@ -347,7 +347,12 @@ TEST_F(DialogueManagerTest, AQueryOverItsGroundingBudgetIsRefusedAndOthersAreSti
   EXPECT_EQ(other.inAll, (std::vector<std::string>{"cup(c1)", "cup(c2)"}));
   EXPECT_EQ(models(kb), before);
   // Before budgets the query kept about 280 MB; what the refused grounding took is given back.
+  // (AddressSanitizer keeps freed memory in quarantine, so there resident memory tells nothing.)
+#if !defined(__SANITIZE_ADDRESS__)
   EXPECT_LT(residentBytes(), memoryBefore + 64 * 1024 * 1024);
+#else
+  (void)memoryBefore;
+#endif
 }
 
 TEST_F(DialogueManagerTest, AnInformOverItsBudgetIsRefusedAndChangesNothing) {
