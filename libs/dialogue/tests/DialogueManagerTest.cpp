@@ -334,12 +334,10 @@ TEST_F(DialogueManagerTest, AQueryOverItsGroundingBudgetIsRefusedAndOthersAreSti
   Status big;
   Answer other;
   // Two peers at once: the big query is stopped at its budget, the other one is answered.
-  std::thread asking([&] {
-    big = status(m.handle(
-        act(Performative::Query, ExtensionRequest{"big(X,Y) :- X=1..1500, Y=1..1500.", "big(1,1)"}),
-        mate));
-  });
+  const SpeechAct bigQuery =
+      act(Performative::Query, ExtensionRequest{"big(X,Y) :- X=1..1500, Y=1..1500.", "big(1,1)"});
   const SpeechAct cups = act(Performative::Query, FilterRequest{"cup(wildcard)"});
+  std::thread asking([&] { big = status(m.handle(bigQuery, mate)); });
   other = std::get<Answer>(m.handle(cups, peerOf(human, PeerRole::Human)).content);
   asking.join();
   EXPECT_FALSE(big.accepted);
@@ -347,8 +345,8 @@ TEST_F(DialogueManagerTest, AQueryOverItsGroundingBudgetIsRefusedAndOthersAreSti
   EXPECT_EQ(other.inAll, (std::vector<std::string>{"cup(c1)", "cup(c2)"}));
   EXPECT_EQ(models(kb), before);
   // Before budgets the query kept about 280 MB; what the refused grounding took is given back.
-  // (AddressSanitizer keeps freed memory in quarantine, so there resident memory tells nothing.)
-#if !defined(__SANITIZE_ADDRESS__)
+  // (The sanitizers' allocators keep what is freed, so there resident memory tells nothing.)
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
   EXPECT_LT(residentBytes(), memoryBefore + 64 * 1024 * 1024);
 #else
   (void)memoryBefore;
