@@ -115,7 +115,6 @@ DialogueManager::DialogueManager(AgentId self, kb::KnowledgeBase& kb, AccessPoli
     nextSequence_ = std::max<std::uint64_t>(
         nextSequence_, static_cast<std::uint64_t>(lesson.guard.arguments()[0].number()) + 1);
   }
-  kb_.solve(1);  // the first snapshot, for queries
 }
 
 std::vector<Clingo::Symbol> DialogueManager::taught() const {

@@ -39,27 +39,6 @@ bool isIdentifier(const std::string& name) {
   });
 }
 
-// Where in `text` a rule defines an atom of signature `wanted`, to say where a redefinition is.
-std::optional<Clingo::Location> definitionOf(const std::string& text, const Signature& wanted) {
-  std::optional<Clingo::Location> found;
-  try {
-    Clingo::parse_program(text.c_str(), [&](const Clingo::AST::Statement& statement) {
-      if (found || !statement.data.is<Clingo::AST::Rule>()) {
-        return;
-      }
-      for (const auto& head : headSignatures(statement.data.get<Clingo::AST::Rule>())) {
-        if (std::string_view(head.name) == wanted.name && head.arity == wanted.arity &&
-            head.positive == wanted.positive) {
-          found = statement.location;
-        }
-      }
-    });
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  return found;
-}
-
 // Clingo::Control's constructor leaks its implementation when clingo refuses the options
 // (clingo.hh 5.4.1 allocates it before calling clingo_control_new), so bad options are caught
 // here with the C API first.
@@ -72,6 +51,22 @@ void checkClingoArgs(const std::vector<std::string>& clingoArgs) {
                      (message ? message : "unknown error"));
   }
   clingo_control_free(control);
+}
+
+bool isReservedForQueries(const std::string& section) {
+  return section.rfind("query", 0) == 0 && section.size() > 5 &&
+         std::all_of(section.begin() + 5, section.end(), ::isdigit);
+}
+
+void checkSectionName(const std::string& section) {
+  if (!isIdentifier(section)) {
+    throw InputError("a section name must be an identifier such as 'base' or 'robot', not '" +
+                     section + "'");
+  }
+  if (isReservedForQueries(section)) {
+    throw InputError("section names query<N> are reserved for extension queries",
+                     Location::ofElement("section " + section));
+  }
 }
 
 }  // namespace
@@ -153,20 +148,12 @@ void KnowledgeBaseCore::check(const std::function<void(Clingo::Control&)>& addTo
 
 void KnowledgeBaseCore::add(const std::string& section, const std::vector<std::string>& params,
                             const std::string& text, const std::string& origin) {
-  if (!isIdentifier(section)) {
-    throw InputError("a section name must be an identifier such as 'base' or 'robot', not '" +
-                     section + "'");
-  }
+  checkSectionName(section);
   for (const auto& p : params) {
     if (!isIdentifier(p)) {
       throw InputError("section parameter '" + p + "' is not an identifier",
                        Location::ofElement("section " + section));
     }
-  }
-  if (section.rfind("query", 0) == 0 && section.size() > 5 &&
-      std::all_of(section.begin() + 5, section.end(), ::isdigit)) {
-    throw InputError("section names query<N> are reserved for extension queries",
-                     Location::ofElement("section " + section));
   }
   // A failed Control::add leaves the Control unusable: parse and check the text on its own first.
   auto paramPtrs = cStrings(params);
@@ -219,41 +206,8 @@ std::string partsText(const std::vector<ProgramPart>& parts) {
 }  // namespace
 
 InputError KnowledgeBaseCore::groundError(const std::string& clingoMessage,
-                                          const std::vector<ProgramPart>& parts) {
-  std::string message = clingoMessage;
-  Location where{{}, 0, 0, "ground " + partsText(parts)};
-  // clingo says "redefinition of atom <'a(1)',7>" without a position: find the rule that
-  // defines it in the sections being grounded, newest text first.
-  constexpr std::string_view kRedefinition = "redefinition of atom <'";
-  const auto found = message.find(kRedefinition);
-  const auto close =
-      found == std::string::npos ? found : message.rfind("',", message.find('>', found));
-  if (found != std::string::npos && close != std::string::npos && close > found) {
-    const auto begin = found + kRedefinition.size();
-    const std::string atom = message.substr(begin, close - begin);
-    message = "error: " + message;
-    try {
-      const auto wanted = Signature::of(Clingo::parse_term(atom.c_str()));
-      const auto grounded = [&](const std::string& section) {
-        return std::any_of(parts.begin(), parts.end(),
-                           [&](const ProgramPart& p) { return p.section == section; });
-      };
-      const auto& ops = live_.operations();
-      for (auto it = ops.rbegin(); it != ops.rend(); ++it) {
-        if ((it->kind != Kind::Add && it->kind != Kind::Teach) || !grounded(it->section)) {
-          continue;
-        }
-        if (const auto at = definitionOf(it->text, wanted)) {
-          where =
-              Location{it->origin, at->begin_line(), at->begin_column(), "section " + it->section};
-          break;
-        }
-      }
-    } catch (const std::exception&) {
-      // The message stays as clingo wrote it.
-    }
-  }
-  return InputError(message, where);
+                                          const std::vector<ProgramPart>& parts) const {
+  return InputError(clingoMessage, Location{{}, 0, 0, "ground " + partsText(parts)});
 }
 
 void KnowledgeBaseCore::groundNewest(const std::vector<ProgramPart>& parts,
@@ -285,7 +239,8 @@ void KnowledgeBaseCore::groundNewest(const std::vector<ProgramPart>& parts,
       ++oneStepGroundings_;
       done = true;
     } catch (const Error& e) {
-      failure = failure.empty() ? e.message() : failure;
+      failure =
+          e.message();  // what one step refuses is the error, whatever the step on its own said
     }
   }
   groundBudget_.disarm();
@@ -324,12 +279,8 @@ void KnowledgeBaseCore::ground(const std::vector<ProgramPart>& parts) {
 }
 
 void KnowledgeBaseCore::checkNewSection(const std::string& section) const {
-  if (!isIdentifier(section)) {
-    throw InputError("a lesson's section name must be an identifier, not '" + section + "'");
-  }
-  if (section == "base" || live_.knows({section, 0}) ||
-      (section.rfind("query", 0) == 0 && section.size() > 5 &&
-       std::all_of(section.begin() + 5, section.end(), ::isdigit))) {
+  checkSectionName(section);
+  if (section == "base" || live_.knows({section, 0})) {
     throw InputError("a lesson needs a section of its own; '" + section + "' is taken");
   }
 }

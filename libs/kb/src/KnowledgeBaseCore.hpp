@@ -96,7 +96,8 @@ class KnowledgeBaseCore {
   // real one never sees a program it would refuse.
   void check(const std::function<void(Clingo::Control&)>& addTo, const std::string& origin,
              const std::string& section);
-  InputError groundError(const std::string& clingoMessage, const std::vector<ProgramPart>& parts);
+  InputError groundError(const std::string& clingoMessage,
+                         const std::vector<ProgramPart>& parts) const;
   void record(const Operation& op);
   void compactJournal();
   std::vector<Operation> liveRecords() const;

@@ -80,11 +80,13 @@ void LiveProgram::index(std::size_t i) {
     sections_.try_emplace(Section{op.section, op.params.size()});
     for (const auto& s : *analysis) {
       auto& state = sections_[Section{s.section, s.params.size()}];
-      state.statements.push_back(s);
+      state.statements.push_back(&s);
       state.textAfterGrounding = !state.groundedWith.empty();
     }
   } else if (op.kind == Kind::Extend) {
-    addGrounded(*analysis, {}, true);
+    for (const auto& s : *analysis) {
+      addGrounded(s, {}, true);
+    }
   }
 }
 
@@ -97,13 +99,19 @@ void LiveProgram::popLast() {
 void LiveProgram::removeLesson(Clingo::Symbol guard) {
   for (std::size_t i = 0; i < operations_.size(); ++i) {
     const auto& op = operations_[i];
-    if (op.kind == Kind::Teach && op.symbols.at(0) == guard) {
-      // Its section is its own: nothing else was added to it, nothing reads its guard.
-      sections_.erase(Section{op.section, 0});
-      operations_.erase(operations_.begin() + static_cast<std::ptrdiff_t>(i));
-      analyses_.erase(analyses_.begin() + static_cast<std::ptrdiff_t>(i));
-      return;
+    if (op.kind != Kind::Teach || op.symbols.at(0) != guard) {
+      continue;
     }
+    const bool ownSectionOnly =
+        std::all_of(analyses_[i]->begin(), analyses_[i]->end(),
+                    [&](const StatementDependencies& s) { return s.section == op.section; });
+    sections_.erase(Section{op.section, 0});
+    operations_.erase(operations_.begin() + static_cast<std::ptrdiff_t>(i));
+    analyses_.erase(analyses_.begin() + static_cast<std::ptrdiff_t>(i));
+    if (!ownSectionOnly) {
+      reindex();  // its text opened other sections, which point into its statements
+    }
+    return;
   }
 }
 
@@ -158,10 +166,10 @@ std::vector<AtomPattern> LiveProgram::defines(const ProgramPart& part, bool& opa
   if (it == sections_.end()) {
     return out;
   }
-  for (const auto& s : it->second.statements) {
-    opaque = opaque || s.opaque;
-    for (const auto& d : s.defines) {
-      out.push_back(d.instantiated(s.params, part.args));
+  for (const auto* s : it->second.statements) {
+    opaque = opaque || s->opaque;
+    for (const auto& d : s->defines) {
+      out.push_back(d.instantiated(s->params, part.args));
     }
   }
   return out;
@@ -192,18 +200,16 @@ bool LiveProgram::needsOneStep(const std::vector<ProgramPart>& parts) const {
   return false;
 }
 
-void LiveProgram::addGrounded(const std::vector<StatementDependencies>& statements,
+void LiveProgram::addGrounded(const StatementDependencies& s,
                               const std::vector<Clingo::Symbol>& args, bool asReads) {
-  for (const auto& s : statements) {
-    if (s.opaque) {
-      reads_.addOpaque();
-    }
-    for (const auto& r : s.reads) {
-      reads_.add(r.instantiated(s.params, args));
-    }
-    for (const auto& d : s.defines) {
-      (asReads ? reads_ : defines_).add(d.instantiated(s.params, args));
-    }
+  if (s.opaque) {
+    reads_.addOpaque();
+  }
+  for (const auto& r : s.reads) {
+    reads_.add(r.instantiated(s.params, args));
+  }
+  for (const auto& d : s.defines) {
+    (asReads ? reads_ : defines_).add(d.instantiated(s.params, args));
   }
 }
 
@@ -215,7 +221,9 @@ void LiveProgram::grounded(const std::vector<ProgramPart>& parts) {
     }
     it->second.groundedWith.insert(part.args);
     it->second.textAfterGrounding = false;
-    addGrounded(it->second.statements, part.args, false);
+    for (const auto* s : it->second.statements) {
+      addGrounded(*s, part.args, false);
+    }
   }
 }
 

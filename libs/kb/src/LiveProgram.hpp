@@ -59,15 +59,16 @@ class LiveProgram {
 
  private:
   struct SectionState {
-    std::vector<StatementDependencies> statements;
+    // Into analyses_, which hold them as long as their operation is live.
+    std::vector<const StatementDependencies*> statements;
     std::set<std::vector<Clingo::Symbol>> groundedWith;  // arguments it was grounded with
     bool textAfterGrounding = false;                     // text added after it was first grounded
   };
   using Analysis = std::shared_ptr<const std::vector<StatementDependencies>>;
   static Analysis analyse(const Operation& op);
   void index(std::size_t i);
-  void addGrounded(const std::vector<StatementDependencies>& statements,
-                   const std::vector<Clingo::Symbol>& args, bool asReads);
+  void addGrounded(const StatementDependencies& statement, const std::vector<Clingo::Symbol>& args,
+                   bool asReads);
   std::vector<ProgramPart> partsToGround() const;
   // Per operation: an Add whose section is not grounded after it (its text waits for that).
   std::vector<bool> pendingAdds() const;

@@ -15,6 +15,24 @@ Budget rules(std::uint64_t n) {
   return b;
 }
 
+// Every model of `program`, searched for at most `limit`.
+SolveResult allModels(const char* program, std::chrono::milliseconds limit) {
+  KnowledgeBase kb;
+  kb.add("base", {}, program);
+  kb.ground("base");
+  SolveOptions options;
+  options.models = 0;
+  options.timeLimit = limit;
+  auto result = kb.solve(options);
+  // The next solve is not affected by a stopped one.
+  SolveOptions one;
+  one.models = 1;
+  const auto next = kb.solve(one);
+  EXPECT_FALSE(next.interrupted);
+  EXPECT_EQ(next.models.size(), 1u);
+  return result;
+}
+
 Lesson lesson(const std::string& text, const Budget& budget) {
   Lesson l;
   l.section = "lesson1";
@@ -72,33 +90,15 @@ TEST(Budget, ALessonThatGroundsEverythingAnewCountsOnlyWhatItAdds) {
 }
 
 TEST(Budget, ASolveOverItsTimeLimitIsInterruptedWithTheModelsFoundSoFar) {
-  KnowledgeBase kb;
-  kb.add("base", {}, "{ bit(1..40) }.");
-  kb.ground("base");
-  SolveOptions options;
-  options.models = 0;
-  options.timeLimit = std::chrono::milliseconds(30);
-  const auto result = kb.solve(options);
+  const auto result = allModels("{ bit(1..40) }.", std::chrono::milliseconds(30));
   EXPECT_TRUE(result.interrupted);
   EXPECT_TRUE(result.satisfiable);
   EXPECT_FALSE(result.exhausted);
   EXPECT_FALSE(result.models.empty());
-  // The next solve is not affected.
-  SolveOptions one;
-  one.models = 1;
-  const auto next = kb.solve(one);
-  EXPECT_FALSE(next.interrupted);
-  EXPECT_EQ(next.models.size(), 1u);
 }
 
 TEST(Budget, ASolveWithinItsTimeLimitIsComplete) {
-  KnowledgeBase kb;
-  kb.add("base", {}, "{ bit(1..3) }.");
-  kb.ground("base");
-  SolveOptions options;
-  options.models = 0;
-  options.timeLimit = std::chrono::milliseconds(5000);
-  const auto result = kb.solve(options);
+  const auto result = allModels("{ bit(1..3) }.", std::chrono::milliseconds(5000));
   EXPECT_FALSE(result.interrupted);
   EXPECT_TRUE(result.exhausted);
   EXPECT_EQ(result.models.size(), 8u);

@@ -55,23 +55,20 @@ QueryCache::Lease QueryCache::activate(const std::string& rules, const kb::Filte
   if (capacity_ == 0) {
     return extend(rules, templates);
   }
-  const auto groundCalls = kb_.statistics().groundCalls;
   if (const auto it = entries_.find(rules); it != entries_.end()) {
-    if (it->second.groundCalls == groundCalls) {
-      try {
-        kb_.setQueryActive(it->second.lease.id, true);
-        it->second.lastUse = ++uses_;
-        it->second.lease.matches->prune();
-        return it->second.lease;
-      } catch (const StateError&) {
-        // the knowledge base no longer has it: registered anew below
-      }
+    try {
+      kb_.setQueryActive(it->second.lease.id, true);
+      it->second.lastUse = ++uses_;
+      it->second.lease.matches->prune();
+      return it->second.lease;
+    } catch (const StateError&) {
+      // the knowledge base no longer has it: registered anew below
     }
     unregister(it->second.lease.id);
     entries_.erase(it);
   }
   const auto lease = extend(rules, templates);
-  entries_[rules] = Entry{lease, groundCalls, ++uses_};
+  entries_[rules] = Entry{lease, ++uses_};
   while (entries_.size() > capacity_) {
     auto oldest = entries_.begin();
     for (auto it = entries_.begin(); it != entries_.end(); ++it) {

@@ -28,10 +28,10 @@ class QueryMatches {
 // The extension queries of an AspSolver. A query's rules are grounded when it is registered, so
 // registering costs far more than solving; a behaviour asks the same composed problem at every
 // run. The cache keeps up to `capacity` queries registered but off between uses (guard false:
-// they take no part in any model), and turns one on for a use. A cached query is registered anew
-// when the knowledge base grounded anything since (new facts would not reach its rules, thesis
-// §7.3). Capacity 0: every use registers a query and unregisters it afterwards. Not thread-safe:
-// the solver serialises its uses.
+// they take no part in any model), and turns one on for a use; knowledge grounded later reaches a
+// cached query too (the knowledge base grounds anew what it reaches, libs/kb LiveProgram).
+// Capacity 0: every use registers a query and unregisters it afterwards. Not thread-safe: the
+// solver serialises its uses.
 class QueryCache {
  public:
   QueryCache(kb::KnowledgeBase& kb, std::size_t capacity) : kb_(kb), capacity_(capacity) {}
@@ -54,7 +54,6 @@ class QueryCache {
  private:
   struct Entry {
     Lease lease;
-    std::uint64_t groundCalls = 0;  // the knowledge base's when the query was registered
     std::uint64_t lastUse = 0;
   };
   Lease extend(const std::string& rules, const kb::FilterQuery& templates);
