@@ -99,7 +99,7 @@ KnowledgeBaseCore::KnowledgeBaseCore(KnowledgeBaseOptions options)
                      Location{options_.journal.string()});
   }
   if (contents.damage) {
-    tornTail_ = contents.damage;
+    journalDamage_ = contents.damage;
     log_.warn("journal damaged: {}", *contents.damage);
   }
   journal_ = std::make_unique<Journal>(options_.journal, contents, options_.syncJournal);

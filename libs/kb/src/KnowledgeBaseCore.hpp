@@ -52,7 +52,7 @@ class KnowledgeBaseCore {
   void compact();
   void saveJournal(const std::filesystem::path& path) const;
   void loadJournal(const std::filesystem::path& path);
-  std::optional<std::string> journalDamage() const { return tornTail_; }
+  std::optional<std::string> journalDamage() const { return journalDamage_; }
 
   // Safe from any thread.
   std::shared_ptr<const Snapshot> snapshot() const;
@@ -156,7 +156,7 @@ class KnowledgeBaseCore {
   std::uintmax_t snapshotBytes_ = 0;  // the journal's size after its last snapshot
   std::uint64_t journalSnapshots_ = 0;
   bool replaying_ = false;
-  std::optional<std::string> tornTail_;
+  std::optional<std::string> journalDamage_;
 
   mutable std::mutex snapshotMutex_;
   std::shared_ptr<const Snapshot> snapshot_;

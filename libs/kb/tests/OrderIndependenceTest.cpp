@@ -105,30 +105,18 @@ Sets withoutGuards(const SolveResult& result) {
 
 // clingo on a fresh Control: the whole text grounded in one step, every model.
 Sets oracle(const std::string& text, bool* satisfiable = nullptr) {
-  Clingo::Control control(
-      {"0"}, [](Clingo::WarningCode, char const*) {}, 20);
+  Clingo::Control control({"0"}, [](Clingo::WarningCode, char const*) {}, 20);
   control.add("base", {}, text.c_str());
   control.ground({{"base", {}}});
-  Sets out;
-  bool sat = false;
+  SolveResult result;
   for (const auto& m : control.solve()) {
-    sat = true;
-    std::vector<std::string> atoms;
-    for (auto s : m.symbols()) {
-      atoms.push_back(s.to_string());
-    }
-    std::sort(atoms.begin(), atoms.end());
-    std::string line;
-    for (const auto& a : atoms) {
-      line += (line.empty() ? "" : " ") + a;
-    }
-    out.push_back(line);
+    const auto symbols = m.symbols();
+    result.models.push_back(Model{{symbols.begin(), symbols.end()}});
   }
-  std::sort(out.begin(), out.end());
   if (satisfiable) {
-    *satisfiable = sat;
+    *satisfiable = !result.models.empty();
   }
-  return out;
+  return answerSets(result);
 }
 
 struct Live {
