@@ -83,3 +83,26 @@ target_compile_definitions(srsim_tick PRIVATE KNOWTEAM_SHARED_DIR="${CMAKE_SOURC
 # query (issue 6).
 knowteam_add_bench(asp_query asp_query.cpp)
 target_link_libraries(asp_query PRIVATE knowteam::solvers_asp)
+
+# The agent runtime (issue 20): an agent's iteration against a bare engine, its start-up against
+# the bare engine's and clingo's grounding, and ten `knowteam agent` processes at 30 Hz. The
+# workload is the example team examples/teams/tidyup with its plugin; the in-process benchmarks
+# host the plugin, so they export the libraries' symbols as `knowteam` does.
+foreach(_agent_bench agent_step agent_startup)
+  knowteam_add_bench(${_agent_bench} ${_agent_bench}.cpp)
+  knowteam_export_for_plugins(${_agent_bench} LIBRARIES knowteam::core knowteam::kb
+    knowteam::net knowteam::engine knowteam::engine_net knowteam::solvers
+    knowteam::solvers_engine knowteam::solvers_asp knowteam::dialogue knowteam::worldmodel
+    knowteam::agent)
+  target_compile_definitions(${_agent_bench} PRIVATE
+    KNOWTEAM_TIDYUP_DIR="${CMAKE_SOURCE_DIR}/examples/teams/tidyup"
+    KNOWTEAM_TIDYUP_PLUGIN="$<TARGET_FILE:tidyup>")
+  add_dependencies(${_agent_bench} tidyup)
+endforeach()
+if(TARGET knowteam)
+  knowteam_add_bench(agent_team agent_team.cpp)
+  target_compile_definitions(agent_team PRIVATE
+    KNOWTEAM_TIDYUP_DIR="${CMAKE_SOURCE_DIR}/examples/teams/tidyup"
+    KNOWTEAM_TIDYUP_PLUGIN="$<TARGET_FILE:tidyup>" KNOWTEAM_CLI="$<TARGET_FILE:knowteam>")
+  add_dependencies(agent_team knowteam tidyup)
+endif()

@@ -31,6 +31,10 @@ packages=(
   clang libclang-rt-14-dev
   # dialogue: sealed speech acts
   libsodium-dev
+  # agent runtime: YAML configurations (agents, teams)
+  libyaml-cpp-dev
+  # agent runtime tests: team processes driven from Python
+  python3
   # network tests: namespaces, veth, netem
   iproute2
   # studio: browser tests in Debian's chromium, driven by npm playwright-core

@@ -1,5 +1,6 @@
 add_executable(knowteam
   src/main.cpp
+  src/AgentCommand.cpp
   src/AgentConsole.cpp
   src/CnAspCommand.cpp
   src/CnCommands.cpp
@@ -22,6 +23,7 @@ target_link_libraries(knowteam PRIVATE knowteam::engine)
 target_link_libraries(knowteam PRIVATE knowteam::net knowteam::engine_net)
 target_link_libraries(knowteam PRIVATE knowteam::commonsense)
 target_link_libraries(knowteam PRIVATE knowteam::dialogue)
+target_link_libraries(knowteam PRIVATE knowteam::agent)  # knowteam agent (libs/agent)
 target_link_libraries(knowteam PRIVATE knowteam::studio)
 # knowteam wumpus (apps/wumpus)
 target_sources(knowteam PRIVATE src/WumpusCommands.cpp src/WumpusNetCommands.cpp)
@@ -34,6 +36,14 @@ target_sources(knowteam PRIVATE src/SrsimExperiment.cpp)
 target_link_libraries(knowteam PRIVATE knowteam::srsim_agent)
 target_compile_definitions(knowteam PRIVATE KNOWTEAM_VERSION="${PROJECT_VERSION}")
 knowteam_target_options(knowteam)
+# Plugins (docs/formats/plugins.md): the agent's plugins are built against the headers only and
+# find every library symbol in this executable, which exports them (ENABLE_EXPORTS, -rdynamic)
+# and holds each library whole (cmake/KnowTeamPluginHost.cmake).
+knowteam_export_for_plugins(knowteam LIBRARIES
+  knowteam::core knowteam::kb knowteam::commonsense knowteam::net knowteam::engine
+  knowteam::engine_net knowteam::solvers knowteam::solvers_engine knowteam::solvers_asp
+  knowteam::dialogue knowteam::worldmodel knowteam::agent)
+install(TARGETS knowteam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # The CLI as users call it: exit codes and what it prints.
 set(_asp ${CMAKE_SOURCE_DIR}/examples/asp)
@@ -172,4 +182,35 @@ if(KNOWTEAM_BUILD_TESTS)
       COMMAND teach_crash_tests --gtest_filter=*/${_mode})
     set_tests_properties(dialogue.teach_crash.${_mode} PROPERTIES LABELS dialogue TIMEOUT 180)
   endforeach()
+endif()
+
+# knowteam launch: a team as child processes (src/launch, docs/formats/team-launch.md).
+add_library(knowteam_launch STATIC
+  src/launch/ChildProcess.cpp
+  src/launch/ExitStatus.cpp
+  src/launch/LaunchFile.cpp
+  src/launch/LogMux.cpp
+  src/launch/StopSignals.cpp
+  src/launch/Supervisor.cpp
+  src/launch/TeamState.cpp)
+target_include_directories(knowteam_launch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(knowteam_launch PUBLIC knowteam::core)
+knowteam_target_options(knowteam_launch)
+target_sources(knowteam PRIVATE src/launch/LaunchCommand.cpp)
+target_link_libraries(knowteam PRIVATE knowteam_launch)
+knowteam_add_test(launch_tests LABEL launch
+  SOURCES
+    tests/launch/ChildProcessTest.cpp
+    tests/launch/LaunchCommandTest.cpp
+    tests/launch/LaunchFileTest.cpp
+    tests/launch/LauncherRun.cpp
+    tests/launch/LogMuxTest.cpp
+    tests/launch/SupervisorTest.cpp
+    tests/launch/TeamStateTest.cpp
+    tests/launch/TestDirectory.cpp
+  DEPS knowteam_launch)
+if(TARGET launch_tests)
+  # The launcher as users run it, for the signal tests.
+  target_compile_definitions(launch_tests PRIVATE KNOWTEAM_BINARY="$<TARGET_FILE:knowteam>")
+  add_dependencies(launch_tests knowteam)
 endif()

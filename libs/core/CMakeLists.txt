@@ -1,6 +1,7 @@
 knowteam_add_library(core
   SOURCES
     src/AgentId.cpp
+    src/ConfigNode.cpp
     src/Error.cpp
     src/Logger.cpp
     src/RecordFile.cpp
@@ -8,12 +9,13 @@ knowteam_add_library(core
     src/SystemClock.cpp
     src/Timer.cpp
     src/TimerQueue.cpp
-  DEPS fmt::fmt Threads::Threads
-  PRIVATE_DEPS ZLIB::ZLIB)
+  DEPS fmt::fmt Threads::Threads nlohmann_json::nlohmann_json
+  PRIVATE_DEPS ZLIB::ZLIB yaml-cpp)
 
 knowteam_add_test(core_tests LABEL core
   SOURCES
     tests/AgentIdTest.cpp
+    tests/ConfigNodeTest.cpp
     tests/ErrorTest.cpp
     tests/LoggerTest.cpp
     tests/RecordFileTest.cpp

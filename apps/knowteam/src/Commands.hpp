@@ -6,6 +6,7 @@
 // A command's callback throws knowteam::Error for anything the user can fix; main() prints it.
 namespace knowteam::cli {
 
+void addAgentCommand(CLI::App& app);
 void addCnCommands(CLI::App& app);
 void addDialogueCommands(CLI::App& app);
 void addKbCommands(CLI::App& app);
@@ -17,5 +18,6 @@ void addSrsimCommands(CLI::App& app);
 void addSrsimExperimentCommand(CLI::App& srsim);
 void addWumpusCommands(CLI::App& app);
 void addStudioCommands(CLI::App& app);
+void addLaunchCommand(CLI::App& app);  // src/launch/LaunchCommand.cpp
 
 }  // namespace knowteam::cli

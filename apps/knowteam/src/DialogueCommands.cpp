@@ -1,7 +1,4 @@
-// knowteam identity | agent | teach: identities, an agent that can be taught, and the teaching CLI.
-#include <nlohmann/json.hpp>
-
-#include <csignal>
+// knowteam identity | teach: identities, and the teaching CLI (the agent: AgentCommand.cpp).
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -9,7 +6,6 @@
 #include <optional>
 #include <sstream>
 
-#include "AgentConsole.hpp"
 #include "Commands.hpp"
 #include "TextFile.hpp"
 #include "knowteam/core/Error.hpp"
@@ -24,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace dialogue;
-using nlohmann::json;
 
 // --- identity -------------------------------------------------------------------------------
 
@@ -56,237 +51,6 @@ void showIdentity(const IdentityOptions& o) {
   const Peer peer = loadPeer(o.file, PeerRole::Teammate);
   std::cout << "identity " << peer.name << "\nid " << peer.id << "\npublic key " << peer.publicKey
             << "\n";
-}
-
-// --- agent ----------------------------------------------------------------------------------
-
-struct AgentConfig {
-  fs::path file;
-  Identity identity;
-  std::string inbox, outbox;
-  fs::path journal;
-  fs::path taskLog;  // the tasks Commands queued and not yet handed on
-  std::vector<fs::path> programs;
-  Directory peers;
-  AccessPolicy policy;
-  std::optional<net::CurveKeyPair> teamKey;
-  AdmissionOptions admission;      // act log, freshness window, per-peer rate
-  DialogueManagerOptions manager;  // what one Inform or Query may cost
-};
-
-// `requestBudget`: what one Inform or Query may cost the knowledge base (docs/USER_GUIDE.md).
-DialogueManagerOptions loadRequestBudget(const json& j, const fs::path& file) {
-  DialogueManagerOptions o;
-  if (!j.contains("requestBudget")) {
-    return o;
-  }
-  const auto& b = j["requestBudget"];
-  if (!b.is_object()) {
-    throw InputError("'requestBudget' must be an object", Location(file.string()));
-  }
-  const auto positive = [&](const char* key) -> std::optional<std::uint64_t> {
-    if (!b.contains(key)) {
-      return std::nullopt;
-    }
-    if (!b[key].is_number_unsigned() || b[key].get<std::uint64_t>() == 0) {
-      throw InputError(std::string("'requestBudget.") + key + "' must be a whole number above 0",
-                       Location(file.string()));
-    }
-    return b[key].get<std::uint64_t>();
-  };
-  for (kb::Budget* budget : {&o.inform, &o.query}) {
-    if (const auto rules = positive("groundRules")) {
-      budget->groundRules = *rules;
-    }
-    if (const auto ms = positive("groundMilliseconds")) {
-      budget->groundTime = std::chrono::milliseconds(*ms);
-    }
-    if (const auto ms = positive("solveMilliseconds")) {
-      budget->solveTime = std::chrono::milliseconds(*ms);
-    }
-  }
-  return o;
-}
-
-// The replay protection and rate keys of an agent configuration (docs/USER_GUIDE.md).
-AdmissionOptions loadAdmission(const json& j, const fs::path& file, const fs::path& journal,
-                               const std::function<fs::path(const std::string&)>& path) {
-  const auto number = [&](const char* key, double fallback, double least) {
-    if (!j.contains(key)) {
-      return fallback;
-    }
-    if (!j[key].is_number() || j[key].get<double>() < least) {
-      throw InputError(
-          std::string("'") + key + "' must be a number of at least " + fmt::format("{:g}", least),
-          Location(file.string()));
-    }
-    return j[key].get<double>();
-  };
-  AdmissionOptions a;
-  if (j.contains("actLog") && !j["actLog"].is_string()) {
-    throw InputError("'actLog' must be a string", Location(file.string()));
-  }
-  a.actLog = j.contains("actLog") ? path(j["actLog"].get<std::string>())
-                                  : fs::path(journal.string() + ".acts");
-  a.window = fromSeconds(number("freshnessWindowSeconds", toSeconds(a.window), 1));
-  a.skew = fromSeconds(number("clockSkewSeconds", toSeconds(a.skew), 0));
-  a.rate.perSecond = number("requestsPerSecond", a.rate.perSecond, 0);
-  a.rate.burst = number("requestBurst", a.rate.burst, 1);
-  return a;
-}
-
-AgentConfig loadAgentConfig(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) {
-    throw InputError("cannot open the agent configuration", Location(file.string()));
-  }
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    throw InputError(e.what(), Location(file.string()));
-  }
-  const fs::path base = file.parent_path();
-  const auto path = [&](const std::string& p) {
-    return fs::path(p).is_absolute() ? fs::path(p) : base / p;
-  };
-  const auto text = [&](const char* key) -> std::string {
-    if (!j.contains(key) || !j[key].is_string()) {
-      throw InputError(std::string("'") + key + "' must be a string", Location(file.string()));
-    }
-    return j[key].get<std::string>();
-  };
-  AgentConfig c;
-  c.file = file;
-  c.identity = loadIdentity(path(text("identity")));
-  c.inbox = text("inbox");
-  c.outbox = text("outbox");
-  c.journal = path(text("journal"));
-  for (const auto& p : j.value("programs", json::array())) {
-    c.programs.push_back(path(p.get<std::string>()));
-  }
-  for (const auto& p : j.value("peers", json::array())) {
-    const std::string role = p.value("role", "teammate");
-    if (role != "human" && role != "teammate") {
-      throw InputError("peer role '" + role + "' must be 'human' or 'teammate'",
-                       Location(file.string(), 0, 0, p.value("identity", "?")));
-    }
-    c.peers.add(loadPeer(path(p.at("identity").get<std::string>()),
-                         role == "human" ? PeerRole::Human : PeerRole::Teammate));
-  }
-  for (const auto& t : j.value("teachers", json::array())) {
-    const std::string name = t.get<std::string>();
-    const Peer* peer = nullptr;
-    for (const auto& p : c.peers.peers()) {
-      peer = p.name == name ? &p : peer;
-    }
-    if (peer == nullptr) {
-      throw InputError("teacher '" + name + "' is none of the peers", Location(file.string()));
-    }
-    c.policy.teachers.insert(peer->id);
-  }
-  for (const auto& s : j.value("sharedPredicates", json::array())) {
-    c.policy.sharedPredicates.insert(s.get<std::string>());
-  }
-  if (j.contains("team")) {
-    c.teamKey = net::TeamKeyStore(net::TeamKeyStore::defaultDirectory())
-                    .load(j["team"].get<std::string>())
-                    .keys;
-  }
-  c.admission = loadAdmission(j, file, c.journal, path);
-  if (j.contains("taskLog") && !j["taskLog"].is_string()) {
-    throw InputError("'taskLog' must be a string", Location(file.string()));
-  }
-  c.taskLog = j.contains("taskLog") ? path(j["taskLog"].get<std::string>())
-                                    : fs::path(c.journal.string() + ".tasks");
-  c.manager = loadRequestBudget(j, file);
-  return c;
-}
-
-// The configured programs go in once, with the first start (a journal that holds nothing, a
-// header-only one too, is a first start), as one record: a crash cannot leave half of them. Each
-// is checked on its own first, so that an error names its file and line. Grounded until it was:
-// a crash between the two records is made good at the next start.
-void addPrograms(kb::KnowledgeBase& kb, const std::vector<fs::path>& programs) {
-  if (kb.statistics().sections == 0 && !programs.empty()) {
-    kb::KnowledgeBase scratch;
-    std::string all, origins;
-    for (const auto& program : programs) {
-      const std::string text = readTextFile(program.string());
-      scratch.add("base", {}, text, program.string());
-      all += text + "\n";
-      origins += (origins.empty() ? "" : ", ") + program.string();
-    }
-    kb.add("base", {}, all, origins);
-  }
-  if (!kb.grounded("base")) {
-    kb.ground("base");
-  }
-}
-
-void runAgent(const std::string& configFile) {
-  // Block the stop signals before any thread starts, so that only sigtimedwait below sees them.
-  sigset_t stopSignals;
-  sigemptyset(&stopSignals);
-  sigaddset(&stopSignals, SIGINT);
-  sigaddset(&stopSignals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
-
-  const AgentConfig config = loadAgentConfig(configFile);
-  auto sink = std::make_shared<StreamSink>();
-  const Logger log(config.identity.name, sink);
-  kb::KnowledgeBaseOptions kbOptions;
-  kbOptions.journal = config.journal;
-  kbOptions.log = log.child("kb");
-  kb::KnowledgeBase kb(kbOptions);
-  if (const auto damage = kb.journalDamage()) {
-    std::cout << "journal damaged: " << *damage << std::endl;
-  }
-  addPrograms(kb, config.programs);
-  SystemClock clock;
-  TaskQueue tasks(config.taskLog);
-  if (tasks.damage()) {
-    std::cout << "task log damaged: " << *tasks.damage() << std::endl;
-  }
-  DialogueManager manager(config.identity.id, kb, config.policy, tasks, clock, config.manager,
-                          log.child("dialogue"));
-  net::Context context(log.child("net"));
-  DialogueAgentOptions options;
-  options.teamKey = config.teamKey;
-  options.admission = config.admission;
-  // The knowledge-base console for the teachers (knowteam studio --kb-connect, knowteam teach
-  // console ...), on the same sockets as the speech acts.
-  AgentConsole console(kb, config.identity.name, config.policy.teachers);
-  DialogueAgent agent(context, config.identity, config.peers, clock, &manager, options,
-                      log.child("dialogue"));
-  agent.serveConsole([&console](const SpeechAct& request, const Peer& from) {
-    return console.handle(request, from);
-  });
-  const std::string inbox = agent.bindInbox(config.inbox);
-  const std::string outbox = agent.bind(config.outbox);
-  agent.start();
-  std::cout << "agent " << config.identity.name << " (id " << config.identity.id
-            << ") listening: inbox " << inbox << ", outbox " << outbox << "; "
-            << manager.taught().size() << " taught informs in force" << std::endl;
-
-  const timespec tick{0, 100'000'000};
-  for (;;) {
-    // Taken only once handed on: a crash in between hands it on again, with the same number.
-    while (auto task = tasks.next()) {
-      std::cout << "task " << task->number << " from " << config.peers.find(task->from)->name
-                << ": " << task->task.name;
-      for (const auto& [k, v] : task->task.parameters) {
-        std::cout << " " << k << "=" << v;
-      }
-      std::cout << std::endl;
-      tasks.taken(task->number);
-    }
-    if (sigtimedwait(&stopSignals, nullptr, &tick) > 0) {
-      break;
-    }
-  }
-  agent.stop();
-  std::cout << "agent " << config.identity.name << " stopped" << std::endl;
 }
 
 // --- teach ----------------------------------------------------------------------------------
@@ -471,13 +235,6 @@ void addDialogueCommands(CLI::App& app) {
       identity->add_subcommand("show", "Show the name, id and public key of an identity file");
   show->add_option("file", identityOptions->file, "NAME.id or NAME.pub")->required();
   show->callback([identityOptions] { showIdentity(*identityOptions); });
-
-  auto config = std::make_shared<std::string>();
-  auto* agent = app.add_subcommand(
-      "agent", "Run an agent with a knowledge base that answers speech acts, until SIGINT/SIGTERM");
-  agent->add_option("--config", *config, "Agent configuration (JSON, see the user guide)")
-      ->required();
-  agent->callback([config] { runAgent(*config); });
 
   auto teach = std::make_shared<TeachOptions>();
   auto* t = app.add_subcommand(

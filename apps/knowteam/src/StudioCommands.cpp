@@ -1,5 +1,6 @@
 // knowteam studio / knowteam codegen: the web Studio (apps/studio) and C++ code generation.
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <pthread.h>
@@ -42,6 +43,7 @@ struct StudioCliOptions {
   std::string web;
   std::string codegenDir;
   std::string codegenOut;
+  std::string codegenPlugin;  // --plugin NAME: a plugin project (docs/formats/plugins.md)
   bool includeStandard = false;
   std::vector<std::string> kbConnect;  // the agent's inbox and outbox
 };
@@ -76,6 +78,28 @@ void runStudio(StudioCliOptions& o) {
   std::cout << "studio: stopped\n";
 }
 
+// The package folder of the KnowTeam this executable belongs to: its build folder
+// (<build>/bin/knowteam beside <build>/KnowTeamConfig.cmake) or its installation
+// (<prefix>/bin/knowteam, <prefix>/lib/cmake/KnowTeam). Empty when neither is there.
+std::filesystem::path ownPackageDir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    return {};
+  }
+  const auto prefix = exe.parent_path().parent_path();
+  for (const auto& dir : {prefix, prefix / "lib" / "cmake" / "KnowTeam"}) {
+    if (std::filesystem::is_regular_file(dir / "KnowTeamConfig.cmake", ec)) {
+      return dir;
+    }
+  }
+  return {};
+}
+
+studio::CodeGenerator::PluginProject pluginProject(const StudioCliOptions& o) {
+  return {o.codegenPlugin, ownPackageDir(), KNOWTEAM_VERSION};
+}
+
 void runCodegen(const StudioCliOptions& o) {
   auto loaded = engine::io::PlanLoader().load({o.codegenDir});
   for (const auto& d : loaded.diagnostics) {
@@ -86,7 +110,9 @@ void runCodegen(const StudioCliOptions& o) {
     throw InputError(std::to_string(loaded.errors()) + " error(s) in the plans; nothing generated");
   }
   studio::CodeGenerator generator({o.includeStandard, "generated"});
-  const auto r = generator.generate(*loaded.model, o.codegenOut);
+  const auto r = o.codegenPlugin.empty()
+                     ? generator.generate(*loaded.model, o.codegenOut)
+                     : generator.generatePlugin(*loaded.model, o.codegenOut, pluginProject(o));
   for (const auto& f : r.created)
     std::cout << "created " << f << "\n";
   for (const auto& f : r.renamed)
@@ -178,6 +204,9 @@ void addStudioCommands(CLI::App& app) {
   codegen->add_option("--out", o->codegenOut, "Output folder")->required();
   codegen->add_flag("--include-standard", o->includeStandard,
                     "Also generate what the engine's standard library implements");
+  codegen->add_option("--plugin", o->codegenPlugin,
+                      "Also write a CMake project that builds the code as the agent plugin "
+                      "lib<NAME>.so (CMakeLists.txt, Plugin.cpp)");
   codegen->callback([o] { runCodegen(*o); });
 }
 

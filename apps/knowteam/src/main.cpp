@@ -46,10 +46,12 @@ int main(int argc, char** argv) {
   knowteam::cli::addNetCommands(app);
   knowteam::cli::addPlanCommands(app);
   knowteam::cli::addDialogueCommands(app);
+  knowteam::cli::addAgentCommand(app);
   knowteam::cli::addWumpusCommands(app);
   knowteam::cli::addSrsimCommands(app);
   knowteam::cli::addSrsimExperimentCommand(*app.get_subcommand("srsim"));
   knowteam::cli::addStudioCommands(app);
+  knowteam::cli::addLaunchCommand(app);
 
   try {
     app.parse(argc, argv);

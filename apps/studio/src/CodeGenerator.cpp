@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <set>
@@ -560,6 +561,129 @@ CodegenReport CodeGenerator::generate(const engine::model::Model& model,
   for (const auto& f : written)
     next["files"].push_back(f);
   writeIfChanged(manifestFile, next.dump(2) + "\n");
+  return report;
+}
+
+// ---------------------------------------------------------------------------------------------
+// `knowteam codegen --plugin NAME`: the CMake project that builds the generated and hand-written
+// code as a plugin for the agent runtime (docs/formats/plugins.md).
+
+namespace {
+
+bool validName(const std::string& name) {
+  if (name.empty() || name.size() > 64 || !std::isalpha(static_cast<unsigned char>(name[0]))) {
+    return false;
+  }
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string functionName(const std::string& name) {
+  std::string id = "register";
+  bool upper = true;
+  for (char c : name) {
+    if (c == '_' || c == '-') {
+      upper = true;
+      continue;
+    }
+    id += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    upper = false;
+  }
+  return id.ends_with("Plugin") ? id : id + "Plugin";
+}
+
+// A CMake quoted argument.
+std::string cmakeQuoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '\\' || c == '"' || c == '$') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string cmakeLists(const CodeGenerator::PluginProject& p) {
+  std::ostringstream c;
+  c << "# The KnowTeam plugin " << p.name
+    << ", created once by `knowteam codegen --plugin` (docs/formats/plugins.md):\n"
+    << "# yours to edit; sources.cmake is rewritten on every run of codegen.\n"
+    << "#\n#   cmake -S . -B build && cmake --build build   ->  build/lib" << p.name << ".so\n#\n"
+    << "# KnowTeam is found in -DKnowTeam_DIR=... (a KnowTeam build folder, or\n"
+    << "# <prefix>/lib/cmake/KnowTeam of an installed one), else in CMAKE_PREFIX_PATH, else where\n"
+    << "# the KnowTeam that generated this project has its package.\n"
+    << "cmake_minimum_required(VERSION 3.22)\n"
+    << "project(" << p.name << " LANGUAGES CXX)\n\n"
+    << "find_package(KnowTeam";
+  if (!p.knowTeamVersion.empty()) {
+    c << " " << p.knowTeamVersion << " EXACT";
+  }
+  c << " REQUIRED";
+  if (!p.knowTeamDir.empty()) {
+    c << "\n  HINTS " << cmakeQuoted(p.knowTeamDir.generic_string());
+  }
+  c << ")\n\n"
+    << "include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)\n"
+    << "knowteam_add_plugin(" << p.name << "\n"
+    << "  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/Plugin.cpp ${KNOWTEAM_GENERATED_SOURCES}\n"
+    << "  INCLUDE_DIRS ${KNOWTEAM_GENERATED_INCLUDE_DIRS})\n";
+  return c.str();
+}
+
+std::string pluginSource(const CodeGenerator::PluginProject& p, const std::string& ns) {
+  const std::string function = functionName(p.name);
+  std::ostringstream c;
+  c << "// Hand-written: `knowteam codegen --plugin` created this file once and never overwrites "
+       "it.\n"
+    << "// The plugin's registration function (docs/formats/plugins.md): it runs once, when the\n"
+    << "// agent loads the plugin, before the agent starts.\n"
+    << "#include \"Registration.hpp\"\n"
+    << "#include \"knowteam/agent/Plugin.hpp\"\n\n"
+    << "namespace " << ns << " {\n\n"
+    << "void " << function << "(knowteam::agent::PluginRegistrar& plugin) {\n"
+    << "  // Every generated behaviour, condition, C++ constraint and utility function.\n"
+    << "  // Conditions written in ASP are bound by the agent itself, on its knowledge base.\n"
+    << "  registerImplementations(plugin.implementations());\n"
+    << "  // World-model nodes: plugin.nodes().add(\"type\", factory); the agent (knowledge base,\n"
+    << "  // world model, dialogue): plugin.agent(), with #include \"knowteam/agent/Agent.hpp\".\n"
+    << "}\n\n"
+    << "}  // namespace " << ns << "\n\n"
+    << "KNOWTEAM_PLUGIN(" << ns << "::" << function << ");\n";
+  return c.str();
+}
+
+// Writes `text` to out/relative unless the file exists; reports it as created.
+void createOnce(const fs::path& out, const std::string& relative, const std::string& text,
+                CodegenReport& report) {
+  const fs::path file = out / relative;
+  if (fs::exists(file)) {
+    return;
+  }
+  fs::create_directories(file.parent_path());
+  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
+  stream << text;
+  if (!stream) {
+    throw SystemError("cannot write " + file.string());
+  }
+  report.created.push_back(relative);
+}
+
+}  // namespace
+
+CodegenReport CodeGenerator::generatePlugin(const engine::model::Model& model, const fs::path& out,
+                                            const PluginProject& project) const {
+  if (!validName(project.name)) {
+    throw InputError("plugin name '" + project.name +
+                     "' must start with a letter and hold only letters, digits, '_' and '-'");
+  }
+  CodegenReport report = generate(model, out);
+  createOnce(out, "CMakeLists.txt", cmakeLists(project), report);
+  createOnce(out, "Plugin.cpp", pluginSource(project, options_.nameSpace), report);
   return report;
 }
 

@@ -29,6 +29,7 @@ KnowledgeBase::~KnowledgeBase() {
 
 void KnowledgeBase::add(std::string_view section, const std::vector<std::string>& params,
                         std::string_view program, std::string_view origin) {
+  const auto mark = changed();
   worker_->run(
       [&] { core_->add(std::string(section), params, std::string(program), std::string(origin)); });
 }
@@ -38,6 +39,7 @@ void KnowledgeBase::ground(std::string_view section, const std::vector<Clingo::S
 }
 
 void KnowledgeBase::ground(const std::vector<ProgramPart>& parts) {
+  const auto mark = changed();
   worker_->run([&] { core_->ground(parts); });
 }
 
@@ -46,23 +48,28 @@ bool KnowledgeBase::grounded(std::string_view section) const {
 }
 
 void KnowledgeBase::assignExternal(Clingo::Symbol atom, Clingo::TruthValue value) {
+  const auto mark = changed();
   worker_->run([&] { core_->assignExternal(atom, value); });
 }
 
 void KnowledgeBase::assignExternals(
     const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& values) {
+  const auto mark = changed();
   worker_->run([&] { core_->assignExternals(values); });
 }
 
 void KnowledgeBase::releaseExternal(Clingo::Symbol atom) {
+  const auto mark = changed();
   worker_->run([&] { core_->releaseExternal(atom); });
 }
 
 LessonOutcome KnowledgeBase::teach(const Lesson& lesson) {
+  const auto mark = changed();
   return worker_->run([&] { return core_->teach(lesson); });
 }
 
 void KnowledgeBase::forget(Clingo::Symbol guard, const std::string& note) {
+  const auto mark = changed();
   worker_->run([&] { core_->forget(guard, note); });
 }
 
@@ -83,6 +90,7 @@ SolveResult KnowledgeBase::solve(std::size_t maxModels) {
 SolveResult KnowledgeBase::assignAndSolve(
     const std::vector<std::pair<Clingo::Symbol, Clingo::TruthValue>>& externals,
     const SolveOptions& options) {
+  const auto mark = changed();
   return worker_->run([&] {
     core_->assignExternals(externals);
     return core_->solve(options);
@@ -112,6 +120,7 @@ Truth KnowledgeBase::truthValue(Clingo::Symbol literal) const {
 QueryId KnowledgeBase::extend(std::string_view rules, const FilterQuery& templates,
                               Lifetime lifetime, QueryCallback callback, std::string_view origin,
                               const Budget& budget) {
+  const auto mark = changed();
   return worker_->run([&] {
     return core_->extend(std::string(rules), templates, lifetime, std::move(callback),
                          std::string(origin), budget);
@@ -123,6 +132,7 @@ std::string KnowledgeBase::extensionProgram(QueryId id) const {
 }
 
 void KnowledgeBase::setQueryActive(QueryId id, bool active) {
+  const auto mark = changed();
   worker_->run([&] { core_->setQueryActive(id, active); });
 }
 
@@ -142,6 +152,7 @@ FilterAnswer KnowledgeBase::extensionAnswer(QueryId id) const {
 
 QueryId KnowledgeBase::registerFilter(FilterQuery query, Lifetime lifetime,
                                       QueryCallback callback) {
+  const auto mark = changed();
   return worker_->run(
       [&] { return core_->registerFilter(std::move(query), lifetime, std::move(callback)); });
 }
@@ -151,6 +162,7 @@ void KnowledgeBase::subscribe(QueryId id, QueryCallback callback) {
 }
 
 void KnowledgeBase::unregister(QueryId id) {
+  const auto mark = changed();
   worker_->run([&] { core_->unregister(id); });
 }
 
@@ -167,6 +179,7 @@ Statistics KnowledgeBase::statistics() const {
 }
 
 void KnowledgeBase::compact() {
+  const auto mark = changed();
   worker_->run([&] { core_->compact(); });
 }
 
@@ -175,6 +188,7 @@ void KnowledgeBase::saveJournal(const std::filesystem::path& path) const {
 }
 
 void KnowledgeBase::loadJournal(const std::filesystem::path& path) {
+  const auto mark = changed();
   worker_->run([&] { core_->loadJournal(path); });
 }
 

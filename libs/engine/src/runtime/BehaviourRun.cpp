@@ -21,7 +21,12 @@ BehaviourRun::~BehaviourRun() {
 
 void BehaviourRun::start() {
   started_ = true;
-  behaviour_->initialise(*context_);
+  try {
+    behaviour_->initialise(*context_);
+  } catch (const std::exception& e) {
+    context_->fail(std::string("initialise() threw: ") + e.what());
+    return;
+  }
   nextDue_ = context_->startTime() + std::chrono::milliseconds(context_->behaviour().deferringMs);
   if (threading_ == BehaviourThreading::Threads) {
     thread_ = std::jthread([this](std::stop_token stop) { loop(stop); });
@@ -47,8 +52,16 @@ std::optional<TimePoint> BehaviourRun::poolStep() {
   return nextDue_;
 }
 
+// A behaviour that throws has failed (BAbort follows), with what it threw as the reason; it
+// never takes the engine or its thread down.
 void BehaviourRun::runOnce() {
-  behaviour_->run(*context_);
+  try {
+    behaviour_->run(*context_);
+  } catch (const std::exception& e) {
+    context_->fail(std::string("run() threw: ") + e.what());
+  } catch (...) {
+    context_->fail("run() threw something that is no std::exception");
+  }
   ++context_->runs_;
 }
 
@@ -99,7 +112,10 @@ void BehaviourRun::stop() {
     pool_->remove(poolJob_);
     poolJob_ = 0;
   }
-  behaviour_->terminate(*context_);
+  try {
+    behaviour_->terminate(*context_);
+  } catch (...) {  // terminating anyway; the outcome is decided already
+  }
 }
 
 }  // namespace knowteam::engine

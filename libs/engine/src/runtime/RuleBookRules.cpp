@@ -330,6 +330,9 @@ bool RuleBook::bAbort(RunningPlan& b) {
   std::string reason;
   if (b.status_ == PlanStatus::Failed) {
     reason = "behaviour " + b.behaviour_->name + " failed";
+    if (const std::string why = b.run_->context().failureReason(); !why.empty()) {
+      reason += ": " + why;
+    }
   } else if (b.status_ == PlanStatus::Running && !holds(b.behaviour_->runtimeCondition, b)) {
     reason = "runtime condition " + nameOf(b.behaviour_->runtimeCondition) + " of " +
              b.behaviour_->name + " does not hold";

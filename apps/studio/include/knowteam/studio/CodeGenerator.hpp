@@ -33,9 +33,24 @@ class CodeGenerator {
     std::string nameSpace = "generated";
   };
 
+  // A plugin project around the generated code (`knowteam codegen --plugin NAME`,
+  // docs/formats/plugins.md).
+  struct PluginProject {
+    std::string name;  // CMake target and library (lib<name>.so): letters, digits, '_', '-'
+    // The KnowTeam package folder (a build folder, or <prefix>/lib/cmake/KnowTeam) the project
+    // finds by default; empty: none (KnowTeam_DIR or CMAKE_PREFIX_PATH must say).
+    std::filesystem::path knowTeamDir;
+    std::string knowTeamVersion;  // find_package(KnowTeam <version> EXACT); empty: any
+  };
+
   CodeGenerator() = default;
   explicit CodeGenerator(Options options) : options_(std::move(options)) {}
   CodegenReport generate(const engine::model::Model& model, const std::filesystem::path& out) const;
+  // generate(), then CMakeLists.txt (find_package(KnowTeam), knowteam_add_plugin) and Plugin.cpp
+  // (KNOWTEAM_PLUGIN calling the generated registration), both created once like user files.
+  // InputError for a name that is no CMake target name.
+  CodegenReport generatePlugin(const engine::model::Model& model, const std::filesystem::path& out,
+                               const PluginProject& project) const;
 
  private:
   Options options_;

@@ -2,6 +2,7 @@
 
 #include <clingo.hh>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -170,6 +171,9 @@ class KnowledgeBase {
   // "2"). Unknown keys or values: InputError, nothing changes.
   void configure(std::string_view key, std::string_view value);
   Statistics statistics() const;
+  // Counts the calls that may change the models (adding, grounding, externals, lessons, queries,
+  // journals); a solve does not. An agent solves again only when it moved.
+  std::uint64_t changes() const { return changes_.load(std::memory_order_acquire); }
   // Rebuilds a fresh Control from what is live: removed queries' sections are freed; queries,
   // externals' truth values and models are kept.
   void compact();
@@ -186,6 +190,14 @@ class KnowledgeBase {
  private:
   std::unique_ptr<KnowledgeBaseCore> core_;  // used only on the worker thread
   std::unique_ptr<Worker> worker_;
+  std::atomic<std::uint64_t> changes_{0};
+  // Counts a change once its call returned (or threw), so that a solve begun after reading
+  // changes() sees every change counted in it.
+  struct ChangeMark {
+    std::atomic<std::uint64_t>& changes;
+    ~ChangeMark() { changes.fetch_add(1, std::memory_order_acq_rel); }
+  };
+  ChangeMark changed() { return ChangeMark{changes_}; }
 };
 
 }  // namespace knowteam::kb

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "knowteam/core/Clock.hpp"
@@ -50,6 +51,18 @@ class BehaviourContext {
 
   void succeed() { outcome_.store(1); }
   void fail() { outcome_.store(2); }
+  // Fails with a reason (a behaviour that threw fails so, with what it threw).
+  void fail(std::string reason) {
+    {
+      std::lock_guard lock(reasonMutex_);
+      failureReason_ = std::move(reason);
+    }
+    fail();
+  }
+  std::string failureReason() const {
+    std::lock_guard lock(reasonMutex_);
+    return failureReason_;
+  }
   // 0: still running, 1: succeeded, 2: failed.
   int outcome() const { return outcome_.load(); }
 
@@ -70,6 +83,8 @@ class BehaviourContext {
   QueryService* queries_ = nullptr;  // set by the engine; null: no queries (e.g. in unit tests)
   const RunningPlan* node_ = nullptr;
   std::atomic<bool> stopping_{false};
+  mutable std::mutex reasonMutex_;
+  std::string failureReason_;
 };
 
 // A domain-specific behaviour. initialise() when it starts, run() at its frequency while it
