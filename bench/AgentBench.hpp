@@ -4,7 +4,10 @@
 // agent_team.cpp): the example team examples/teams/tidyup as the workload, its configuration
 // written into a temporary folder (absolute paths, free or ephemeral ports), stand-ins for the
 // plugin's behaviours, and latency statistics.
+#include <netinet/in.h>
 #include <nlohmann/json.hpp>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -62,6 +65,34 @@ class TempDir {
   fs::path path_;
 };
 
+// `n` distinct free tcp ports on the loopback, each bound to port 0 and read back; all sockets are
+// held until every port is known, so none repeats.
+inline std::vector<int> freePorts(std::size_t n) {
+  std::vector<int> sockets, ports;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    socklen_t len = sizeof a;
+    if (s < 0 || ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+      throw std::runtime_error("cannot find a free tcp port");
+    }
+    sockets.push_back(s);
+    ports.push_back(ntohs(a.sin_port));
+  }
+  for (const int s : sockets) {
+    ::close(s);
+  }
+  return ports;
+}
+
+inline std::string loopback(int port) {
+  return "tcp://127.0.0.1:" + std::to_string(port);
+}
+
 // What differs between the configurations the benchmarks write; everything else is the example's
 // alpha.yaml (docs/formats/agent-config.md): its programs, plans, plugin and world model.
 struct ConfigOptions {
@@ -73,7 +104,7 @@ struct ConfigOptions {
   bool arm = true;
   std::string logLevel = "warn";
   bool dialogue = true;
-  std::string inbox = "tcp://127.0.0.1:*", outbox = "tcp://127.0.0.1:*";
+  std::string inbox, outbox;  // empty: free ports
   bool network = false;
   std::string bind = "tcp://127.0.0.1:*";
   std::vector<std::string> peers;
@@ -109,7 +140,10 @@ inline std::string configYaml(const ConfigOptions& o) {
     y += "]\n";
   }
   if (o.dialogue) {
-    y += "inbox: " + quoted(o.inbox) + "\noutbox: " + quoted(o.outbox) + "\npeers:\n";
+    const auto ports = freePorts(2);
+    const std::string inbox = o.inbox.empty() ? loopback(ports[0]) : o.inbox;
+    const std::string outbox = o.outbox.empty() ? loopback(ports[1]) : o.outbox;
+    y += "inbox: " + quoted(inbox) + "\noutbox: " + quoted(outbox) + "\npeers:\n";
     for (const auto& h : o.humans) {
       y += "  - {identity: " + quoted(h.string()) + ", role: human}\n";
     }
@@ -119,7 +153,7 @@ inline std::string configYaml(const ConfigOptions& o) {
     y += "plugins: [" + quoted(pluginFile().string()) + "]\n";
   }
   // The example's world model (alpha.yaml).
-  y += R"(worldModel:
+  y += R"yaml(worldModel:
   buffers:
     - {name: position, capacity: 4}
     - {name: sightings, capacity: 32, maxAgeSeconds: 10}
@@ -134,7 +168,7 @@ inline std::string configYaml(const ConfigOptions& o) {
     - {name: seen, type: external, buffer: sightings, key: thing, atom: "seen({thing},{room})"}
     - {name: done, type: external, buffer: delivered, key: thing, atom: "delivered({thing})"}
     - {name: wanted, type: external, buffer: commands, key: number, atom: "wanted({thing},{to})"}
-)";
+)yaml";
   return y;
 }
 

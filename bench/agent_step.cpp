@@ -150,9 +150,9 @@ struct Samples {
     }
     repetitions.push_back(total / static_cast<double>(n));
   }
-  double median() const { return agentrt::median(repetitions); }
+  double median() const { return bench::agentrt::median(repetitions); }
   double p99() const { return percentile(repetitions, 0.99); }
-  double iterationMedian() const { return agentrt::median(iterations); }
+  double iterationMedian() const { return bench::agentrt::median(iterations); }
   double iterationP99() const { return percentile(iterations, 0.99); }
 };
 

@@ -106,6 +106,6 @@ expect 1 '^refused: grounding it produces more than 200000 rules and atoms' teac
 expect 0 'in all models: cup\(c1\)' teach alice query 'cup(c1)'
 # A bad budget in the configuration is refused with the key and the file.
 sed 's/"teachers"/"requestBudget": {"groundRules": 0}, "teachers"/' "$work/agent.json" >"$work/bad.json"
-expect 1 "bad.json: 'requestBudget.groundRules' must be a whole number above 0" \
+expect 1 'bad.json:[0-9]+:[0-9]+ \[requestBudget.groundRules\]: must be at least 1' \
   "$knowteam" agent --config "$work/bad.json"
 echo "teach: all good"

@@ -117,8 +117,7 @@ void resetSignals() {
     ::_exit(127);  // the launcher died before PR_SET_PDEATHSIG took effect
   }
   resetSignals();  // the launcher blocks the stop signals and ignores SIGPIPE
-  if (::dup2(plan.stdinFd, 0) < 0 || ::dup2(plan.stdoutFd, 1) < 0 ||
-      ::dup2(plan.stderrFd, 2) < 0) {
+  if (::dup2(plan.stdinFd, 0) < 0 || ::dup2(plan.stdoutFd, 1) < 0 || ::dup2(plan.stderrFd, 2) < 0) {
     failInChild(plan, SetupFailure::setup);
   }
   ::close_range(3, ~0U, CLOSE_RANGE_CLOEXEC);  // nothing else of the launcher's leaks into it
@@ -139,7 +138,7 @@ ChildProcess::ChildProcess(const ChildSpec& spec) {
   const FileDescriptor devNull = above2(::open("/dev/null", O_RDONLY | O_CLOEXEC), "/dev/null");
   std::vector<std::string> argv = spec.argv;
   std::vector<std::string> env = environmentOf(spec);
-  const ExecPlan plan{pointersTo(argv), pointersTo(env), ::getpid(), devNull.get(),
+  const ExecPlan plan{pointersTo(argv), pointersTo(env), ::getpid(),        devNull.get(),
                       out.write.get(),  err.write.get(), status.write.get()};
   pid_ = ::fork();
   if (pid_ < 0) {

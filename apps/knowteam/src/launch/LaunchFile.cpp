@@ -15,8 +15,8 @@ constexpr std::size_t kMaxName = 64;
 using Names = std::map<std::string, std::size_t>;
 
 bool isNameCharacter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-         c == '_' || c == '-' || c == '.';
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || c == '.';
 }
 
 void claimName(const ConfigNode& node, const std::string& name, Names& names) {
@@ -29,8 +29,8 @@ void claimName(const ConfigNode& node, const std::string& name, Names& names) {
   }
   const auto [taken, added] = names.emplace(name, node.location().line);
   if (!added) {
-    throw node.error("name '" + name + "' is already used (line " +
-                     std::to_string(taken->second) + "); names must be unique");
+    throw node.error("name '" + name + "' is already used (line " + std::to_string(taken->second) +
+                     "); names must be unique");
   }
 }
 

@@ -191,8 +191,7 @@ void Supervisor::stopRunning() {
   if (state_->running() == 0) {
     return;
   }
-  log_.note(fmt::format("sending SIGINT to {}; waiting up to {}", runningNames(),
-                        seconds(grace_)));
+  log_.note(fmt::format("sending SIGINT to {}; waiting up to {}", runningNames(), seconds(grace_)));
   for (std::size_t m = 0; m < processes_.size(); ++m) {
     if (processes_[m]) {
       processes_[m]->signal(SIGINT);
@@ -204,8 +203,8 @@ void Supervisor::killRunning(bool graceOver) {
   for (std::size_t m = 0; m < processes_.size(); ++m) {
     if (processes_[m]) {
       if (graceOver) {
-        log_.note(fmt::format("{} did not stop within {}: sending SIGKILL", nameOf(m),
-                              seconds(grace_)));
+        log_.note(
+            fmt::format("{} did not stop within {}: sending SIGKILL", nameOf(m), seconds(grace_)));
       }
       processes_[m]->signal(SIGKILL);
     }

@@ -91,8 +91,9 @@ void TeamState::killing() {
 }
 
 std::size_t TeamState::running() const {
-  return static_cast<std::size_t>(std::count_if(
-      children_.begin(), children_.end(), [](const Child& c) { return c.phase == Phase::running; }));
+  return static_cast<std::size_t>(
+      std::count_if(children_.begin(), children_.end(),
+                    [](const Child& c) { return c.phase == Phase::running; }));
 }
 
 std::optional<TimePoint> TeamState::nextWakeUp() const {

@@ -31,7 +31,7 @@ class TeamState {
 
   // What follows the end of a child.
   struct AfterEnd {
-    bool respawn = false;        // it is due again after `delay`
+    bool respawn = false;  // it is due again after `delay`
     Duration delay{};
     std::uint64_t respawns = 0;  // the respawns it has had, this one included
     bool outOfRespawns = false;  // it would respawn, but has had its maxRespawns

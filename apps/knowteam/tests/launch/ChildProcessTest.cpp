@@ -1,5 +1,5 @@
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <csignal>
 #include <memory>
@@ -34,7 +34,8 @@ TEST(ChildProcess, SaysWhyAProgramThatIsNotThereCannotRun) {
 }
 
 TEST(ChildProcess, KeepsStandardOutputAndErrorApartAndReadsNothingFromStandardInput) {
-  ChildProcess child(shell("echo \"$KT_GREETING\"; cat; echo oops >&2; echo end", {{"KT_GREETING", "hello"}}));
+  ChildProcess child(
+      shell("echo \"$KT_GREETING\"; cat; echo oops >&2; echo end", {{"KT_GREETING", "hello"}}));
   const auto deadline = within(10);
   EXPECT_EQ(readToEnd(child, OutputStream::out, deadline), "hello\nend\n");
   EXPECT_EQ(readToEnd(child, OutputStream::err, deadline), "oops\n");
@@ -85,7 +86,8 @@ TEST(ChildProcess, DiesWithTheThreadThatStartedIt) {
 }
 
 TEST(ChildProcess, SignalsReachItsWholeProcessGroup) {
-  ChildProcess child(shell("trap 'echo got INT; exit 0' INT; echo ready; while :; do sleep 0.05; done"));
+  ChildProcess child(
+      shell("trap 'echo got INT; exit 0' INT; echo ready; while :; do sleep 0.05; done"));
   const auto deadline = within(10);
   std::string out;
   while (out.find("ready\n") == std::string::npos && child.fd(OutputStream::out) >= 0 &&

@@ -1,6 +1,6 @@
 // `knowteam launch` as users run it: the real binary, real signals.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <csignal>
 
@@ -74,8 +74,8 @@ TEST_F(LaunchCommandTest, SigtermStopsTheTeamLikeSigint) {
 }
 
 TEST_F(LaunchCommandTest, AChildThatIgnoresSigintIsKilledAfterTheGracePeriod) {
-  auto run = launch(sleeper("stubborn", "trap '' INT; ") + sleeper("meek"),
-                    {"--grace-seconds", "1"});
+  auto run =
+      launch(sleeper("stubborn", "trap '' INT; ") + sleeper("meek"), {"--grace-seconds", "1"});
   const auto pids = started(*run, {"stubborn", "meek"});
   run->signal(SIGINT);
   ASSERT_TRUE(run->waitForOutput("[launch] meek killed by signal 2", within(10))) << run->out();
@@ -139,9 +139,11 @@ TEST_F(LaunchCommandTest, AProgramThatCannotBeStartedIsReported) {
 TEST_F(LaunchCommandTest, DryRunPrintsWhatWouldRunAndStartsNothing) {
   dir_.write("alpha.yaml", "name: alpha\n");
   const auto marker = dir_.path() / "started";
-  auto run = launch("  - {name: alpha, config: alpha.yaml, args: [--step]}\n"
-                    "  - {name: touch, command: [touch, " + marker.string() + "]}\n",
-                    {"--dry-run"});
+  auto run = launch(
+      "  - {name: alpha, config: alpha.yaml, args: [--step]}\n"
+      "  - {name: touch, command: [touch, " +
+          marker.string() + "]}\n",
+      {"--dry-run"});
   const auto status = run->waitForExit(within(10));
   ASSERT_TRUE(status);
   EXPECT_TRUE(status->success()) << run->err();
@@ -153,11 +155,11 @@ TEST_F(LaunchCommandTest, DryRunPrintsWhatWouldRunAndStartsNothing) {
 
 TEST_F(LaunchCommandTest, UsageErrorsExit2) {
   const auto file = dir_.write("team.yaml", "agents:\n  - {name: a, command: [true]}\n");
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"launch", file.string(), "--color", "purple"},
-           {"launch", file.string(), "--grace-seconds", "-1"},
-           {"launch"},
-           {"launch", (dir_.path() / "missing.yaml").string()}}) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"launch", file.string(), "--color", "purple"},
+                                             {"launch", file.string(), "--grace-seconds", "-1"},
+                                             {"launch"},
+                                             {"launch", (dir_.path() / "missing.yaml").string()}}) {
     LauncherRun run(args);
     const auto status = run.waitForExit(within(10));
     ASSERT_TRUE(status);
@@ -184,9 +186,8 @@ class BadLaunchFileTest : public ::testing::TestWithParam<BadFile> {
 
 TEST_P(BadLaunchFileTest, Exits1WithThePlaceOfTheProblemAndStartsNothing) {
   const auto marker = dir_.path() / "started";
-  const auto file = dir_.write(
-      "team.yaml", "agents:\n  - {name: first, command: [touch, " + marker.string() + "]}\n" +
-                       GetParam().agent);
+  const auto file = dir_.write("team.yaml", "agents:\n  - {name: first, command: [touch, " +
+                                                marker.string() + "]}\n" + GetParam().agent);
   LauncherRun run({"launch", file.string(), "--color", "never"});
   const auto status = run.waitForExit(within(10));
   ASSERT_TRUE(status);

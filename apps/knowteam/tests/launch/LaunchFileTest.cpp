@@ -1,5 +1,5 @@
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include "TestDirectory.hpp"
 #include "knowteam/core/Error.hpp"
@@ -91,9 +91,8 @@ TEST_F(LaunchFileTest, RunsKnowteamAgentForAConfigAndTheStudioLast) {
       "studio: {args: [plans]}\n");
   const auto members = membersOf(file, "/opt/bin/knowteam");
   ASSERT_EQ(members.size(), 3u);
-  EXPECT_THAT(members[0].spec.argv,
-              ElementsAre("/opt/bin/knowteam", "agent", "--config",
-                          (dir_.path() / "alpha.yaml").string(), "--step"));
+  EXPECT_THAT(members[0].spec.argv, ElementsAre("/opt/bin/knowteam", "agent", "--config",
+                                                (dir_.path() / "alpha.yaml").string(), "--step"));
   EXPECT_THAT(members[1].spec.argv, ElementsAre("tail", "-f", "log", "-n", "1"));
   EXPECT_THAT(members[1].spec.env, ElementsAre(Pair("A", "b")));
   EXPECT_EQ(members[2].rules.name, "studio");
@@ -118,8 +117,8 @@ TEST_F(LaunchFileTest, RejectsAConfigFileThatIsNotThere) {
   const auto e = errorOf("agents:\n  - name: alpha\n    config: beta.yaml\n");
   EXPECT_EQ(e.where().line, 3u);
   EXPECT_EQ(e.where().element, "agents[0].config");
-  EXPECT_THAT(e.message(), HasSubstr("no such agent configuration: " +
-                                     (dir_.path() / "beta.yaml").string()));
+  EXPECT_THAT(e.message(),
+              HasSubstr("no such agent configuration: " + (dir_.path() / "beta.yaml").string()));
 }
 
 TEST_F(LaunchFileTest, RejectsAConfigThatIsNotARegularFile) {
@@ -172,7 +171,7 @@ TEST_F(LaunchFileTest, RejectsATeamWithoutAgents) {
 }
 
 TEST_F(LaunchFileTest, RejectsANegativeDelay) {
-  const auto e = errorOf(
-      "agents:\n  - {name: a, command: [true], respawn: true, respawnDelaySeconds: -1}\n");
+  const auto e =
+      errorOf("agents:\n  - {name: a, command: [true], respawn: true, respawnDelaySeconds: -1}\n");
   EXPECT_EQ(e.where().element, "agents[0].respawnDelaySeconds");
 }

@@ -16,9 +16,9 @@ namespace knowteam::launch::test {
 namespace {
 
 int millisecondsUntil(SteadyTime deadline) {
-  const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-                        deadline - std::chrono::steady_clock::now())
-                        .count();
+  const auto left =
+      std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now())
+          .count();
   return static_cast<int>(std::clamp<std::int64_t>(left, 0, 60'000));
 }
 

@@ -1,5 +1,5 @@
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <condition_variable>
 #include <csignal>
@@ -129,7 +129,8 @@ TEST(Supervisor, RespawnsAChildUntilItHasHadItsMaxRespawns) {
   EXPECT_EQ(count(run.out, "[launch] started alpha"), 4u);
   EXPECT_THAT(run.out, HasSubstr("[launch] respawning alpha in 0.01 s (respawn 1 of 3)\n"));
   EXPECT_THAT(run.out, HasSubstr("[launch] respawning alpha in 0.01 s (respawn 3 of 3)\n"));
-  EXPECT_THAT(run.out, HasSubstr("[launch] alpha has had its maxRespawns (3): not respawning it again\n"));
+  EXPECT_THAT(run.out,
+              HasSubstr("[launch] alpha has had its maxRespawns (3): not respawning it again\n"));
   EXPECT_EQ(run.code, 0);
 }
 
@@ -173,8 +174,8 @@ TEST(Supervisor, ReportsAProgramThatCannotBeStartedAndGoesOnWithTheOthers) {
 
 TEST(Supervisor, AStopSignalStopsEveryChildAndTheExitStatusIs0) {
   // The second child asks the launcher (this test) to stop, as a Ctrl-C would.
-  const auto run = runTeam(
-      {shell("alpha", "exec sleep 30"), shell("beta", "kill -TERM $PPID; exec sleep 30")});
+  const auto run =
+      runTeam({shell("alpha", "exec sleep 30"), shell("beta", "kill -TERM $PPID; exec sleep 30")});
   EXPECT_EQ(run.code, 0);
   EXPECT_THAT(run.out, HasSubstr("[launch] SIGTERM: stopping the team\n"));
   EXPECT_THAT(run.out, HasSubstr("[launch] sending SIGINT to alpha, beta; waiting up to 10 s\n"));
@@ -184,8 +185,8 @@ TEST(Supervisor, AStopSignalStopsEveryChildAndTheExitStatusIs0) {
 }
 
 TEST(Supervisor, KillsAChildThatIgnoresSigintWhenTheGracePeriodIsOver) {
-  const auto run = runTeam({shell("stubborn", "trap '' INT; kill -TERM $PPID; exec sleep 30")},
-                           200ms);
+  const auto run =
+      runTeam({shell("stubborn", "trap '' INT; kill -TERM $PPID; exec sleep 30")}, 200ms);
   EXPECT_EQ(run.code, 1);
   EXPECT_THAT(run.out, HasSubstr("[launch] stubborn did not stop within 0.2 s: sending SIGKILL\n"));
   EXPECT_THAT(run.out, HasSubstr("[launch] stubborn killed by signal 9 (SIGKILL)\n"));

@@ -11,8 +11,8 @@ namespace {
 
 std::string testName() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = info == nullptr ? "launch" : std::string(info->test_suite_name()) + "." +
-                                                      info->name();
+  std::string name =
+      info == nullptr ? "launch" : std::string(info->test_suite_name()) + "." + info->name();
   for (char& c : name) {
     if (c == '/') {
       c = '_';
