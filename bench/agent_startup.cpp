@@ -18,6 +18,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <thread>
 
 #include "AgentBench.hpp"
 #include "BenchTable.hpp"
@@ -118,7 +119,9 @@ struct Stats {
 engine::ImplementationRegistry bareRegistry(const engine::model::Model& model,
                                             kb::KnowledgeBase& knowledge) {
   auto registry = engine::ImplementationRegistry::withStandardLibrary();
-  agent::registerKnowledgeBehaviours(registry, agent::KnowledgeServices{&knowledge});
+  agent::KnowledgeServices services;
+    services.knowledge = &knowledge;
+    agent::registerKnowledgeBehaviours(registry, services);
   registerStandIns(registry);
   solvers::asp::registerAspConditions(registry, model, knowledge);
   const auto* holds = registry.findCondition({"AlwaysTrue"});
@@ -139,6 +142,13 @@ engine::EngineOptions bareOptions() {
   o.capabilities = {{"arm", "yes"}};
   o.threading = engine::BehaviourThreading::Threads;  // as the agent (the example's default)
   return o;
+}
+
+// Waits (not measured) until the behaviour threads the first cycle started have run once:
+// destroying an agent while a plugin behaviour runs on its thread can crash (AgentParts destroys
+// the world model before the engine whose behaviour threads use it; docs/BENCHMARKS.md, issue 20).
+void settle() {
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
 }  // namespace
@@ -189,8 +199,10 @@ int main(int argc, char** argv) {
     a->step();
     const auto t3 = SteadyClock::now();
     lessonsInForce = a->knowledge().lessons().size();
+    settle();
+    const auto t4 = SteadyClock::now();
     a.reset();
-    const double downMs = msSince(t3);
+    const double downMs = msSince(t4);
     const double startMs = std::chrono::duration<double, std::milli>(t3 - t0).count();
     if (r == 0) {
       coldMs = startMs;
@@ -261,7 +273,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- the parts of a start, each on its own ----------------------------------------------
-  Stats partKb, partPlans, partDlopen, partTrial, partEngine;
+  Stats partKb, partPlans, partDlopen, partDlclose, partTrial, partEngine;
   {
     const auto cfg = agent::loadAgentConfig(config);
     for (int r = 0; r < repetitions; ++r) {
@@ -283,8 +295,10 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "dlopen: %s\n", ::dlerror());
           return 1;
         }
-        ::dlclose(handle);
         partDlopen.ms.push_back(msSince(t));
+        t = SteadyClock::now();
+        ::dlclose(handle);
+        partDlclose.ms.push_back(msSince(t));
 
         // The check for missing implementations builds a trial engine (every condition made once:
         // the ASP condition registers and unregisters its query, two journal records), then the
@@ -317,6 +331,7 @@ int main(int argc, char** argv) {
       agent::Agent a(agent::loadAgentConfig(config));
       a.step();
       restartMs.push_back(msSince(t0));
+      settle();
     }
     if (r == 1 || r == 10 || r == restarts || r % 10 == 0) {
       restartsJson.push_back({{"starts", r},
@@ -355,7 +370,8 @@ int main(int argc, char** argv) {
   row("  (after) Agent destruction, median", teardown.median());
   row("part: KnowledgeBase on the journal, median", partKb.median());
   row("part: PlanLoader (the plans), median", partPlans.median());
-  row("part: dlopen+dlclose the plugin, median", partDlopen.median());
+  row("part: dlopen the plugin (RTLD_NOW), median", partDlopen.median());
+  row("part: dlclose the plugin, median", partDlclose.median());
   row("part: missingImplementations (trial engine)", partTrial.median());
   row("part: engine::Engine constructor, median", partEngine.median());
   row("bare engine: Engine constructor alone, median", bareCtor.median());
@@ -383,6 +399,7 @@ int main(int argc, char** argv) {
                   {"part_kb_journal", partKb.toJson()},
                   {"part_plan_loader", partPlans.toJson()},
                   {"part_dlopen", partDlopen.toJson()},
+                  {"part_dlclose", partDlclose.toJson()},
                   {"part_missing_implementations", partTrial.toJson()},
                   {"part_engine_ctor", partEngine.toJson()},
                   {"restarts", restartsJson},

@@ -75,7 +75,9 @@ struct BareEngine {
     knowledge.add("base", {}, readFile(exampleDir() / "kb/tidy.lp"), "tidy.lp");
     knowledge.ground("base");
     registry = engine::ImplementationRegistry::withStandardLibrary();
-    agent::registerKnowledgeBehaviours(registry, agent::KnowledgeServices{&knowledge});
+    agent::KnowledgeServices services;
+    services.knowledge = &knowledge;
+    agent::registerKnowledgeBehaviours(registry, services);
     registerStandIns(registry);
     solvers::asp::registerAspConditions(registry, *model, knowledge);
     const auto* holds = registry.findCondition({"AlwaysTrue"});

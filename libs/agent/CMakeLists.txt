@@ -17,6 +17,7 @@ knowteam_add_library(agent
     src/behaviours/AskKnowledge.cpp
     src/behaviours/KnowledgeBehaviours.cpp
     src/behaviours/Parameters.cpp
+    src/behaviours/Publish.cpp
     src/behaviours/SolveQuery.cpp
     src/behaviours/Tell.cpp
     src/behaviours/WaitForAnswer.cpp
@@ -119,7 +120,7 @@ if(KNOWTEAM_BUILD_TESTS)
   if(Python3_Interpreter_FOUND)
     foreach(scenario failover sigint)
       add_test(NAME agent.team_${scenario}
-        COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/team/team_${scenario}.py
+        COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/tests/team/team_${scenario}.py
                 $<TARGET_FILE:knowteam> $<TARGET_FILE:tidyup>
                 ${CMAKE_SOURCE_DIR}/examples/teams/tidyup)
       set_tests_properties(agent.team_${scenario} PROPERTIES LABELS agent TIMEOUT 600)

@@ -7,7 +7,8 @@ set(CAPNPC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/knowteam/net/schemas
 file(MAKE_DIRECTORY ${CAPNPC_OUTPUT_DIR})
 capnp_generate_cpp(net_schema_srcs net_schema_hdrs
   schemas/NetStats.capnp
-  schemas/EngineMessages.capnp)
+  schemas/EngineMessages.capnp
+  schemas/TopicMessage.capnp)
 
 knowteam_add_library(net
   SOURCES

@@ -256,8 +256,21 @@ PlansConfig readPlans(const ConfigNode& plans) {
 }
 
 NetworkConfig readNetwork(const ConfigNode& network) {
-  network.allowOnly({"bind", "peers", "groups", "agentTimeoutSeconds", "announcePeriodSeconds"});
+  network.allowOnly(
+      {"bind", "peers", "groups", "agentTimeoutSeconds", "announcePeriodSeconds", "topics"});
   NetworkConfig n;
+  if (const auto topics = network.find("topics")) {
+    for (const auto& item : topics->items()) {
+      const std::string topic = item.asString();
+      const bool valid = !topic.empty() && topic.size() <= 64 &&
+                         topic.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTU"
+                                                 "VWXYZ0123456789_-.") == std::string::npos;
+      if (!valid) {
+        throw item.error("topic '" + topic + "' must be 1 to 64 of A-Z a-z 0-9 _ - .");
+      }
+      n.topics.push_back(topic);
+    }
+  }
   if (const auto bind = network.find("bind")) {
     n.bind = addresses(*bind, false);
   }

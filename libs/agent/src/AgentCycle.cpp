@@ -15,6 +15,12 @@ void AgentParts::buildWorldModel() {
   if (config.worldModel) {
     worldModel->configure(*config.worldModel, *nodes);
   }
+  for (const auto& topic : config.network ? config.network->topics : std::vector<std::string>{}) {
+    if (!worldModel->hasBuffer(topic)) {
+      throw InputError("topic '" + topic + "' has no world-model buffer of that name to go into",
+                       Location(config.file.string(), 0, 0, "network.topics"));
+    }
+  }
 }
 
 void AgentParts::open() {

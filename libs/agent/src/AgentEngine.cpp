@@ -85,10 +85,15 @@ void addConstraintConditions(engine::ImplementationRegistry& registry,
 
 void AgentParts::registerImplementations(Agent& agent) {
   registry = engine::ImplementationRegistry::withStandardLibrary();
-  registerKnowledgeBehaviours(
-      registry, KnowledgeServices{knowledge.get(), speech.get(),
-                                  config.dialogue ? &config.dialogue->peers : nullptr, nullptr,
-                                  &replies});
+  KnowledgeServices services{knowledge.get(), speech.get(),
+                             config.dialogue ? &config.dialogue->peers : nullptr, nullptr,
+                             &replies, nullptr};
+  if (config.network) {
+    services.publish = [this](const std::string& topic, const std::string& payload) {
+      publishTopic(topic, payload);
+    };
+  }
+  registerKnowledgeBehaviours(registry, services);
   nodes = std::make_unique<worldmodel::NodeRegistry>(worldmodel::NodeRegistry::withStandardNodes());
   plugins = std::make_unique<PluginLoader>();
   PluginRegistrar registrar(registry, *nodes, agent);
@@ -135,8 +140,13 @@ void AgentParts::openTeamChannel() {
     o.peers = config.network->peers;
     o.groups = config.network->groups;
     o.curveTeamKey = config.teamKey;
+    o.topics = config.network->topics;
     o.logger = log.child("team");
     ownChannel = std::make_unique<net::NetworkTeamChannel>(*net, o);
+    ownChannel->setTopicReceiver(
+        [this](const std::string& topic, AgentId sender, const std::string& payload) {
+          receiveTopic(topic, sender, payload);
+        });
     channel = ownChannel.get();
     for (const auto& a : ownChannel->bound()) {
       bound.push_back(a);
@@ -144,6 +154,29 @@ void AgentParts::openTeamChannel() {
   }
   if (channel != nullptr && engine) {
     link.open(*channel);
+  }
+}
+
+}  // namespace knowteam::agent
+
+namespace knowteam::agent {
+
+void AgentParts::publishTopic(const std::string& topic, const std::string& payload) {
+  if (!ownChannel) {
+    throw StateError("the team network is not open yet (start() or step() opens it)",
+                     Location::ofElement(config.name));
+  }
+  ownChannel->publishTopic(topic, config.identity.id, payload);
+}
+
+// A teammate's Publish goes into the world-model buffer of the topic's name (checked to exist
+// when the agent was built); what is no JSON is dropped with a warning.
+void AgentParts::receiveTopic(const std::string& topic, AgentId sender,
+                              const std::string& payload) {
+  try {
+    worldModel->buffer<nlohmann::json>(topic).add(nlohmann::json::parse(payload));
+  } catch (const std::exception& e) {
+    log.warn("dropped a message on topic {} from {}: {}", topic, sender.toString(), e.what());
   }
 }
 

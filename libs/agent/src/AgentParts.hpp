@@ -74,6 +74,8 @@ class AgentParts {
   // Binds the team and speech-act sockets, once (start() or the first step()).
   void open();
   void runLoop(std::stop_token stop);
+  void publishTopic(const std::string& topic, const std::string& payload);
+  void receiveTopic(const std::string& topic, AgentId sender, const std::string& payload);
 
  private:
   void openKnowledge();

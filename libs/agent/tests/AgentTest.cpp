@@ -334,5 +334,50 @@ TEST(Agent, RunsCyclesOnItsOwnThreadUntilStopped) {
   EXPECT_EQ(beta.cycles(), cycles);  // stopped means stopped
 }
 
+// --- topics -----------------------------------------------------------------------------------
+
+TEST(Agent, APublishedMessageReachesATeammatesWorldModelBufferOverTcp) {
+  TempFolder folder;
+  const std::string e = kExample.string();
+  const std::string plans = std::string(KNOWTEAM_SOURCE_DIR) + "/libs/agent/tests/plans/announce";
+  AgentSeams quiet;
+  quiet.log = Logger();
+  Agent teller(parseAgentConfig("identity: " + e + "/keys/alpha.id\n"
+                                "plans: {folders: " + plans + ", master: Announce, threading: inline}\n"
+                                "network: {bind: [tcp://127.0.0.1:*]}\n",
+                                "teller.yaml", folder.path()),
+               quiet);
+  teller.step();  // opens the sockets: the port is known now
+  const std::string address = teller.boundAddresses().at(0);
+  AgentSeams seams;
+  seams.log = Logger();
+  Agent listener(parseAgentConfig("identity: " + e + "/keys/beta.id\n"
+                                  "network: {bind: [tcp://127.0.0.1:*], peers: [" + address +
+                                      "], topics: [news]}\n"
+                                  "worldModel: {buffers: [{name: news, capacity: 4}]}\n",
+                                  "listener.yaml", folder.path()),
+                 std::move(seams));
+  listener.step();
+  auto& news = listener.worldModel().buffer<json>("news");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (news.size() == 0 && std::chrono::steady_clock::now() < deadline) {
+    teller.step();
+    listener.step();
+    std::this_thread::yield();
+  }
+  ASSERT_GT(news.size(), 0U);
+  EXPECT_EQ(*news.newestValidValue(), json("the kettle is on"));
+}
+
+TEST(Agent, ATopicWithoutAWorldModelBufferIsRefusedNamingIt) {
+  TempFolder folder;
+  const std::string e = kExample.string();
+  const std::string error = failureOf(parseAgentConfig(
+      "identity: " + e + "/keys/beta.id\nnetwork: {bind: [tcp://127.0.0.1:*], topics: [news]}\n",
+      "listener.yaml", folder.path()));
+  EXPECT_NE(error.find("topic 'news' has no world-model buffer"), std::string::npos) << error;
+  EXPECT_NE(error.find("network.topics"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace knowteam::agent

@@ -50,6 +50,15 @@ class WaitForAnswer : public engine::Behaviour {
   bool world_ = true;
 };
 
+class Publish : public engine::Behaviour {
+ public:
+  explicit Publish(KnowledgeServices services) : services_(std::move(services)) {}
+  void run(engine::BehaviourContext& context) override;
+
+ private:
+  KnowledgeServices services_;
+};
+
 class SolveQuery : public engine::Behaviour {
  public:
   void run(engine::BehaviourContext& context) override;

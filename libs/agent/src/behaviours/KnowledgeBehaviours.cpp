@@ -12,6 +12,7 @@ void registerKnowledgeBehaviours(engine::ImplementationRegistry& registry,
   registry.addBehaviour("Tell", [services] { return std::make_unique<Tell>(services); });
   registry.addBehaviour("WaitForAnswer", [] { return std::make_unique<WaitForAnswer>(); });
   registry.addBehaviour("SolveQuery", [] { return std::make_unique<SolveQuery>(); });
+  registry.addBehaviour("Publish", [services] { return std::make_unique<Publish>(services); });
 }
 
 void PendingReplies::add(std::function<Delivery()> ready) {

@@ -8,6 +8,7 @@ usage: team_failover.py KNOWTEAM LIBTIDYUP EXAMPLE_FOLDER   (examples/teams/tidy
 import os
 import sys
 
+sys.dont_write_bytecode = True  # nothing written into the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import teamharness as th  # noqa: E402
 
@@ -40,7 +41,7 @@ def scenario(team):
     team.wait_allocation(f"allocation of three after {victim} rejoined", names,
                          extra=lambda n, s: n != victim or s.get("taught", 0) >= 1)
     # The lesson is the one it was taught.
-    team.wait_for(f"{victim} to report its lesson", lambda: team.agents[victim].state["taught"] >= 1)
+    team.knows(victim, LESSON)
 
     # Everyone stops cleanly.
     for n in names:

@@ -8,6 +8,7 @@ usage: team_sigint.py KNOWTEAM LIBTIDYUP EXAMPLE_FOLDER   (examples/teams/tidyup
 import os
 import sys
 
+sys.dont_write_bytecode = True  # nothing written into the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import teamharness as th  # noqa: E402
 
@@ -40,6 +41,8 @@ def scenario(team):
             raise th.TestFailure(f"{n} restarted without its taught inform: {line}")
     team.wait_allocation("allocation of three after the restart", names,
                          extra=lambda n, s: s.get("taught", 0) >= 1)
+    for n in names:
+        team.knows(n, LESSONS[n])
 
     for n in names:
         team.interrupt(n)

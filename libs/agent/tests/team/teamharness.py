@@ -307,11 +307,14 @@ worldModel:
             collided = [a for a in started if not a.alive() and self._bind_collision(a)]
             for a in started:
                 a.kill()
-            if not collided or not fresh:
+            if not collided:
                 raise TestFailure("an agent exited at its start:\n" +
                                   "\n".join(a.describe() for a in started if not a.alive()))
             log(f"port collision at attempt {attempt} ({', '.join(a.name for a in collided)}); "
-                "new ports")
+                + ("new ports" if fresh else "waiting for the ports"))
+            if not fresh:
+                self.wait_for("the agents' ports to be free",
+                              lambda: all(self._ports_free(n) for n in ROBOTS), check=())
         raise TestFailure(f"no free ports after {attempts} attempts")
 
     def restart(self, name, attempts=5):
@@ -378,21 +381,37 @@ worldModel:
         return [name for name, a in self.agents.items() if a.alive()]
 
     # -- teaching --------------------------------------------------------------------------
-    def teach(self, name, text):
-        """alice teaches `name` an Inform with the real CLI (`knowteam teach`)."""
+    def _teach(self, name, act, text):
         address = self.addresses[name]
         command = [self.knowteam, "teach", "--identity", "keys/alice.id",
                    "--to", f"keys/{name}.pub", "--inbox", address["inbox"],
-                   "--outbox", address["outbox"], "--timeout", str(int(DEADLINE)), "inform", text]
+                   "--outbox", address["outbox"], "--timeout", str(int(DEADLINE)), act, text]
         try:
             r = subprocess.run(command, cwd=self.folder, stdin=subprocess.DEVNULL,
                                capture_output=True, text=True, timeout=2 * DEADLINE + 30)
         except subprocess.TimeoutExpired:
-            raise TestFailure(f"knowteam teach {name} did not end")
-        if r.returncode != 0 or "accepted" not in r.stdout:
-            raise TestFailure(f"knowteam teach {name} inform {text!r}: exit {r.returncode}\n"
+            raise TestFailure(f"knowteam teach {name} {act} {text!r} did not end")
+        if r.returncode != 0:
+            raise TestFailure(f"knowteam teach {name} {act} {text!r}: exit {r.returncode}\n"
                               f"stdout: {r.stdout}\nstderr: {r.stderr}")
-        log(f"taught {name} {text!r}: {r.stdout.strip()}")
+        return r.stdout
+
+    def teach(self, name, text):
+        """alice teaches `name` an Inform with the real CLI (`knowteam teach`)."""
+        out = self._teach(name, "inform", text)
+        if "accepted" not in out:
+            raise TestFailure(f"{name} did not accept {text!r}: {out}")
+        log(f"taught {name} {text!r}: {out.strip()}")
+
+    def knows(self, name, fact):
+        """alice asks `name` (a Query with `knowteam teach`) whether `fact` (an atom, e.g.
+        `belongs(cup1, kitchen).`) holds in all its models; TestFailure if not."""
+        atom = fact.strip().rstrip(".").replace(" ", "")
+        out = self._teach(name, "query", atom)
+        known = [line for line in out.splitlines() if line.startswith("in all models:")]
+        if not known or atom not in known[0].replace(" ", ""):
+            raise TestFailure(f"{name} does not know {atom}: {out}")
+        log(f"{name} knows {atom}")
 
     # -- waiting ---------------------------------------------------------------------------
     def wait_for(self, what, predicate, deadline=DEADLINE, check=None):

@@ -2,10 +2,13 @@
 
 #include "knowteam/core/Error.hpp"
 #include "knowteam/net/EngineMessageCodec.hpp"
+#include "knowteam/net/schemas/TopicMessage.capnp.h"
 
 namespace knowteam::net {
 
 namespace {
+
+constexpr std::string_view kTopicPrefix = "topic/";
 
 PublisherOptions publisherOptions(const NetworkTeamChannelOptions& o) {
   PublisherOptions p;
@@ -46,6 +49,13 @@ NetworkTeamChannel::NetworkTeamChannel(Context& context, NetworkTeamChannelOptio
       deliver(info, reader);
     });
   }
+  for (const auto& topic : options_.topics) {
+    subscriber_.subscribe(std::string(kTopicPrefix) + topic);
+  }
+  subscriber_.onSchema(capnp::typeId<schema::TopicMessage>(),
+                       [this](const MessageInfo& info, capnp::MessageReader& reader) {
+                         deliverTopic(info, reader);
+                       });
   subscriber_.start();
 }
 
@@ -70,6 +80,39 @@ void NetworkTeamChannel::send(const engine::TeamMessage& message) {
 void NetworkTeamChannel::setReceiver(Receiver receiver) {
   std::lock_guard lock(receiverMutex_);
   receiver_ = std::move(receiver);
+}
+
+void NetworkTeamChannel::publishTopic(const std::string& topic, AgentId sender,
+                                      const std::string& payload) {
+  capnp::MallocMessageBuilder builder;
+  auto message = builder.initRoot<schema::TopicMessage>();
+  message.setSender(sender.value());
+  message.setPayload(payload);
+  publisher_.publish<schema::TopicMessage>(std::string(kTopicPrefix) + topic, builder);
+}
+
+void NetworkTeamChannel::setTopicReceiver(TopicReceiver receiver) {
+  std::lock_guard lock(receiverMutex_);
+  topicReceiver_ = std::move(receiver);
+}
+
+void NetworkTeamChannel::deliverTopic(const MessageInfo& info, capnp::MessageReader& reader) {
+  std::string topic, payload;
+  AgentId sender;
+  try {
+    const auto message = reader.getRoot<schema::TopicMessage>();
+    topic = std::string(info.topic).substr(kTopicPrefix.size());
+    sender = AgentId(message.getSender());
+    payload = message.getPayload().cStr();
+  } catch (const kj::Exception& e) {
+    options_.logger.warn("dropping a malformed topic message on {}: {}", info.topic,
+                         e.getDescription().cStr());
+    return;
+  }
+  std::lock_guard lock(receiverMutex_);
+  if (topicReceiver_) {
+    topicReceiver_(topic, sender, payload);
+  }
 }
 
 void NetworkTeamChannel::deliver(const MessageInfo& info, capnp::MessageReader& reader) {

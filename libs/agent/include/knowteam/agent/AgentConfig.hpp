@@ -36,6 +36,9 @@ struct NetworkConfig {
   std::vector<std::string> bind;    // where this agent's publisher listens (tcp://, ipc://)
   std::vector<std::string> peers;   // teammates' publishers
   std::vector<std::string> groups;  // multicast groups (epgm://, norm://)
+  // Topics of teammates' Publish this agent receives, each into the world-model buffer of the
+  // same name (which the world model must have).
+  std::vector<std::string> topics;
   Duration agentTimeout = std::chrono::seconds(1);        // a silent teammate is dropped
   Duration announcePeriod = std::chrono::milliseconds(250);
 };

@@ -30,6 +30,8 @@ struct KnowledgeServices {
   const dialogue::Directory* peers = nullptr;
   engine::Blackboard* world = nullptr;
   PendingReplies* replies = nullptr;  // replies of Tell with wait: false
+  // Publishes JSON text on a topic of the team channel (null: the agent has no team network).
+  std::function<void(const std::string& topic, const std::string& payload)> publish;
 };
 
 // The behaviours the runtime ships (docs/USER_GUIDE.md, "Build your own team"), registered under
@@ -47,6 +49,9 @@ struct KnowledgeServices {
 //                 written to the world blackboard when it arrives
 //   WaitForAnswer key, timeoutSeconds (default: none), world (default true): succeeds once the key
 //                 is on the blackboard
+//   Publish       topic, message (any value) or key (a blackboard key whose value is sent; from
+//                 the world blackboard with world: true): publishes it as JSON on the team
+//                 channel's topic, to the teammates that receive it (network.topics), and succeeds
 //   SolveQuery    solver (a registered solver: asp, csp, simple), variables (a list, or names
 //                 separated by commas), output
 //                 (default "solution"): writes {variable: value} of the engine's query, fails when

@@ -21,6 +21,8 @@ struct NetworkTeamChannelOptions {
   std::vector<std::string> peers;   // teammates' publishers to subscribe to
   std::vector<std::string> groups;  // multicast groups (epgm://, norm://): send and receive
   std::optional<CurveKeyPair> curveTeamKey;
+  // Topics of the agents' own messages (publishTopic) this channel receives.
+  std::vector<std::string> topics;
   Logger logger;
 };
 
@@ -43,11 +45,18 @@ class NetworkTeamChannel final : public engine::TeamChannel {
   const std::vector<std::string>& bound() const { return bound_; }
   // Later teammates: subscribe to one more publisher.
   void addPeer(const std::string& address);
+  // The team's own messages beside the engine's: JSON text on a topic (docs/formats/
+  // net-envelope.md, "Topic messages"), received by the teammates whose options name the topic.
+  using TopicReceiver = std::function<void(const std::string& topic, AgentId sender,
+                                           const std::string& payload)>;
+  void publishTopic(const std::string& topic, AgentId sender, const std::string& payload);
+  void setTopicReceiver(TopicReceiver receiver);
   PublisherCounters sent() const { return publisher_.counters(); }
   SubscriberCounters received() const { return subscriber_.counters(); }
 
  private:
   void deliver(const MessageInfo& info, capnp::MessageReader& reader);
+  void deliverTopic(const MessageInfo& info, capnp::MessageReader& reader);
 
   NetworkTeamChannelOptions options_;
   Publisher publisher_;
@@ -55,6 +64,7 @@ class NetworkTeamChannel final : public engine::TeamChannel {
   std::vector<std::string> bound_;
   std::mutex receiverMutex_;
   Receiver receiver_;
+  TopicReceiver topicReceiver_;
 };
 
 }  // namespace knowteam::net
