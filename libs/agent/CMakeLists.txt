@@ -115,17 +115,39 @@ endif()
 # team processes: the tidy-up team (examples/teams/tidyup) as three `knowteam agent` processes
 # over tcp (tests/team/*.py, Python 3 standard library only; free loopback ports, a temporary
 # folder of their own each, so they may run beside each other and beside other tests).
-if(KNOWTEAM_BUILD_TESTS)
-  find_package(Python3 3.8 COMPONENTS Interpreter)
-  if(Python3_Interpreter_FOUND)
-    foreach(scenario failover sigint)
-      add_test(NAME agent.team_${scenario}
-        COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/tests/team/team_${scenario}.py
-                $<TARGET_FILE:knowteam> $<TARGET_FILE:tidyup>
-                ${CMAKE_SOURCE_DIR}/examples/teams/tidyup)
-      set_tests_properties(agent.team_${scenario} PROPERTIES LABELS agent TIMEOUT 600)
-    endforeach()
-  else()
-    message(STATUS "python3 not found: the agent.team_* tests are not registered")
-  endif()
+# scripts/setup.sh installs python3; without it these tests would silently be missing.
+if(KNOWTEAM_BUILD_TESTS AND KNOWTEAM_BUILD_APPS)
+  find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
+  foreach(scenario failover sigint)
+    add_test(NAME agent.team_${scenario}
+      COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/tests/team/team_${scenario}.py
+              $<TARGET_FILE:knowteam> $<TARGET_FILE:tidyup>
+              ${CMAKE_SOURCE_DIR}/examples/teams/tidyup)
+    set_tests_properties(agent.team_${scenario} PROPERTIES LABELS agent TIMEOUT 600)
+  endforeach()
+endif()
+
+# `knowteam agent` refusing what cannot start: exit 1, the place, nothing started.
+if(KNOWTEAM_BUILD_TESTS AND KNOWTEAM_BUILD_APPS)
+  set(_tidyup ${CMAKE_SOURCE_DIR}/examples/teams/tidyup)
+  set(_configs ${CMAKE_CURRENT_BINARY_DIR}/cli-configs)
+  file(WRITE ${_configs}/misspelt.yaml
+    "identity: ${_tidyup}/keys/alpha.id\ninbox: ipc://${_configs}/in\noutbox: ipc://${_configs}/out\n"
+    "peers: [{identity: ${_tidyup}/keys/alice.pub, role: human}]\nteacher: [alice]\n")
+  file(GENERATE OUTPUT ${_configs}/other-version.yaml CONTENT
+    "identity: ${_tidyup}/keys/alpha.id\nplans: {folders: ${_tidyup}/plans, master: Tidy}\nplugins: [$<TARGET_FILE:fixture_other_version>]\n")
+  file(WRITE ${_configs}/no-plugin.yaml
+    "identity: ${_tidyup}/keys/alpha.id\nplans: {folders: ${_tidyup}/plans, master: Tidy}\n")
+  knowteam_add_cli_test(cli.agent_misspelt_key LABEL agent EXIT 1
+    MATCH "misspelt.yaml:5:1 \\[teacher\\]: unknown key 'teacher' \\(did you mean 'teachers'\\?\\)"
+    COMMAND agent --config ${_configs}/misspelt.yaml)
+  knowteam_add_cli_test(cli.agent_missing_config LABEL agent EXIT 1
+    MATCH "nothere.yaml: cannot open the configuration"
+    COMMAND agent --config ${_configs}/nothere.yaml)
+  knowteam_add_cli_test(cli.agent_plugin_of_another_version LABEL agent EXIT 1
+    MATCH "libfixture_other_version.so: built against KnowTeam 0.0.9.*nobody implements behaviour 'Patrol'.*nobody implements behaviour 'Carry'"
+    COMMAND agent --config ${_configs}/other-version.yaml)
+  knowteam_add_cli_test(cli.agent_missing_implementations LABEL agent EXIT 1
+    MATCH "2 problem\\(s\\).*nobody implements behaviour 'Patrol' \\(20, .*Patrol.beh\\)"
+    COMMAND agent --config ${_configs}/no-plugin.yaml)
 endif()
