@@ -101,6 +101,7 @@ foreach(_agent_bench agent_step agent_startup)
 endforeach()
 if(TARGET knowteam)
   knowteam_add_bench(agent_team agent_team.cpp)
+  target_link_libraries(agent_team PRIVATE knowteam::agent)  # headers of AgentBench.hpp
   target_compile_definitions(agent_team PRIVATE
     KNOWTEAM_TIDYUP_DIR="${CMAKE_SOURCE_DIR}/examples/teams/tidyup"
     KNOWTEAM_TIDYUP_PLUGIN="$<TARGET_FILE:tidyup>" KNOWTEAM_CLI="$<TARGET_FILE:knowteam>")

@@ -11,7 +11,7 @@
 // solves once), the floor. Then the parts of a start, each on its own, and what starting again
 // and again on one journal does to it (without putting it back).
 //   build/bin/bench/agent_startup [OUTDIR] [REPETITIONS] [RESTARTS]
-// REPETITIONS per case (default 25), RESTARTS on one journal (default 30).
+// REPETITIONS per case (default 25), RESTARTS on one journal (default 60).
 #include <dlfcn.h>
 
 #include <clingo.hh>
@@ -156,7 +156,7 @@ void settle() {
 int main(int argc, char** argv) {
   const fs::path outDir = bench::outputDir(argc, argv);
   const int repetitions = argc > 2 ? std::stoi(argv[2]) : 25;
-  const int restarts = argc > 3 ? std::stoi(argv[3]) : 30;
+  const int restarts = argc > 3 ? std::stoi(argv[3]) : 60;
   TempDir dir("knowteam-agent-startup");
   const fs::path pristine = dir.path() / "pristine/alpha.journal";
   const fs::path journal = dir.path() / "state/alpha.journal";
@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
   }
 
   // ---- the parts of a start, each on its own ----------------------------------------------
-  Stats partKb, partPlans, partDlopen, partDlclose, partTrial, partEngine;
+  Stats partKb, partPlans, partDlopen, partDlclose, partTrial, partEngine, partEngineNoSync;
   {
     const auto cfg = agent::loadAgentConfig(config);
     for (int r = 0; r < repetitions; ++r) {
@@ -313,6 +313,19 @@ int main(int argc, char** argv) {
           engine::Engine e(*loaded.model, registry, clock, bareOptions());
           partEngine.ms.push_back(msSince(t));
         }
+        // The same engine on a knowledge base whose journal is not synced: what the fdatasync of
+        // the ASP condition's `extend` record costs.
+        {
+          copyState(pristine, journal.string() + ".nosync");
+          kb::KnowledgeBaseOptions no;
+          no.journal = journal.string() + ".nosync";
+          no.syncJournal = false;
+          kb::KnowledgeBase unsynced(no);
+          auto unsyncedRegistry = bareRegistry(*loaded.model, unsynced);
+          t = SteadyClock::now();
+          engine::Engine e(*loaded.model, unsyncedRegistry, clock, bareOptions());
+          partEngineNoSync.ms.push_back(msSince(t));
+        }
         if (!missing.empty()) {
           std::fprintf(stderr, "missing: %s\n", missing.front().c_str());
           return 1;
@@ -326,19 +339,33 @@ int main(int argc, char** argv) {
   json restartsJson = json::array();
   std::vector<double> restartMs;
   for (int r = 1; r <= restarts; ++r) {
-    const auto t0 = SteadyClock::now();
+      const auto t0 = SteadyClock::now();
     {
       agent::Agent a(agent::loadAgentConfig(config));
       a.step();
       restartMs.push_back(msSince(t0));
       settle();
     }
-    if (r == 1 || r == 10 || r == restarts || r % 10 == 0) {
+    if (r % 10 == 0 || r == restarts) {
+      const std::vector<double> decade(restartMs.end() - std::min<std::size_t>(10, restartMs.size()),
+                                       restartMs.end());
       restartsJson.push_back({{"starts", r},
-                              {"start_ms", restartMs.back()},
+                              {"median_ms_of_last_10", median(decade)},
                               {"journal_records", journalRecords(journal)},
                               {"journal_bytes", fs::file_size(journal)}});
     }
+  }
+  // The knowledge base alone on the journal those starts left, against the pristine one.
+  Stats grownKb;
+  copyState(journal, dir.path() / "grown/alpha.journal");
+  for (int r = 0; r < repetitions; ++r) {
+    fs::create_directories(dir.path() / "grown-copy");
+    copyState(dir.path() / "grown/alpha.journal", dir.path() / "grown-copy/alpha.journal");
+    kb::KnowledgeBaseOptions ko;
+    ko.journal = dir.path() / "grown-copy/alpha.journal";
+    const auto t = SteadyClock::now();
+    kb::KnowledgeBase knowledge(ko);
+    grownKb.ms.push_back(msSince(t));
   }
   const std::size_t recordsAfter = journalRecords(journal);
   const double recordsPerStart =
@@ -374,9 +401,17 @@ int main(int argc, char** argv) {
   row("part: dlclose the plugin, median", partDlclose.median());
   row("part: missingImplementations (trial engine)", partTrial.median());
   row("part: engine::Engine constructor, median", partEngine.median());
+  row("part: Engine constructor, journal not synced", partEngineNoSync.median());
   row("bare engine: Engine constructor alone, median", bareCtor.median());
-  row("start no. " + std::to_string(restarts) + " on one journal", restartMs.back(),
-      "start no. 1 on it", restartMs.front());
+  const auto firstTen = std::vector<double>(
+      restartMs.begin(), restartMs.begin() + std::min<std::size_t>(10, restartMs.size()));
+  const auto lastTen = std::vector<double>(
+      restartMs.end() - std::min<std::size_t>(10, restartMs.size()), restartMs.end());
+  row("starts " + std::to_string(restarts - 9) + "-" + std::to_string(restarts) +
+          " on one journal, median",
+      median(lastTen), "starts 1-10 on it, median", median(firstTen));
+  row("KnowledgeBase on the journal after them, med.", grownKb.median(),
+      "on the first journal, median", partKb.median());
   std::filesystem::create_directories(outDir);
   std::ofstream(outDir / "agent_startup.json")
       << json{{"benchmark", "agent_startup"}, {"unit", "ms"}, {"cases", cases}}.dump(2) << "\n";
@@ -402,7 +437,9 @@ int main(int argc, char** argv) {
                   {"part_dlclose", partDlclose.toJson()},
                   {"part_missing_implementations", partTrial.toJson()},
                   {"part_engine_ctor", partEngine.toJson()},
+                  {"part_engine_ctor_journal_not_synced", partEngineNoSync.toJson()},
                   {"restarts", restartsJson},
+                  {"kb_on_grown_journal", grownKb.toJson()},
                   {"journal_records_per_start", recordsPerStart},
                   {"ratio_bare_engine", total.median() / bareTotal.median()},
                   {"ratio_clingo_floor", total.median() / clingoFloor.median()}};

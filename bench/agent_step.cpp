@@ -17,7 +17,7 @@
 // engine with the same NetworkTeamChannel).
 //   build/bin/bench/agent_step [OUTDIR] [CYCLES] [REPETITIONS]
 // CYCLES per repetition (default 3000, 100 s of simulated time), REPETITIONS per case (default
-// 21). Goal: an agent iteration costs at most 1.2x a bare engine iteration (medians).
+// 101). Goal: an agent iteration costs at most 1.2x a bare engine iteration (medians).
 #include <cstdio>
 #include <functional>
 #include <optional>
@@ -189,7 +189,7 @@ std::string states(engine::Engine& e) {
 int main(int argc, char** argv) {
   const fs::path outDir = bench::outputDir(argc, argv);
   const std::size_t cycles = argc > 2 ? std::stoul(argv[2]) : 3000;
-  const int repetitions = argc > 3 ? std::stoi(argv[3]) : 21;
+  const int repetitions = argc > 3 ? std::stoi(argv[3]) : 101;
   const std::size_t warmUp = 300;
   TempDir dir("knowteam-agent-step");
 
@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
     std::string name;
     std::vector<double> ns;
   };
-  std::vector<Part> parts = {{"clock advance (timers due)", {}},
+  std::vector<Part> parts = {{"(empty timed region: steady_clock cost)", {}},
+                             {"clock advance (timers due)", {}},
                              {"tasks()->next() (takeCommands)", {}},
                              {"worldModel().step()", {}},
                              {"knowledge().changes() (KnowledgeCycle)", {}},
@@ -237,20 +238,22 @@ int main(int argc, char** argv) {
     for (int r = 0; r < repetitions; ++r) {
       for (std::size_t i = 0; i < cycles; ++i) {
         auto t = SteadyClock::now();
-        idle.clock->advance(kPeriod);
         parts[0].ns.push_back(nsSince(t));
         t = SteadyClock::now();
-        const bool task = a.tasks()->next().has_value();
+        idle.clock->advance(kPeriod);
         parts[1].ns.push_back(nsSince(t));
         t = SteadyClock::now();
-        a.worldModel().step();
+        const bool task = a.tasks()->next().has_value();
         parts[2].ns.push_back(nsSince(t));
         t = SteadyClock::now();
-        sink = sink + a.knowledge().changes();
+        a.worldModel().step();
         parts[3].ns.push_back(nsSince(t));
         t = SteadyClock::now();
-        a.engine()->step();
+        sink = sink + a.knowledge().changes();
         parts[4].ns.push_back(nsSince(t));
+        t = SteadyClock::now();
+        a.engine()->step();
+        parts[5].ns.push_back(nsSince(t));
         if (task) {
           std::fprintf(stderr, "a task arrived: the agent is not idle\n");
           return 1;
@@ -288,7 +291,7 @@ int main(int argc, char** argv) {
   json partsJson = json::array();
   for (const auto& p : parts) {
     const double m = median(p.ns);
-    partsSum += p.name.starts_with("clock") ? 0 : m;
+    partsSum += p.name.starts_with("clock") || p.name.starts_with("(empty") ? 0 : m;
     table.add({"part: " + p.name + " (median)", "", m, 0});
     partsJson.push_back({{"part", p.name},
                          {"median_ns", m},

@@ -57,7 +57,7 @@ bool pause(double seconds) {
 }
 
 // Runs a command to its end (identity making); throws when it fails.
-void run(const std::vector<std::string>& argv, const fs::path& log) {
+void runToEnd(const std::vector<std::string>& argv, const fs::path& log) {
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -375,7 +375,7 @@ ModeResult runMode(const fs::path& root, const std::string& mode, std::size_t co
 
 }  // namespace
 
-int run(int argc, char** argv) {
+int runAll(int argc, char** argv) {
   if (argc > 1 && argv[1][0] == '-') {
     std::printf("usage: %s [OUTDIR] [AGENTS] [SECONDS] [MODES]\n", argv[0]);
     return std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ? 0 : 2;
@@ -401,11 +401,11 @@ int run(int argc, char** argv) {
   std::vector<fs::path> identities;
   for (std::size_t k = 0; k < count; ++k) {
     const std::string name = "robot" + std::to_string(k);
-    run({KNOWTEAM_CLI, "identity", "make", name, "--dir", (dir.path() / "keys").string()},
+    runToEnd({KNOWTEAM_CLI, "identity", "make", name, "--dir", (dir.path() / "keys").string()},
         dir.path() / "identity.log");
     identities.push_back(dir.path() / "keys" / (name + ".id"));
   }
-  run({KNOWTEAM_CLI, "identity", "make", "alice", "--dir", (dir.path() / "keys").string()},
+  runToEnd({KNOWTEAM_CLI, "identity", "make", "alice", "--dir", (dir.path() / "keys").string()},
       dir.path() / "identity.log");
   const fs::path alice = dir.path() / "keys/alice.pub";
 
@@ -482,10 +482,10 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-// Every path out of run() unwinds, so the children's destructor stops every agent.
+// Every path out of runAll() unwinds, so the children's destructor stops every agent.
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    return runAll(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "agent_team: %s\n", e.what());
     return 1;

@@ -58,12 +58,20 @@ void AgentParts::assemble(Agent& agent) {
 
 AgentParts::~AgentParts() {
   loop = {};
+  // The receive thread no longer reaches the engine or the world model (torn down before the
+  // channel); once these return, no call of theirs is running.
   if (channel != nullptr) {
-    channel->setReceiver({});  // the receive thread no longer reaches the engine
+    channel->setReceiver({});
+  }
+  if (ownChannel) {
+    ownChannel->setTopicReceiver({});
   }
   if (speech) {
     speech->stop();
   }
+  // The engine's behaviours (plugin code on threads of their own) may write to the world model:
+  // they stop before it goes.
+  engine.reset();
 }
 
 Agent::Agent(AgentConfig config, AgentSeams seams)
