@@ -25,6 +25,7 @@
 #include "knowteam/agent/Agent.hpp"
 #include "knowteam/agent/KnowledgeBehaviours.hpp"
 #include "knowteam/agent/PluginLoader.hpp"
+#include "knowteam/core/RecordFile.hpp"
 #include "knowteam/core/SimulatedClock.hpp"
 #include "knowteam/dialogue/DialogueManager.hpp"
 #include "knowteam/dialogue/GuardedProgram.hpp"
@@ -144,16 +145,9 @@ engine::EngineOptions bareOptions() {
   return o;
 }
 
-// Waits (not measured) until the behaviour threads the first cycle started have run once:
-// destroying an agent while a plugin behaviour runs on its thread can crash (AgentParts destroys
-// the world model before the engine whose behaviour threads use it; docs/BENCHMARKS.md, issue 20).
-void settle() {
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-}
-
 }  // namespace
 
-int main(int argc, char** argv) {
+int runAll(int argc, char** argv) {
   const fs::path outDir = bench::outputDir(argc, argv);
   const int repetitions = argc > 2 ? std::stoi(argv[2]) : 25;
   const int restarts = argc > 3 ? std::stoi(argv[3]) : 60;
@@ -199,7 +193,6 @@ int main(int argc, char** argv) {
     a->step();
     const auto t3 = SteadyClock::now();
     lessonsInForce = a->knowledge().lessons().size();
-    settle();
     const auto t4 = SteadyClock::now();
     a.reset();
     const double downMs = msSince(t4);
@@ -334,6 +327,20 @@ int main(int argc, char** argv) {
     }
   }
 
+  // One synced record of the size of the ASP condition's `extend` record, in the same folder: what
+  // each of the records a start and a stop append costs in fdatasync.
+  Stats syncedRecord;
+  {
+    const fs::path file = dir.path() / "state/sync-probe";
+    RecordFile probe(file, "probe 1", RecordFileContents{}, true);
+    const std::string payload(250, 'x');
+    for (int r = 0; r < 4 * repetitions; ++r) {
+      const auto t = SteadyClock::now();
+      probe.append(payload);
+      syncedRecord.ms.push_back(msSince(t));
+    }
+  }
+
   // ---- starting again and again on one journal, without putting it back ---------------------
   copyState(pristine, journal);
   json restartsJson = json::array();
@@ -344,8 +351,7 @@ int main(int argc, char** argv) {
       agent::Agent a(agent::loadAgentConfig(config));
       a.step();
       restartMs.push_back(msSince(t0));
-      settle();
-    }
+      }
     if (r % 10 == 0 || r == restarts) {
       const std::vector<double> decade(restartMs.end() - std::min<std::size_t>(10, restartMs.size()),
                                        restartMs.end());
@@ -357,6 +363,7 @@ int main(int argc, char** argv) {
   }
   // The knowledge base alone on the journal those starts left, against the pristine one.
   Stats grownKb;
+  fs::create_directories(dir.path() / "grown");
   copyState(journal, dir.path() / "grown/alpha.journal");
   for (int r = 0; r < repetitions; ++r) {
     fs::create_directories(dir.path() / "grown-copy");
@@ -403,6 +410,8 @@ int main(int argc, char** argv) {
   row("part: engine::Engine constructor, median", partEngine.median());
   row("part: Engine constructor, journal not synced", partEngineNoSync.median());
   row("bare engine: Engine constructor alone, median", bareCtor.median());
+  row("one synced 250-byte journal record, median", syncedRecord.median());
+  row("one synced 250-byte journal record, p99", syncedRecord.p99());
   const auto firstTen = std::vector<double>(
       restartMs.begin(), restartMs.begin() + std::min<std::size_t>(10, restartMs.size()));
   const auto lastTen = std::vector<double>(
@@ -438,6 +447,7 @@ int main(int argc, char** argv) {
                   {"part_missing_implementations", partTrial.toJson()},
                   {"part_engine_ctor", partEngine.toJson()},
                   {"part_engine_ctor_journal_not_synced", partEngineNoSync.toJson()},
+                  {"synced_record", syncedRecord.toJson()},
                   {"restarts", restartsJson},
                   {"kb_on_grown_journal", grownKb.toJson()},
                   {"journal_records_per_start", recordsPerStart},
@@ -446,4 +456,14 @@ int main(int argc, char** argv) {
   std::ofstream(outDir / "agent_startup.details.json") << details.dump(2) << "\n";
   std::printf("details written to %s\n", (outDir / "agent_startup.details.json").c_str());
   return 0;
+}
+
+// Every path out of runAll() unwinds, so the temporary folder is removed.
+int main(int argc, char** argv) {
+  try {
+    return runAll(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "agent_startup: %s\n", e.what());
+    return 1;
+  }
 }

@@ -12,9 +12,9 @@
 // (each the mean of N iterations) and over single iterations, and the ratio agent / engine.
 // Then the parts of the agent's cycle, each timed on its own inside a replica of the cycle
 // (libs/agent/src/AgentCycle.cpp: tasks, world model, knowledge-base check, engine), and two
-// cases that are not idle: the plugin's own behaviours (Patrol feeds the world model at 2 Hz,
-// so externals change and the knowledge base solves), and the team channel bound (against a bare
-// engine with the same NetworkTeamChannel).
+// cases that are not idle: the plugin's own behaviours (Patrol feeds the world model at 2 Hz; the
+// externals it sets change only in the first seconds, which the warm-up covers), and the team
+// channel bound (against a bare engine with the same NetworkTeamChannel).
 //   build/bin/bench/agent_step [OUTDIR] [CYCLES] [REPETITIONS]
 // CYCLES per repetition (default 3000, 100 s of simulated time), REPETITIONS per case (default
 // 101). Goal: an agent iteration costs at most 1.2x a bare engine iteration (medians).
@@ -186,7 +186,7 @@ std::string states(engine::Engine& e) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int runAll(int argc, char** argv) {
   const fs::path outDir = bench::outputDir(argc, argv);
   const std::size_t cycles = argc > 2 ? std::stoul(argv[2]) : 3000;
   const int repetitions = argc > 3 ? std::stoi(argv[3]) : 101;
@@ -327,4 +327,14 @@ int main(int argc, char** argv) {
   std::ofstream(outDir / "agent_step.details.json") << details.dump(2) << "\n";
   std::printf("details written to %s\n", (outDir / "agent_step.details.json").c_str());
   return 0;
+}
+
+// Every path out of runAll() unwinds, so the temporary folder is removed.
+int main(int argc, char** argv) {
+  try {
+    return runAll(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "agent_step: %s\n", e.what());
+    return 1;
+  }
 }

@@ -154,6 +154,11 @@ if(KNOWTEAM_BUILD_TESTS)
   add_test(NAME cli.team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/team.sh $<TARGET_FILE:knowteam>
     ${CMAKE_SOURCE_DIR}/examples/plans/team)
   set_tests_properties(cli.team PROPERTIES LABELS net TIMEOUT 60)
+  # the user guide's "Build your own team": its marked blocks run as written (tests/own-team.sh),
+  # from an empty folder to a three-agent team with its plugin built against this build folder.
+  add_test(NAME cli.own_team COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/own-team.sh
+    $<TARGET_FILE:knowteam> ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli.own_team PROPERTIES LABELS agent TIMEOUT 1200)
 
   # The crash test of teaching (issue 19): a fault injector, LD_PRELOAD'ed into the real
   # `knowteam agent`, kills it at every durable write of a teaching session; the test restarts

@@ -55,7 +55,7 @@ nlohmann::json commandEntry(const dialogue::QueuedTask& task, const std::string&
 // A task leaves the queue only once it is in the world model: a crash in between hands it on
 // again, with the same number.
 void AgentParts::takeCommands() {
-  if (!tasks) {
+  if (!tasks || tasks->empty()) {
     return;
   }
   auto& commands = worldModel->buffer<nlohmann::json>("commands");

@@ -51,6 +51,7 @@ TaskQueue::TaskQueue(std::filesystem::path file, bool sync) {
   if (contents.payloads.size() > takenOrder_.size() + tasks_.size()) {
     compactLocked();  // tasks taken since the last start: their records go
   }
+  waiting_.store(tasks_.size(), std::memory_order_release);
 }
 
 void TaskQueue::load(const std::filesystem::path& file, const RecordFileContents& contents) {
@@ -127,6 +128,7 @@ std::uint64_t TaskQueue::push(AgentId from, std::uint64_t actId, Task task, Time
   ++next_;
   numbers_[Key{from, actId}] = t.number;
   tasks_.push_back(std::move(t));
+  waiting_.store(tasks_.size(), std::memory_order_release);
   return tasks_.back().number;
 }
 
@@ -150,6 +152,7 @@ void TaskQueue::taken(std::uint64_t number) {
   }
   rememberTaken(Key{it->from, it->actId}, number);
   tasks_.erase(it);
+  waiting_.store(tasks_.size(), std::memory_order_release);
 }
 
 std::optional<QueuedTask> TaskQueue::tryPop() {

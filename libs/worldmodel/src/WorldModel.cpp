@@ -1,7 +1,9 @@
 #include "knowteam/worldmodel/WorldModel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <deque>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <queue>
@@ -413,6 +415,35 @@ struct WorldModel::Graph final : detail::NodeHost {
 
   mutable std::mutex listenerMutex;
   std::shared_ptr<const std::function<void(const std::string&)>> listener;
+
+  // The idle fast path of step(): additions to any buffer so far, the count a full step began
+  // with, and until when (clock ns) no rate, wake-up or first run is due. While both hold, a step
+  // has nothing to do and returns after two atomic loads and the clock.
+  std::atomic<std::uint64_t> additions{0};
+  std::atomic<std::uint64_t> stepAdditions{~std::uint64_t{0}};
+  std::atomic<std::int64_t> quietUntil{std::numeric_limits<std::int64_t>::min()};
+  std::vector<std::size_t> stepOrder;  // the order a step runs, reused (no allocation a step)
+
+  // After a full step: the earliest time a node is due without new input.
+  std::int64_t nextDueWithoutInput(TimePoint now) const {
+    std::int64_t next = std::numeric_limits<std::int64_t>::max();
+    const auto consider = [&](TimePoint t) { next = std::min(next, t.time_since_epoch().count()); };
+    for (const auto& slot : slots) {
+      const auto kind = slot.spec.trigger.kind();
+      if (kind == Trigger::Kind::OnDemand) {
+        continue;
+      }
+      if (slot.wakeAt) {
+        consider(*slot.wakeAt);
+      }
+      if (kind == Trigger::Kind::Rate) {
+        consider(slot.rateDue ? *slot.rateDue : now);
+      } else if (hasNewInput(slot)) {
+        consider(now);
+      }
+    }
+    return next;
+  }
 };
 
 WorldModel::WorldModel(Clock& clock, Sinks sinks, Logger log)
@@ -472,6 +503,7 @@ void WorldModel::setInputListener(std::function<void(const std::string& buffer)>
 }
 
 void WorldModel::bufferAdded(const BufferBase& buffer) {
+  graph_->additions.fetch_add(1, std::memory_order_acq_rel);
   std::shared_ptr<const std::function<void(const std::string&)>> listener;
   {
     std::lock_guard lock(graph_->listenerMutex);
@@ -491,19 +523,32 @@ void WorldModel::addNode(NodeSpec spec, std::unique_ptr<Node> node) {
   slot.spec = std::move(spec);
   slot.node = std::move(node);
   graph_->insert(std::move(slot));
+  graph_->quietUntil.store(std::numeric_limits<std::int64_t>::min(), std::memory_order_release);
 }
 
 void WorldModel::step() {
-  std::lock_guard lock(graph_->runMutex);
   Graph& g = *graph_;
-  const TimePoint now = g.activeNow ? *g.activeNow : clock_.now();
-  Graph::Activation activation(g, now);
-  const auto order = g.order;  // a node might add nodes; this step runs those it began with
-  for (const std::size_t i : order) {
-    if (g.due(g.slots[i], now)) {
-      g.runNode(i, now);
+  const std::uint64_t additions = g.additions.load(std::memory_order_acquire);
+  if (additions == g.stepAdditions.load(std::memory_order_acquire)) {
+    const std::int64_t quiet = g.quietUntil.load(std::memory_order_acquire);
+    if (quiet == std::numeric_limits<std::int64_t>::max() ||
+        clock_.now().time_since_epoch().count() < quiet) {
+      return;  // no buffer changed and nothing is due: the idle cycle of an agent
     }
   }
+  std::lock_guard lock(g.runMutex);
+  const TimePoint now = g.activeNow ? *g.activeNow : clock_.now();
+  {
+    Graph::Activation activation(g, now);
+    g.stepOrder = g.order;  // a node might add nodes; this step runs those it began with
+    for (const std::size_t i : g.stepOrder) {
+      if (g.due(g.slots[i], now)) {
+        g.runNode(i, now);
+      }
+    }
+  }
+  g.stepAdditions.store(additions, std::memory_order_release);
+  g.quietUntil.store(g.nextDueWithoutInput(now), std::memory_order_release);
 }
 
 void WorldModel::refresh(const std::string& buffer) {

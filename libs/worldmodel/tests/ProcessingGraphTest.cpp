@@ -378,3 +378,33 @@ TEST_F(Graph, ReadsFromAnotherThreadWhileSteppingRunOneNodeAtATime) {
   EXPECT_FALSE(overlapped.load());
   EXPECT_EQ(model.statistics("sum").errors, 0u);
 }
+
+// The idle fast path of step() must not swallow what arrives between steps: an add from another
+// thread, a node added later, a wake-up, the next rate period.
+TEST_F(Graph, IdleStepsRunNothingAndTheStepAfterAnyChangeRunsWhatIsDue) {
+  auto& in = model.addBuffer<int>("in", 4, 0s);
+  model.addBuffer<int>("out", 4, 0s);
+  int readerRuns = 0, rateRuns = 0;
+  model.addNode({"reader", {"in"}, {}, Trigger::newInput()},
+                node([&](NodeContext&) { ++readerRuns; }));
+  model.step();
+  for (int i = 0; i < 5; ++i) {
+    model.step();
+  }
+  EXPECT_EQ(readerRuns, 0);
+  std::thread writer([&] { in.add(1); });
+  writer.join();
+  model.step();
+  EXPECT_EQ(readerRuns, 1);
+  model.step();
+  EXPECT_EQ(readerRuns, 1);
+  model.addNode({"ticker", {}, {"out"}, Trigger::rate(10)},
+                node([&](NodeContext&) { ++rateRuns; }));
+  model.step();  // a node added after idle steps runs at the next step
+  EXPECT_EQ(rateRuns, 1);
+  model.step();
+  EXPECT_EQ(rateRuns, 1);
+  clock.advance(100ms);
+  model.step();
+  EXPECT_EQ(rateRuns, 2);
+}

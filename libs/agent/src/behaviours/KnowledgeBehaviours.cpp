@@ -18,9 +18,13 @@ void registerKnowledgeBehaviours(engine::ImplementationRegistry& registry,
 void PendingReplies::add(std::function<Delivery()> ready) {
   std::lock_guard lock(mutex_);
   pending_.push_back(std::move(ready));
+  count_.store(pending_.size(), std::memory_order_release);
 }
 
 std::size_t PendingReplies::deliver(engine::Blackboard& world) {
+  if (count_.load(std::memory_order_acquire) == 0) {
+    return 0;
+  }
   std::vector<Delivery> due;
   {
     std::lock_guard lock(mutex_);
@@ -32,6 +36,7 @@ std::size_t PendingReplies::deliver(engine::Blackboard& world) {
         ++it;
       }
     }
+    count_.store(pending_.size(), std::memory_order_release);
   }
   for (auto& d : due) {
     d(world);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -72,6 +73,7 @@ class PendingReplies {
  private:
   mutable std::mutex mutex_;
   std::vector<std::function<Delivery()>> pending_;
+  std::atomic<std::size_t> count_{0};  // pending_.size(): deliver() is one load when idle
 };
 
 }  // namespace knowteam::agent

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
@@ -42,6 +43,8 @@ class TaskQueue {
   // next() and taken() in one, for consumers that cannot lose a task on the way.
   std::optional<QueuedTask> tryPop();
   std::size_t size() const;
+  // No task waits: one atomic load, no lock (an agent asks this every cycle).
+  bool empty() const { return waiting_.load(std::memory_order_acquire) == 0; }
   // What was wrong with the file when it was opened (docs/formats/record-file.md), if anything.
   const std::optional<std::string>& damage() const { return damage_; }
 
@@ -57,6 +60,7 @@ class TaskQueue {
 
   mutable std::mutex mutex_;
   std::deque<QueuedTask> tasks_;
+  std::atomic<std::size_t> waiting_{0};  // tasks_.size(), set under mutex_ after each change
   std::map<Key, std::uint64_t> numbers_;  // every Command queued or remembered taken
   std::deque<Key> takenOrder_;
   std::uint64_t next_ = 1;
