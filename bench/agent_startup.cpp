@@ -18,7 +18,6 @@
 
 #include <cstdio>
 #include <sstream>
-#include <thread>
 
 #include "AgentBench.hpp"
 #include "BenchTable.hpp"

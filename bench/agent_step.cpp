@@ -11,7 +11,7 @@
 // configured, nothing arriving. Reported: ns per iteration, median and p99 over repetitions
 // (each the mean of N iterations) and over single iterations, and the ratio agent / engine.
 // Then the parts of the agent's cycle, each timed on its own inside a replica of the cycle
-// (libs/agent/src/AgentCycle.cpp: tasks, world model, knowledge-base check, engine), and two
+// (libs/agent/src/AgentCycle.cpp: task queue, world model, knowledge-base check, engine), and two
 // cases that are not idle: the plugin's own behaviours (Patrol feeds the world model at 2 Hz; the
 // externals it sets change only in the first seconds, which the warm-up covers), and the team
 // channel bound (against a bare engine with the same NetworkTeamChannel).
@@ -228,7 +228,7 @@ int runAll(int argc, char** argv) {
   };
   std::vector<Part> parts = {{"(empty timed region: steady_clock cost)", {}},
                              {"clock advance (timers due)", {}},
-                             {"tasks()->next() (takeCommands)", {}},
+                             {"tasks()->empty() (takeCommands)", {}},
                              {"worldModel().step()", {}},
                              {"knowledge().changes() (KnowledgeCycle)", {}},
                              {"engine()->step()", {}}};
@@ -243,7 +243,7 @@ int runAll(int argc, char** argv) {
         idle.clock->advance(kPeriod);
         parts[1].ns.push_back(nsSince(t));
         t = SteadyClock::now();
-        const bool task = a.tasks()->next().has_value();
+        const bool task = !a.tasks()->empty();
         parts[2].ns.push_back(nsSince(t));
         t = SteadyClock::now();
         a.worldModel().step();
@@ -287,19 +287,21 @@ int runAll(int argc, char** argv) {
 
   bench::Table table("agent_step");
   addPair(table, "agent idle, Agent::step", agentIdle, "bare Engine::step", engineBare);
+  // Each timed region holds one steady_clock::now() pair: the sum is of the parts less that cost.
+  const double clockCost = median(parts[0].ns);
   double partsSum = 0;
   json partsJson = json::array();
   for (const auto& p : parts) {
     const double m = median(p.ns);
-    partsSum += p.name.starts_with("clock") || p.name.starts_with("(empty") ? 0 : m;
+    partsSum += p.name.starts_with("clock") || p.name.starts_with("(empty") ? 0 : m - clockCost;
     table.add({"part: " + p.name + " (median)", "", m, 0});
     partsJson.push_back({{"part", p.name},
                          {"median_ns", m},
                          {"mean_ns", mean(p.ns)},
                          {"p99_ns", percentile(p.ns, 0.99)}});
   }
-  table.add({"parts summed (without the clock), median", "agent idle, median of iter.", partsSum,
-             agentIdle.iterationMedian()});
+  table.add({"parts summed, less now() each (median)", "agent idle iter. less now()", partsSum,
+             agentIdle.iterationMedian() - clockCost});
   addPair(table, "agent, the plugin's Patrol/Carry", agentBusy, "bare Engine::step (stand-ins)",
           engineBare);
   addPair(table, "agent idle + team channel bound", agentTeam, "bare Engine::step + channel",

@@ -13,6 +13,7 @@ knowteam_add_library(studio
     src/StudioServer.cpp
     src/WumpusView.cpp
   DEPS knowteam::core knowteam::engine knowteam::net knowteam::commonsense knowteam::dialogue
+       knowteam::agent
        knowteam::servicerobots
        knowteam::wumpus nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::httplib Threads::Threads)

@@ -52,7 +52,7 @@ cleanup() {
     for _ in $(seq 100); do kill -0 "$launcher" 2>/dev/null || break; sleep 0.1; done
     kill -KILL "$launcher" 2>/dev/null  # its agents die with it (PR_SET_PDEATHSIG)
   fi
-  exec 7>&- 2>/dev/null  # the shell reads the end of its input and exits
+  exec 7>&-  # the shell reads the end of its input and exits
   if [[ -n $terminal ]]; then
     for _ in $(seq 50); do kill -0 "$terminal" 2>/dev/null || break; sleep 0.1; done
     kill -KILL -- "-$terminal" 2>/dev/null
@@ -80,9 +80,10 @@ fail() { log "FAIL: $*"; exit 1; }
 # One step a record in $work/steps: `@@step KIND ARGUMENTS`, the block's lines, `@@end`.
 awk -v chapter="## $chapter" '
   $0 == chapter { inside = 1; next }
-  inside && /^## / { inside = 0 }
   !inside { next }
   fence { if ($0 ~ /^```/) { print "@@end"; fence = 0 } else print; next }
+  other { if ($0 ~ /^```/) other = 0; next }
+  /^## / { inside = 0; next }
   /^<!-- own-team: .* -->$/ {
     if (mark != "") { print "mark without a block: " mark > "/dev/stderr"; exit 3 }
     mark = $0; sub(/^<!-- own-team: /, "", mark); sub(/ -->$/, "", mark)
@@ -91,6 +92,7 @@ awk -v chapter="## $chapter" '
   }
   mark != "" && /^```/ { print "@@step " mark; fence = 1; mark = ""; next }
   mark != "" && /[^ ]/ { print "mark without a block: " mark > "/dev/stderr"; exit 3 }
+  /^```/ { other = 1 }
   END { if (fence) { print "unterminated block" > "/dev/stderr"; exit 3 } }
 ' "$guide" >"$work/steps" || fail "cannot read the chapter's script from $guide"
 steps=$(grep -c '^@@step ' "$work/steps")
@@ -102,7 +104,7 @@ mapfile -t ports < <(grep -oE '127\.0\.0\.1:[0-9]{4,5}' "$work/steps" | cut -d: 
 for port in "${ports[@]}"; do
   if port_taken "$port"; then
     for _ in $(seq 200); do
-      candidate=$((20000 + RANDOM % 40000))
+      candidate=$((20000 + RANDOM % 12000))  # below the ephemeral ports (32768 on)
       grep -q "127\.0\.0\.1:$candidate\b" "$work/steps" || port_taken "$candidate" || break
     done
     log "port $port is taken: using $candidate"
@@ -238,7 +240,7 @@ launch_command() {
   launcher=$result
   [[ $launcher =~ ^[0-9]+$ ]] || fail "no launcher pid: '$launcher'"
   wait_for_log "$2" "'$1'"
-  log "the team is up ($((SECONDS - started)) s)"
+  log "the team is up, $((SECONDS - started)) s into the test"
 }
 
 # --- the chapter, step by step ---------------------------------------------------------------

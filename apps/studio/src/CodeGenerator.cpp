@@ -1,5 +1,7 @@
 #include "knowteam/studio/CodeGenerator.hpp"
 
+#include "knowteam/agent/KnowledgeBehaviours.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cctype>
@@ -319,8 +321,18 @@ void emitFormalisms(const std::vector<TextConstraint>& texts, bool cppConstraint
 
 CodegenReport CodeGenerator::generate(const engine::model::Model& model,
                                       const fs::path& out) const {
+  return generateUnits(model, out, false);
+}
+
+CodegenReport CodeGenerator::generateUnits(const engine::model::Model& model, const fs::path& out,
+                                           bool forAgent) const {
   const std::string& ns = options_.nameSpace;
-  const auto standard = engine::ImplementationRegistry::withStandardLibrary();
+  // What is there without generated code: the engine's standard library, and in an agent the
+  // runtime's knowledge behaviours (AskKnowledge, Tell, ...), which stubs would replace.
+  auto standard = engine::ImplementationRegistry::withStandardLibrary();
+  if (forAgent) {
+    agent::registerKnowledgeBehaviours(standard, {});
+  }
   std::vector<Unit> units;
   std::map<std::string, std::set<std::string>> taken;  // kind -> class names
   auto add = [&](Unit u, const std::string& baseName) {
@@ -681,7 +693,7 @@ CodegenReport CodeGenerator::generatePlugin(const engine::model::Model& model, c
     throw InputError("plugin name '" + project.name +
                      "' must start with a letter and hold only letters, digits, '_' and '-'");
   }
-  CodegenReport report = generate(model, out);
+  CodegenReport report = generateUnits(model, out, true);
   createOnce(out, "CMakeLists.txt", cmakeLists(project), report);
   createOnce(out, "Plugin.cpp", pluginSource(project, options_.nameSpace), report);
   return report;

@@ -474,6 +474,9 @@ std::vector<Operation> KnowledgeBaseCore::liveRecords() const {
   for (auto op : live_.operations()) {
     if (op.kind == Kind::Extend) {
       const auto& q = query(op.id);
+      if (!q.journaled) {
+        continue;  // lives in this process only
+      }
       op.active = q.active;
       op.lifetime = q.remaining;
     }
@@ -486,7 +489,7 @@ std::vector<Operation> KnowledgeBaseCore::liveRecords() const {
     out.push_back(Operation{.kind = Kind::Assign, .symbols = {atom}, .truth = value});
   }
   for (const auto& [id, q] : queries_) {
-    if (!q.extension) {
+    if (!q.extension && q.journaled) {
       out.push_back(Operation{.kind = Kind::RegisterFilter,
                               .symbols = q.templates.templates(),
                               .id = id,

@@ -63,6 +63,7 @@ class KnowledgeBaseCore {
     bool extension = false;
     FilterQuery templates;
     std::optional<std::uint64_t> remaining;  // solves left; nullopt: until unregistered
+    bool journaled = true;                   // Lifetime::journaled
     bool active = true;
     std::string rules;
     std::string origin;

@@ -210,6 +210,7 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
   q.extension = true;
   q.templates = templates;
   q.remaining = lifetime.solves;
+  q.journaled = lifetime.journaled;
   q.active = active;
   q.rules = rules;
   q.origin = origin;
@@ -260,7 +261,9 @@ QueryId KnowledgeBaseCore::doExtend(QueryId id, const std::string& rules,
     ++nextSlot_;
   }
   nextId_ = id + 1;
-  record(op);
+  if (lifetime.journaled) {
+    record(op);
+  }
   return id;
 }
 
@@ -288,7 +291,9 @@ void KnowledgeBaseCore::setQueryActive(QueryId id, bool active) {
                               active ? Clingo::TruthValue::True : Clingo::TruthValue::False);
   }
   q.active = active;
-  record(Operation{.kind = Kind::SetActive, .id = id, .active = active});
+  if (q.journaled) {
+    record(Operation{.kind = Kind::SetActive, .id = id, .active = active});
+  }
 }
 
 // ---- registry --------------------------------------------------------------------------------
@@ -319,13 +324,16 @@ QueryId KnowledgeBaseCore::registerFilter(FilterQuery filter, Lifetime lifetime,
   q.id = id;
   q.templates = std::move(filter);
   q.remaining = lifetime.solves;
+  q.journaled = lifetime.journaled;
   if (callback) {
     q.callbacks.push_back(std::move(callback));
   }
-  record(Operation{.kind = Kind::RegisterFilter,
-                   .symbols = q.templates.templates(),
-                   .id = id,
-                   .lifetime = lifetime.solves});
+  if (lifetime.journaled) {
+    record(Operation{.kind = Kind::RegisterFilter,
+                     .symbols = q.templates.templates(),
+                     .id = id,
+                     .lifetime = lifetime.solves});
+  }
   queries_.emplace(id, std::move(q));
   return id;
 }
@@ -344,6 +352,7 @@ void KnowledgeBaseCore::subscribe(QueryId id, QueryCallback callback) {
 
 void KnowledgeBaseCore::removeQuery(QueryId id) {
   auto& q = query(id);
+  const bool journaled = q.journaled;
   if (q.rewritten) {
     if (!replaying_) {
       control_->release_external(q.rewritten->guard);
@@ -354,7 +363,9 @@ void KnowledgeBaseCore::removeQuery(QueryId id) {
     releasedSlots_.push_back(q.slot);
   }
   queries_.erase(id);
-  record(Operation{.kind = Kind::Unregister, .id = id});
+  if (journaled) {
+    record(Operation{.kind = Kind::Unregister, .id = id});
+  }
   if (replaying_) {
     return;
   }
@@ -411,7 +422,7 @@ void KnowledgeBaseCore::notify(const Snapshot& snapshot) {
     if (q.remaining) {
       *q.remaining = *q.remaining > 0 ? *q.remaining - 1 : 0;
       expired = *q.remaining == 0;
-      if (!expired) {
+      if (!expired && q.journaled) {
         record(Operation{.kind = Kind::Lifetime, .id = id, .lifetime = q.remaining});
       }
     }

@@ -90,6 +90,37 @@ TEST_F(JournalTest, ReplayReproducesTheSameModelsAndQueries) {
   EXPECT_EQ(again.extend("x."), 5u);
 }
 
+// Queries code makes anew at every start (an agent's ASP conditions) are not journaled: a restart,
+// after a crash too, does not bring back a stale copy, and the journal does not grow per start.
+TEST_F(JournalTest, AQueryOfThisProcessIsNeitherJournaledNorBroughtBack) {
+  std::string journal;
+  {
+    KnowledgeBase kb(options());
+    kb.add("base", {}, "cup(c1).");
+    kb.ground("base");
+    journal = journalText();
+    const auto id = kb.extend("held :- cup(c1).", FilterQuery::parse("held"),
+                              Lifetime::ofThisProcess());
+    kb.setQueryActive(id, false);
+    kb.setQueryActive(id, true);
+    kb.registerFilter(FilterQuery::parse("cup(wildcard)"), Lifetime::ofThisProcess());
+    EXPECT_EQ(strings(kb.extensionAnswer(id).inAll), std::vector<std::string>{});
+    kb.solve();
+    EXPECT_EQ(strings(kb.extensionAnswer(id).inAll), (std::vector<std::string>{"held"}));
+    EXPECT_EQ(journalText(), journal);
+    kb.compact();  // a rebuild keeps it (and rewrites the journal without it)
+    kb.solve();
+    EXPECT_EQ(strings(kb.extensionAnswer(id).inAll), (std::vector<std::string>{"held"}));
+    kb.saveJournal(dir_ / "snapshot.journal");
+    KnowledgeBase fromSnapshot;
+    fromSnapshot.loadJournal(dir_ / "snapshot.journal");
+    EXPECT_TRUE(fromSnapshot.registeredQueries().empty());
+  }  // no unregister: as after a crash
+  KnowledgeBase again(options());
+  EXPECT_TRUE(again.registeredQueries().empty());
+  EXPECT_EQ(answerSets(again.solve()), (std::vector<std::string>{"cup(c1)"}));
+}
+
 TEST_F(JournalTest, TornLastRecordIsDetectedReportedAndDropped) {
   {
     KnowledgeBase kb(options());

@@ -37,7 +37,9 @@ AspCondition::AspCondition(kb::KnowledgeBase& kb, std::string body, std::string 
     throw fail("it has no body");
   }
   checkRuleBody(text, origin, fail);
-  query_ = kb_.extend(holdsRule(text), {}, kb::Lifetime::untilUnregistered(), {}, origin);
+  // Registered anew by every process that builds the condition: never journaled, so a crash
+  // leaves no stale copy in the knowledge base's journal.
+  query_ = kb_.extend(holdsRule(text), {}, kb::Lifetime::ofThisProcess(), {}, origin);
 }
 
 AspCondition::~AspCondition() {

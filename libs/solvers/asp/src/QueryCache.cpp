@@ -37,7 +37,7 @@ QueryCache::Lease QueryCache::extend(const std::string& rules, const kb::FilterQ
   Lease lease;
   lease.matches = std::make_shared<QueryMatches>();
   lease.id = kb_.extend(
-      rules, templates, kb::Lifetime::untilUnregistered(),
+      rules, templates, kb::Lifetime::ofThisProcess(),  // never journaled: made anew per process
       [matches = lease.matches](const kb::QueryUpdate& update) { matches->record(update); },
       "ASP query");
   return lease;

@@ -53,6 +53,11 @@ class CodeGenerator {
                                const PluginProject& project) const;
 
  private:
+  // `forAgent`: the code runs in a KnowTeam agent, whose knowledge behaviours (AskKnowledge, Tell,
+  // ...) are there already: no stubs for them.
+  CodegenReport generateUnits(const engine::model::Model& model, const std::filesystem::path& out,
+                              bool forAgent) const;
+
   Options options_;
 };
 

@@ -18,9 +18,14 @@ using QueryId = std::uint64_t;
 // How long a registered query lives: a number of solves, or until it is unregistered.
 struct Lifetime {
   std::optional<std::uint64_t> solves;  // nullopt: until unregistered
+  // false: the query lives in this process only and is never journaled, so a restart (after a
+  // crash too) does not bring it back. For queries that code registers anew at every start (an
+  // agent's ASP conditions, the ASP solver's cache).
+  bool journaled = true;
 
   static Lifetime untilUnregistered() { return {}; }
   static Lifetime forSolves(std::uint64_t n) { return Lifetime{n}; }
+  static Lifetime ofThisProcess() { return Lifetime{std::nullopt, false}; }
 };
 
 // Sent to a query's subscribers after a solve that changed what it matches. The set a query
