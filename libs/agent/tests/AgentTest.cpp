@@ -233,6 +233,26 @@ TEST(Agent, ATaughtLessonIsThereAfterARestartFromTheJournal) {
   EXPECT_TRUE(holds(beta, "belongs(cup1,kitchen)"));
 }
 
+TEST(Agent, RestartsLeaveTheJournalAsItWas) {
+  TempFolder folder;
+  SimulatedClock clock;
+  const auto journal = folder.path() / "beta.journal";
+  std::uintmax_t size = 0;
+  for (int start = 0; start < 3; ++start) {
+    AgentSeams seams;
+    seams.clock = &clock;
+    seams.log = Logger();
+    Agent beta(robotConfig("beta", true, folder.path()), std::move(seams));
+    beta.step();
+    beta.knowledge().solve();
+    if (start == 0) {
+      size = fs::file_size(journal);
+    }
+    // Its ASP condition and the ASP solver's queries live in this process only.
+    EXPECT_EQ(fs::file_size(journal), size) << "start " << start;
+  }
+}
+
 // --- what stops an agent from starting --------------------------------------------------------
 
 // Nothing was bound: the speech-act sockets' ipc files do not exist.
