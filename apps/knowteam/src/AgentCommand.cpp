@@ -1,8 +1,13 @@
 // knowteam agent: one KnowTeam agent (libs/agent) from its configuration, until SIGINT/SIGTERM,
 // or cycle by cycle on standard input (--step).
+#include <poll.h>
+#include <unistd.h>
+
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "AgentConsole.hpp"
@@ -77,22 +82,51 @@ std::string state(agent::Agent& a) {
   return j.dump();
 }
 
+bool stopSignalled(const sigset_t& stopSignals) {
+  const timespec now{0, 0};
+  return sigtimedwait(&stopSignals, nullptr, &now) > 0;
+}
+
+// The next line of standard input; nullopt at its end or on SIGINT/SIGTERM (polled while waiting).
+std::optional<std::string> nextLine(const sigset_t& stopSignals) {
+  for (;;) {
+    if (stopSignalled(stopSignals)) {
+      return std::nullopt;
+    }
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    if (std::cin.rdbuf()->in_avail() > 0 || ::poll(&input, 1, 100) > 0) {
+      std::string line;
+      if (!std::getline(std::cin, line)) {
+        return std::nullopt;
+      }
+      return line;
+    }
+  }
+}
+
 // --step: one command a line: `step [N]` runs N cycles (a simulated clock advances by one period
-// before each), `state` prints the agent as JSON, `quit` (or the end of input) stops.
-void stepMode(agent::Agent& a) {
+// before each), `state` prints the agent as JSON, `quit` (or the end of input, or SIGINT/SIGTERM)
+// stops.
+void stepMode(agent::Agent& a, const sigset_t& stopSignals) {
   const double frequency = a.config().plans ? a.config().plans->frequency : 30.0;
   auto* simulated = dynamic_cast<SimulatedClock*>(&a.clock());
-  std::string line;
-  while (std::getline(std::cin, line)) {
+  while (const auto next = nextLine(stopSignals)) {
+    const std::string& line = *next;
     std::istringstream words(line);
     std::string command;
     words >> command;
     if (command == "step") {
       long n = 1;
-      if (!(words >> n)) {
-        n = 1;
+      std::string count, rest;
+      if (words >> count) {
+        char* end = nullptr;
+        n = std::strtol(count.c_str(), &end, 10);
+        if (*end != '\0' || n < 1 || n > 1'000'000 || (words >> rest)) {
+          say("step takes one number of cycles, 1 to 1000000, not '" + line.substr(5) + "'");
+          continue;
+        }
       }
-      for (long i = 0; i < n && i < 1'000'000; ++i) {
+      for (long i = 0; i < n; ++i) {
         if (simulated != nullptr) {
           simulated->advance(fromSeconds(1.0 / frequency));
         }
@@ -152,7 +186,7 @@ void runAgent(const AgentOptions& o) {
   if (o.step) {
     a.step();  // opens the sockets
     announce(a);
-    stepMode(a);
+    stepMode(a, stopSignals);
   } else {
     a.start();
     announce(a);
