@@ -203,7 +203,7 @@ target_link_libraries(knowteam_launch PUBLIC knowteam::core)
 knowteam_target_options(knowteam_launch)
 target_sources(knowteam PRIVATE src/launch/LaunchCommand.cpp)
 target_link_libraries(knowteam PRIVATE knowteam_launch)
-knowteam_add_test(launch_tests LABEL launch
+knowteam_add_test(launch_tests LABEL agent
   SOURCES
     tests/launch/ChildProcessTest.cpp
     tests/launch/LaunchCommandTest.cpp
