@@ -4,10 +4,7 @@
 // agent_team.cpp): the example team examples/teams/tidyup as the workload, its configuration
 // written into a temporary folder (absolute paths, free or ephemeral ports), stand-ins for the
 // plugin's behaviours, and latency statistics.
-#include <netinet/in.h>
 #include <nlohmann/json.hpp>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,8 +13,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <netinet/in.h>
 #include <stdexcept>
 #include <string>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <vector>
 
 #include "knowteam/agent/Plugin.hpp"

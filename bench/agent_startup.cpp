@@ -12,11 +12,10 @@
 // and again on one journal does to it (without putting it back).
 //   build/bin/bench/agent_startup [OUTDIR] [REPETITIONS] [RESTARTS]
 // REPETITIONS per case (default 25), RESTARTS on one journal (default 60).
-#include <dlfcn.h>
-
 #include <clingo.hh>
 
 #include <cstdio>
+#include <dlfcn.h>
 #include <sstream>
 
 #include "AgentBench.hpp"
@@ -51,9 +50,9 @@ double msSince(SteadyClock::time_point t) {
 }
 
 // What alice taught alpha: where things belong, where one is, a rule.
-const std::vector<std::string> kLessons = {
-    "belongs(cup1, kitchen).", "belongs(cup2, kitchen).", "belongs(book1, office).",
-    "at(book1, hall).", "heavy(book1). twoHands(T) :- heavy(T), thing(T)."};
+const std::vector<std::string> kLessons = {"belongs(cup1, kitchen).", "belongs(cup2, kitchen).",
+                                           "belongs(book1, office).", "at(book1, hall).",
+                                           "heavy(book1). twoHands(T) :- heavy(T), thing(T)."};
 
 struct Taught {
   kb::Lesson lesson;
@@ -110,8 +109,11 @@ struct Stats {
   double median() const { return bench::agentrt::median(ms); }
   double p99() const { return percentile(ms, 0.99); }
   json toJson() const {
-    return {{"samples", ms.size()}, {"median_ms", median()}, {"p99_ms", p99()},
-            {"min_ms", percentile(ms, 0.0)}, {"max_ms", percentile(ms, 1.0)}};
+    return {{"samples", ms.size()},
+            {"median_ms", median()},
+            {"p99_ms", p99()},
+            {"min_ms", percentile(ms, 0.0)},
+            {"max_ms", percentile(ms, 1.0)}};
   }
 };
 
@@ -120,8 +122,8 @@ engine::ImplementationRegistry bareRegistry(const engine::model::Model& model,
                                             kb::KnowledgeBase& knowledge) {
   auto registry = engine::ImplementationRegistry::withStandardLibrary();
   agent::KnowledgeServices services;
-    services.knowledge = &knowledge;
-    agent::registerKnowledgeBehaviours(registry, services);
+  services.knowledge = &knowledge;
+  agent::registerKnowledgeBehaviours(registry, services);
   registerStandIns(registry);
   solvers::asp::registerAspConditions(registry, model, knowledge);
   const auto* holds = registry.findCondition({"AlwaysTrue"});
@@ -345,15 +347,15 @@ int runAll(int argc, char** argv) {
   json restartsJson = json::array();
   std::vector<double> restartMs;
   for (int r = 1; r <= restarts; ++r) {
-      const auto t0 = SteadyClock::now();
+    const auto t0 = SteadyClock::now();
     {
       agent::Agent a(agent::loadAgentConfig(config));
       a.step();
       restartMs.push_back(msSince(t0));
-      }
+    }
     if (r % 10 == 0 || r == restarts) {
-      const std::vector<double> decade(restartMs.end() - std::min<std::size_t>(10, restartMs.size()),
-                                       restartMs.end());
+      const std::vector<double> decade(
+          restartMs.end() - std::min<std::size_t>(10, restartMs.size()), restartMs.end());
       restartsJson.push_back({{"starts", r},
                               {"median_ms_of_last_10", median(decade)},
                               {"journal_records", journalRecords(journal)},
@@ -388,7 +390,10 @@ int runAll(int argc, char** argv) {
       std::printf("%-46s %10.2f %-34s %10.2f %7.2f\n", name.c_str(), ms, peer.c_str(), peerMs,
                   ms / peerMs);
     }
-    cases.push_back({{"name", name}, {"ms", ms}, {"peer", peer}, {"peer_ms", peerMs},
+    cases.push_back({{"name", name},
+                     {"ms", ms},
+                     {"peer", peer},
+                     {"peer_ms", peerMs},
                      {"ratio", peer.empty() ? 0.0 : ms / peerMs}});
   };
   row("agent start (config+Agent+1st cycle), median", total.median(),

@@ -171,8 +171,8 @@ void addPair(bench::Table& table, const std::string& name, const Samples& a,
              const std::string& peer, const Samples& b) {
   table.add({name + ", median of reps", peer + ", median", a.median(), b.median()});
   table.add({name + ", p99 of reps", peer + ", p99", a.p99(), b.p99()});
-  table.add({name + ", p99 of iterations", peer + ", p99 iter.", a.iterationP99(),
-             b.iterationP99()});
+  table.add(
+      {name + ", p99 of iterations", peer + ", p99 iter.", a.iterationP99(), b.iterationP99()});
 }
 
 // Where the engine is in the tree, to check that both run the same thing.
@@ -226,12 +226,10 @@ int runAll(int argc, char** argv) {
     std::string name;
     std::vector<double> ns;
   };
-  std::vector<Part> parts = {{"(empty timed region: steady_clock cost)", {}},
-                             {"clock advance (timers due)", {}},
-                             {"tasks()->empty() (takeCommands)", {}},
-                             {"worldModel().step()", {}},
-                             {"knowledge().changes() (KnowledgeCycle)", {}},
-                             {"engine()->step()", {}}};
+  std::vector<Part> parts = {
+      {"(empty timed region: steady_clock cost)", {}}, {"clock advance (timers due)", {}},
+      {"tasks()->empty() (takeCommands)", {}},         {"worldModel().step()", {}},
+      {"knowledge().changes() (KnowledgeCycle)", {}},  {"engine()->step()", {}}};
   {
     auto& a = *idle.agent;
     volatile std::uint64_t sink = 0;

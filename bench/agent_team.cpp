@@ -13,19 +13,18 @@
 //   build/bin/bench/agent_team [OUTDIR] [AGENTS] [SECONDS] [MODES]
 // AGENTS (default 10), SECONDS measured (default 20), MODES: threads,inline (default both).
 // Goal: the ten agents use less than one core in total.
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <map>
+#include <signal.h>
 #include <sstream>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 
 #include "AgentBench.hpp"
 
@@ -250,16 +249,15 @@ struct ModeResult {
   double machinePercent = 0;  // the whole machine's busy share over the window (all CPUs)
   std::vector<double> cyclesPerSecond;
   std::vector<std::size_t> teamSizes;
-  std::map<std::string, double> byThreadName;  // % of one core, summed over the agents
+  std::map<std::string, double> byThreadName;              // % of one core, summed over the agents
   std::vector<std::pair<double, std::string>> topThreads;  // of all agents' threads
   std::size_t threadsPerAgent = 0;
   std::size_t cleanStops = 0;
   bool allAlive = true;
 };
 
-ModeResult runMode(const fs::path& root, const std::string& mode, std::size_t count,
-                   double seconds, const std::vector<fs::path>& identities,
-                   const fs::path& alice) {
+ModeResult runMode(const fs::path& root, const std::string& mode, std::size_t count, double seconds,
+                   const std::vector<fs::path>& identities, const fs::path& alice) {
   ModeResult result;
   result.mode = mode;
   const fs::path dir = root / mode;
@@ -292,8 +290,8 @@ ModeResult runMode(const fs::path& root, const std::string& mode, std::size_t co
   Children children;
   const auto spawned = SteadyClock::now();
   for (auto& a : agents) {
-    a.pid = children.spawn(
-        {KNOWTEAM_CLI, "agent", "--config", a.config.string(), "--report", "5"}, a.log);
+    a.pid = children.spawn({KNOWTEAM_CLI, "agent", "--config", a.config.string(), "--report", "5"},
+                           a.log);
   }
   // Up: each has printed its announcement (`agent NAME (id ...) listening: ...`).
   for (bool up = false; !up;) {
@@ -334,8 +332,8 @@ ModeResult runMode(const fs::path& root, const std::string& mode, std::size_t co
   }
   const auto m1 = machineTicks();
   result.windowSeconds = std::chrono::duration<double>(SteadyClock::now() - w0).count();
-  result.machinePercent = 100.0 * static_cast<double>(m1.first - m0.first) /
-                          static_cast<double>(m1.second - m0.second);
+  result.machinePercent =
+      100.0 * static_cast<double>(m1.first - m0.first) / static_cast<double>(m1.second - m0.second);
   const double hz = static_cast<double>(::sysconf(_SC_CLK_TCK));
   const auto percent = [&](long long ticks) {
     return 100.0 * static_cast<double>(ticks) / hz / result.windowSeconds;
@@ -391,7 +389,7 @@ int runAll(int argc, char** argv) {
       modes.push_back(m);
     }
   }
-  struct sigaction action{};
+  struct sigaction action {};
   action.sa_handler = onSignal;
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
@@ -402,11 +400,11 @@ int runAll(int argc, char** argv) {
   for (std::size_t k = 0; k < count; ++k) {
     const std::string name = "robot" + std::to_string(k);
     runToEnd({KNOWTEAM_CLI, "identity", "make", name, "--dir", (dir.path() / "keys").string()},
-        dir.path() / "identity.log");
+             dir.path() / "identity.log");
     identities.push_back(dir.path() / "keys" / (name + ".id"));
   }
   runToEnd({KNOWTEAM_CLI, "identity", "make", "alice", "--dir", (dir.path() / "keys").string()},
-      dir.path() / "identity.log");
+           dir.path() / "identity.log");
   const fs::path alice = dir.path() / "keys/alice.pub";
 
   double load1 = 0;
@@ -452,10 +450,10 @@ int runAll(int argc, char** argv) {
                 r.cleanStops, count, r.allAlive ? "yes" : "no");
     const bool met = r.totalPercent < 100.0 && r.allAlive;
     goalMet = goalMet && met;
-    std::printf("goal %-66s %s (%.2f)\n",
-                (r.mode + ": " + std::to_string(count) + " agents at 30 Hz use < 1 core (% core)")
-                    .c_str(),
-                met ? "met" : "NOT MET", r.totalPercent);
+    std::printf(
+        "goal %-66s %s (%.2f)\n",
+        (r.mode + ": " + std::to_string(count) + " agents at 30 Hz use < 1 core (% core)").c_str(),
+        met ? "met" : "NOT MET", r.totalPercent);
     json threads = json::array();
     for (const auto& [p, name] : r.topThreads) {
       threads.push_back({{"thread", name}, {"cpu_percent", p}});

@@ -1,14 +1,13 @@
 // knowteam agent: one KnowTeam agent (libs/agent) from its configuration, until SIGINT/SIGTERM,
 // or cycle by cycle on standard input (--step).
-#include <poll.h>
-#include <unistd.h>
-
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <poll.h>
 #include <sstream>
+#include <unistd.h>
 
 #include "AgentConsole.hpp"
 #include "Commands.hpp"
@@ -174,10 +173,10 @@ void runAgent(const AgentOptions& o) {
     // console ...), on the same sockets as the speech acts.
     console = std::make_unique<AgentConsole>(a.knowledge(), a.name(),
                                              a.config().dialogue->policy.teachers);
-    a.speech()->serveConsole([c = console.get()](const dialogue::SpeechAct& request,
-                                                 const dialogue::Peer& from) {
-      return c->handle(request, from);
-    });
+    a.speech()->serveConsole(
+        [c = console.get()](const dialogue::SpeechAct& request, const dialogue::Peer& from) {
+          return c->handle(request, from);
+        });
   }
   if (o.rules && a.engine() != nullptr) {
     a.engine()->ruleLog().setListener(
@@ -204,13 +203,16 @@ void addAgentCommand(CLI::App& app) {
       "agent",
       "Run a KnowTeam agent (plans, knowledge base, speech acts, world model, team) from its "
       "configuration, until SIGINT/SIGTERM");
-  agent->add_option("--config", o->config, "Agent configuration (YAML or JSON, docs/formats/agent-config.md)")
+  agent
+      ->add_option("--config", o->config,
+                   "Agent configuration (YAML or JSON, docs/formats/agent-config.md)")
       ->required();
   agent->add_flag("--step", o->step,
                   "Run cycle by cycle, as standard input says: step [N] | state | quit");
   agent->add_flag("--rules", o->rules, "Print the engine's rule applications");
-  agent->add_option("--report", o->reportSeconds,
-                    "Print the agent's state as `state JSON` every this many seconds")
+  agent
+      ->add_option("--report", o->reportSeconds,
+                   "Print the agent's state as `state JSON` every this many seconds")
       ->check(CLI::Range(0.01, 3600.0));
   agent->callback([o] { runAgent(*o); });
 }

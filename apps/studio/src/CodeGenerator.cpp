@@ -1,7 +1,5 @@
 #include "knowteam/studio/CodeGenerator.hpp"
 
-#include "knowteam/agent/KnowledgeBehaviours.hpp"
-
 #include <nlohmann/json.hpp>
 
 #include <cctype>
@@ -10,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "knowteam/agent/KnowledgeBehaviours.hpp"
 #include "knowteam/core/Error.hpp"
 #include "knowteam/engine/model/Plan.hpp"
 #include "knowteam/engine/runtime/ImplementationRegistry.hpp"

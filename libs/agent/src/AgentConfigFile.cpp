@@ -32,17 +32,25 @@ const std::vector<std::string> kTopKeys = {
     // the engine, its team channel and world model
     "plans", "network", "worldModel",
     // speech acts (flat, as the first JSON format had them)
-    "inbox", "outbox", "connect", "connectInbox", "peers", "teachers", "sharedPredicates",
-    "actLog", "freshnessWindowSeconds", "clockSkewSeconds", "requestsPerSecond", "requestBurst",
-    "taskLog", "requestBudget",
+    "inbox", "outbox", "connect", "connectInbox", "peers", "teachers", "sharedPredicates", "actLog",
+    "freshnessWindowSeconds", "clockSkewSeconds", "requestsPerSecond", "requestBurst", "taskLog",
+    "requestBudget",
     // commonsense
     "commonsense"};
 
 // The speech-act keys that mean something only with an inbox and an outbox.
-const std::vector<std::string> kDialogueKeys = {
-    "connect", "connectInbox", "peers", "teachers", "sharedPredicates", "actLog",
-    "freshnessWindowSeconds", "clockSkewSeconds", "requestsPerSecond", "requestBurst",
-    "taskLog", "requestBudget"};
+const std::vector<std::string> kDialogueKeys = {"connect",
+                                                "connectInbox",
+                                                "peers",
+                                                "teachers",
+                                                "sharedPredicates",
+                                                "actLog",
+                                                "freshnessWindowSeconds",
+                                                "clockSkewSeconds",
+                                                "requestsPerSecond",
+                                                "requestBurst",
+                                                "taskLog",
+                                                "requestBudget"};
 
 std::string joined(const std::vector<std::string>& words, std::string_view separator = ", ") {
   std::string out;
@@ -166,8 +174,8 @@ bool isPredicateSignature(std::string_view s) {
   }
   for (; i < name.size(); ++i) {
     const char c = name[i];
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-          c == '_' || c == '\'')) {
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+          c == '\'')) {
       return false;
     }
   }
@@ -263,8 +271,9 @@ NetworkConfig readNetwork(const ConfigNode& network) {
     for (const auto& item : topics->items()) {
       const std::string topic = item.asString();
       const bool valid = !topic.empty() && topic.size() <= 64 &&
-                         topic.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTU"
-                                                 "VWXYZ0123456789_-.") == std::string::npos;
+                         topic.find_first_not_of(
+                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTU"
+                             "VWXYZ0123456789_-.") == std::string::npos;
       if (!valid) {
         throw item.error("topic '" + topic + "' must be 1 to 64 of A-Z a-z 0-9 _ - .");
       }
@@ -341,8 +350,8 @@ DialogueConfig readDialogue(const ConfigNode& root, const fs::path& journal) {
       const fs::path file = identity.asPath();
       dialogue::Peer peer;
       try {
-        peer = dialogue::loadPeer(
-            file, human ? dialogue::PeerRole::Human : dialogue::PeerRole::Teammate);
+        peer = dialogue::loadPeer(file,
+                                  human ? dialogue::PeerRole::Human : dialogue::PeerRole::Teammate);
       } catch (const Error& e) {
         throw identity.error(std::string("cannot read the peer's identity: ") + e.what());
       }
@@ -365,9 +374,9 @@ DialogueConfig readDialogue(const ConfigNode& root, const fs::path& journal) {
         }
       }
       if (peer == nullptr) {
-        throw item.error("teacher '" + name + "' is none of the peers" +
-                         (names.empty() ? std::string(" (there are no peers)")
-                                        : " (" + joined(names) + ")"));
+        throw item.error(
+            "teacher '" + name + "' is none of the peers" +
+            (names.empty() ? std::string(" (there are no peers)") : " (" + joined(names) + ")"));
       }
       d.policy.teachers.insert(peer->id);
     }
@@ -476,8 +485,7 @@ AgentConfig agentConfigFromNode(const ConfigNode& root) {
     const fs::path p = store.asPath();
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
-      throw store.error("no such store: " + p.string() +
-                        " (make one with `knowteam cn import`)");
+      throw store.error("no such store: " + p.string() + " (make one with `knowteam cn import`)");
     }
     c.commonsense->store = p;
   } else if (root.has("commonsense")) {

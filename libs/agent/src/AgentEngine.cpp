@@ -59,9 +59,9 @@ void addBindings(engine::ImplementationRegistry& registry, const PlansConfig& pl
     } else if (condition != nullptr) {
       registry.addCondition(name, *condition);
     } else {
-      throw InputError("no generic behaviour or standard condition '" + generic + "' for '" +
-                           name + "'",
-                       Location(file, 0, 0, "plans.bindings." + name));
+      throw InputError(
+          "no generic behaviour or standard condition '" + generic + "' for '" + name + "'",
+          Location(file, 0, 0, "plans.bindings." + name));
     }
   }
 }
@@ -85,9 +85,9 @@ void addConstraintConditions(engine::ImplementationRegistry& registry,
 
 void AgentParts::registerImplementations(Agent& agent) {
   registry = engine::ImplementationRegistry::withStandardLibrary();
-  KnowledgeServices services{knowledge.get(), speech.get(),
-                             config.dialogue ? &config.dialogue->peers : nullptr, nullptr,
-                             &replies, nullptr};
+  KnowledgeServices services{
+      knowledge.get(), speech.get(), config.dialogue ? &config.dialogue->peers : nullptr,
+      nullptr,         &replies,     nullptr};
   if (config.network) {
     services.publish = [this](const std::string& topic, const std::string& payload) {
       publishTopic(topic, payload);

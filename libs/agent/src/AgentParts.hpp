@@ -66,7 +66,7 @@ class AgentParts {
   std::atomic<std::uint64_t> cycles{0};
   std::vector<std::string> bound;
   bool opened = false;  // sockets bound, threads of the channels running
-  std::jthread loop;  // declared last: stopped first
+  std::jthread loop;    // declared last: stopped first
 
   engine::Blackboard& world() { return engine ? engine->world() : ownWorld; }
   // One cycle (Agent::step).

@@ -13,15 +13,13 @@ void AgentParts::openSpeech() {
   if (tasks->damage()) {
     log.warn("task log damaged: {}", *tasks->damage());
   }
-  manager = std::make_unique<dialogue::DialogueManager>(config.identity.id, *knowledge, d.policy,
-                                                        *tasks, *clock, d.budgets,
-                                                        log.child("dialogue"));
+  manager = std::make_unique<dialogue::DialogueManager>(
+      config.identity.id, *knowledge, d.policy, *tasks, *clock, d.budgets, log.child("dialogue"));
   dialogue::DialogueAgentOptions options;
   options.teamKey = config.teamKey;
   options.admission = d.admission;
   speech = std::make_unique<dialogue::DialogueAgent>(*net, config.identity, d.peers, *clock,
-                                                     manager.get(), options,
-                                                     log.child("dialogue"));
+                                                     manager.get(), options, log.child("dialogue"));
 }
 
 void AgentParts::openSpeechSockets() {

@@ -271,8 +271,7 @@ worldModel:
 
   EXPECT_EQ(c.knowledge.journal, dir_ / "state/leo.journal");
   EXPECT_EQ(c.knowledge.programs, (std::vector<fs::path>{dir_ / "cups.lp"}));
-  EXPECT_EQ(c.knowledge.clingoArguments,
-            (std::vector<std::string>{"--opt-mode=optN", "-t", "2"}));
+  EXPECT_EQ(c.knowledge.clingoArguments, (std::vector<std::string>{"--opt-mode=optN", "-t", "2"}));
   EXPECT_EQ(c.knowledge.solvePeriod, std::chrono::milliseconds(100));
 
   ASSERT_TRUE(c.plans.has_value());
@@ -362,7 +361,8 @@ TEST_F(AgentConfigTest, RefusesAMisspeltTeachersKeyNamingTheRightOne) {
   "peers": [{"identity": "keys/alice.pub", "role": "human"}],
   "teacher": ["alice"]
 })");
-  EXPECT_STREQ(e.what(), "agent.yaml:5:3 [teacher]: unknown key 'teacher' (did you mean 'teachers'?)");
+  EXPECT_STREQ(e.what(),
+               "agent.yaml:5:3 [teacher]: unknown key 'teacher' (did you mean 'teachers'?)");
 }
 
 TEST_F(AgentConfigTest, NamesTheFileLineAndKeyPathOfAnError) {
@@ -384,7 +384,8 @@ TEST_F(AgentConfigTest, LocatesATeacherWhoIsNoneOfThePeersAtItsLine) {
       "identity: leonardo.id\ninbox: ipc://in\noutbox: ipc://out\n"
       "peers: [{identity: keys/alice.pub, role: human}]\n"
       "teachers:\n  - alice\n  - mallory\n");
-  EXPECT_STREQ(e2.what(), "agent.yaml:7:5 [teachers[1]]: teacher 'mallory' is none of the peers (alice)");
+  EXPECT_STREQ(e2.what(),
+               "agent.yaml:7:5 [teachers[1]]: teacher 'mallory' is none of the peers (alice)");
 }
 
 TEST_F(AgentConfigTest, LocatesAPeerRoleThatIsNeitherHumanNorTeammate) {
@@ -450,7 +451,8 @@ INSTANTIATE_TEST_SUITE_P(
     EveryKey, AgentConfigBadValueTest,
     ::testing::Values(
         // the agent
-        BadValue{"identiti: x\n", "identiti", 2, "unknown key 'identiti' (did you mean 'identity'?)"},
+        BadValue{"identiti: x\n", "identiti", 2,
+                 "unknown key 'identiti' (did you mean 'identity'?)"},
         BadValue{"name: \"\"\n", "name", 2, "must not be empty"},
         BadValue{"name: a/b\n", "name", 2, "one word"},
         BadValue{"name: [a]\n", "name", 2, "must be a string"},
@@ -510,8 +512,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"inbox: ipc://x\noutbox: ipc://x\n", "outbox", 3, "must differ"},
         BadValue{"peers: [{identity: keys/alice.pub}]\n", "peers", 2, "is for speech acts"},
         BadValue{"teachers: [alice]\n", "teachers", 2, "is for speech acts"},
-        BadValue{"freshnessWindowSeconds: 10\n", "freshnessWindowSeconds", 2,
-                 "is for speech acts"},
+        BadValue{"freshnessWindowSeconds: 10\n", "freshnessWindowSeconds", 2, "is for speech acts"},
         BadValue{kBoxes + "connect: [foo]\n", "connect[0]", 4, "bad address"},
         BadValue{kBoxes + "connectInbox: 7\n", "connectInbox", 4, "bad address"},
         BadValue{kBoxes + "peers: {identity: keys/alice.pub}\n", "peers", 4, "must be a list"},
@@ -520,8 +521,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{kBoxes + "peers:\n  - {identty: keys/alice.pub}\n", "peers[0].identty", 5,
                  "(did you mean 'identity'?)"},
         BadValue{kBoxes + "peers:\n  - {role: human}\n", "peers[0]", 5, "missing key 'identity'"},
-        BadValue{kBoxes + "peers:\n  - {identity: keys/alice.pub}\n  - {identity: keys/alice.pub}\n",
-                 "peers[1].identity", 6, "already"},
+        BadValue{
+            kBoxes + "peers:\n  - {identity: keys/alice.pub}\n  - {identity: keys/alice.pub}\n",
+            "peers[1].identity", 6, "already"},
         BadValue{kBoxes + "teachers: [alice]\n", "teachers[0]", 4, "(there are no peers)"},
         BadValue{kBoxes + "sharedPredicates: [at]\n", "sharedPredicates[0]", 4, "name/arity"},
         BadValue{kBoxes + "sharedPredicates: [At/2]\n", "sharedPredicates[0]", 4, "name/arity"},
@@ -565,8 +567,9 @@ TEST_F(AgentConfigTest, AcceptsASingleStringWhereAListIsAllowed) {
 
 TEST_F(AgentConfigTest, ResolvesPathsAgainstTheFolderOfTheFile) {
   fs::create_directories(dir_ / "robots");
-  const auto file = write("robots/leo.yaml",
-                          "identity: ../leonardo.id\njournal: leo.journal\nprograms: [../cups.lp]\n");
+  const auto file =
+      write("robots/leo.yaml",
+            "identity: ../leonardo.id\njournal: leo.journal\nprograms: [../cups.lp]\n");
   const AgentConfig c = loadAgentConfig(file);
   EXPECT_EQ(c.knowledge.journal, dir_ / "robots/leo.journal");
   EXPECT_EQ(c.knowledge.programs, (std::vector<fs::path>{dir_ / "cups.lp"}));

@@ -48,17 +48,20 @@ std::string robotYaml(const std::string& name, bool arm, const fs::path& folder,
   const std::string e = kExample.string();
   return "identity: " + e + "/keys/" + name + ".id\n" +
          "clock: simulated\n"
-         "journal: " + (folder / (name + ".journal")).string() + "\n" +
-         "programs: [" + e + "/kb/tidy.lp]\n"
+         "journal: " +
+         (folder / (name + ".journal")).string() + "\n" + "programs: [" + e +
+         "/kb/tidy.lp]\n"
          "plans:\n"
-         "  folders: " + e + "/plans\n"
+         "  folders: " +
+         e +
+         "/plans\n"
          "  master: Tidy\n"
          "  frequency: 10\n"
          "  threading: inline\n" +
-         (arm ? "  capabilities: {arm: \"yes\"}\n" : "") +
-         "inbox: ipc://" + (folder / (name + ".in")).string() + "\n" +
-         "outbox: ipc://" + (folder / (name + ".out")).string() + "\n" +
-         "peers: [{identity: " + e + "/keys/alice.pub, role: human}]\n"
+         (arm ? "  capabilities: {arm: \"yes\"}\n" : "") + "inbox: ipc://" +
+         (folder / (name + ".in")).string() + "\n" + "outbox: ipc://" +
+         (folder / (name + ".out")).string() + "\n" + "peers: [{identity: " + e +
+         "/keys/alice.pub, role: human}]\n"
          "teachers: [alice]\n" +
          (plugin.empty() ? "" : "plugins: [" + plugin + "]\n") +
          "worldModel:\n"
@@ -69,9 +72,12 @@ std::string robotYaml(const std::string& name, bool arm, const fs::path& folder,
          "  nodes:\n"
          "    - {name: eyes, type: watcher, inputs: [position], outputs: [sightings],\n"
          "       params: {things: {cup1: bedroom, cup2: kitchen, book1: hall}}}\n"
-         "    - {name: seen, type: external, buffer: sightings, key: thing, atom: \"seen({thing},{room})\"}\n"
-         "    - {name: done, type: external, buffer: delivered, key: thing, atom: \"delivered({thing})\"}\n"
-         "    - {name: wanted, type: external, buffer: commands, key: number, atom: \"wanted({thing},{to})\"}\n" +
+         "    - {name: seen, type: external, buffer: sightings, key: thing, atom: "
+         "\"seen({thing},{room})\"}\n"
+         "    - {name: done, type: external, buffer: delivered, key: thing, atom: "
+         "\"delivered({thing})\"}\n"
+         "    - {name: wanted, type: external, buffer: commands, key: number, atom: "
+         "\"wanted({thing},{to})\"}\n" +
          extra;
 }
 
@@ -314,9 +320,9 @@ TEST(Agent, AWorldModelNodeOfAnUnknownTypeIsRefusedWithItsLine) {
   TempFolder folder;
   const std::string yaml = robotYaml("beta", true, folder.path()) +
                            "";  // the node list is the last section: add one more entry
-  const auto config = parseAgentConfig(
-      yaml + "    - {name: odd, type: nosuchnode, inputs: [position]}\n", "beta.yaml",
-      folder.path());
+  const auto config =
+      parseAgentConfig(yaml + "    - {name: odd, type: nosuchnode, inputs: [position]}\n",
+                       "beta.yaml", folder.path());
   const std::string error = failureOf(config);
   EXPECT_NE(error.find("nosuchnode"), std::string::npos) << error;
   EXPECT_NE(error.find("beta.yaml:"), std::string::npos) << error;
@@ -362,19 +368,24 @@ TEST(Agent, APublishedMessageReachesATeammatesWorldModelBufferOverTcp) {
   const std::string plans = std::string(KNOWTEAM_SOURCE_DIR) + "/libs/agent/tests/plans/announce";
   AgentSeams quiet;
   quiet.log = Logger();
-  Agent teller(parseAgentConfig("identity: " + e + "/keys/alpha.id\n"
-                                "plans: {folders: " + plans + ", master: Announce, threading: inline}\n"
-                                "network: {bind: [tcp://127.0.0.1:*]}\n",
+  Agent teller(parseAgentConfig("identity: " + e +
+                                    "/keys/alpha.id\n"
+                                    "plans: {folders: " +
+                                    plans +
+                                    ", master: Announce, threading: inline}\n"
+                                    "network: {bind: [tcp://127.0.0.1:*]}\n",
                                 "teller.yaml", folder.path()),
                quiet);
   teller.step();  // opens the sockets: the port is known now
   const std::string address = teller.boundAddresses().at(0);
   AgentSeams seams;
   seams.log = Logger();
-  Agent listener(parseAgentConfig("identity: " + e + "/keys/beta.id\n"
-                                  "network: {bind: [tcp://127.0.0.1:*], peers: [" + address +
+  Agent listener(parseAgentConfig("identity: " + e +
+                                      "/keys/beta.id\n"
+                                      "network: {bind: [tcp://127.0.0.1:*], peers: [" +
+                                      address +
                                       "], topics: [news]}\n"
-                                  "worldModel: {buffers: [{name: news, capacity: 4}]}\n",
+                                      "worldModel: {buffers: [{name: news, capacity: 4}]}\n",
                                   "listener.yaml", folder.path()),
                  std::move(seams));
   listener.step();

@@ -1,8 +1,6 @@
 #include "knowteam/core/ConfigNode.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -14,6 +12,8 @@
 #include <limits>
 #include <sstream>
 #include <system_error>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
 
 namespace knowteam {
 
@@ -132,16 +132,15 @@ Plain classify(std::string_view s) {
     return Plain::Float;
   }
   for (std::string_view inf : {".inf", ".Inf", ".INF"}) {
-    if (s == inf || (s.size() == inf.size() + 1 && (s[0] == '+' || s[0] == '-') &&
-                     s.substr(1) == inf)) {
+    if (s == inf ||
+        (s.size() == inf.size() + 1 && (s[0] == '+' || s[0] == '-') && s.substr(1) == inf)) {
       return Plain::Infinity;
     }
   }
   if (s == ".nan" || s == ".NaN" || s == ".NAN") {
     return Plain::NaN;
   }
-  if (s == "true" || s == "True" || s == "TRUE" || s == "false" || s == "False" ||
-      s == "FALSE") {
+  if (s == "true" || s == "True" || s == "TRUE" || s == "false" || s == "False" || s == "FALSE") {
     return Plain::Bool;
   }
   return Plain::String;
@@ -232,8 +231,9 @@ class Checker {
 
   void check(const YAML::Node& node, const std::string& path, int depth) {
     if (++visited_ > kMaxNodes) {
-      fail(node, path, "the document is too large (aliases expand to over " +
-                           std::to_string(kMaxNodes) + " nodes)");
+      fail(node, path,
+           "the document is too large (aliases expand to over " + std::to_string(kMaxNodes) +
+               " nodes)");
     }
     if (depth > kMaxDepth) {
       fail(node, path,
@@ -755,7 +755,8 @@ nlohmann::json toJson(const YAML::Node& node, int depth) {
           return s[0] == 't' || s[0] == 'T';
         case Plain::Integer: {
           const auto w = parseWhole(s);
-          constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+          constexpr auto kMax =
+              static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
           if (!w) {
             return parseDouble(s);  // too large for 64 bits
           }

@@ -281,8 +281,7 @@ TEST(ConfigNode, ReadsAStringOrAListOfStrings) {
   EXPECT_EQ(root["many"].asStrings(), (std::vector<std::string>{"a", "b"}));
   EXPECT_THROW(root["bad"].asStrings(), InputError);
   EXPECT_EQ(errorOf([&] { root["nested"].asStrings(); }).where().element, "nested[0]");
-  EXPECT_EQ(root["paths"].asPaths(),
-            (std::vector<fs::path>{"/etc/knowteam/x", "/y"}));
+  EXPECT_EQ(root["paths"].asPaths(), (std::vector<fs::path>{"/etc/knowteam/x", "/y"}));
   EXPECT_EQ(root["one"].asPaths(), (std::vector<fs::path>{"/etc/knowteam/a"}));
 }
 
@@ -342,10 +341,12 @@ TEST(ConfigNode, ParsesAJsonAgentConfiguration) {
 
 TEST(ConfigNode, ParsesCompactJson) {
   const auto root = parse(R"({"a":1,"b":[true,null,"x"],"c":{"d":-2.5e-3}})");
-  EXPECT_EQ(root.asJson(), nlohmann::json::parse(R"({"a":1,"b":[true,null,"x"],"c":{"d":-2.5e-3}})"));
+  EXPECT_EQ(root.asJson(),
+            nlohmann::json::parse(R"({"a":1,"b":[true,null,"x"],"c":{"d":-2.5e-3}})"));
 }
 
-// --- files and hostile input ----------------------------------------------------------------------
+// --- files and hostile input
+// ----------------------------------------------------------------------
 
 TEST_F(ConfigFileTest, LoadsAFileWithItsFolderAsBase) {
   const auto path = write("robot.yaml", "# a robot\nidentity: leo.identity  # its key\n");
@@ -412,7 +413,11 @@ TEST(ConfigNode, RefusesAliasesThatExpandBeyondReason) {
 
 TEST(ConfigNode, RefusesTextTheParserMakesNoProgressOn) {
   // yaml-cpp reads a stray ',' at the top as an endless stream of empty documents.
-  const auto e = errorOf([] { parse(",>\xff" "a{?] #|'a{"); });
+  const auto e = errorOf([] {
+    parse(
+        ",>\xff"
+        "a{?] #|'a{");
+  });
   EXPECT_EQ(e.where().file, "robot.yaml");
   EXPECT_THROW(parse(","), InputError);
   EXPECT_TRUE(parse("a: 1\n---\n").has("a"));  // a trailing empty document is harmless
@@ -435,8 +440,8 @@ TEST(ConfigNode, NeverCrashesOnGarbage) {
     std::string text;
     const int length = static_cast<int>(random() % 60);
     for (int i = 0; i < length; ++i) {
-      text += round % 2 == 0 ? alphabet[random() % alphabet.size()]
-                             : static_cast<char>(random() % 256);
+      text +=
+          round % 2 == 0 ? alphabet[random() % alphabet.size()] : static_cast<char>(random() % 256);
     }
     try {
       const auto root = ConfigNode::parse(text, "garbage.yaml");
@@ -497,7 +502,8 @@ TEST(NearestWord, SuggestsCloseWordsAndAbbreviationsOnly) {
 
 TEST(ConfigNode, SuggestsTheKeyThatAnAbbreviationStandsFor) {
   const auto root = parse("knowledge: {clingoArgs: []}\n");
-  EXPECT_EQ(errorOf([&] { root["knowledge"].allowOnly({"clingoArguments", "solvePeriodSeconds"}); })
-                .message(),
+  EXPECT_EQ(errorOf([&] {
+              root["knowledge"].allowOnly({"clingoArguments", "solvePeriodSeconds"});
+            }).message(),
             "unknown key 'clingoArgs' (did you mean 'clingoArguments'?)");
 }

@@ -99,8 +99,8 @@ TEST_F(JournalTest, AQueryOfThisProcessIsNeitherJournaledNorBroughtBack) {
     kb.add("base", {}, "cup(c1).");
     kb.ground("base");
     journal = journalText();
-    const auto id = kb.extend("held :- cup(c1).", FilterQuery::parse("held"),
-                              Lifetime::ofThisProcess());
+    const auto id =
+        kb.extend("held :- cup(c1).", FilterQuery::parse("held"), Lifetime::ofThisProcess());
     kb.setQueryActive(id, false);
     kb.setQueryActive(id, true);
     kb.registerFilter(FilterQuery::parse("cup(wildcard)"), Lifetime::ofThisProcess());

@@ -105,7 +105,8 @@ Sets withoutGuards(const SolveResult& result) {
 
 // clingo on a fresh Control: the whole text grounded in one step, every model.
 Sets oracle(const std::string& text, bool* satisfiable = nullptr) {
-  Clingo::Control control({"0"}, [](Clingo::WarningCode, char const*) {}, 20);
+  Clingo::Control control(
+      {"0"}, [](Clingo::WarningCode, char const*) {}, 20);
   control.add("base", {}, text.c_str());
   control.ground({{"base", {}}});
   SolveResult result;

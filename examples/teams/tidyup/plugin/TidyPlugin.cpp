@@ -45,7 +45,9 @@ class Patrol : public knowteam::engine::Behaviour {
     }
     const std::string& room = rooms[next_++ % rooms.size()];
     agent_.log().info("patrols the {}", room);
-    agent_.worldModel().buffer<json>("position").add(json{{"robot", agent_.name()}, {"room", room}});
+    agent_.worldModel()
+        .buffer<json>("position")
+        .add(json{{"robot", agent_.name()}, {"room", room}});
   }
 
  private:
@@ -64,8 +66,8 @@ class Carry : public knowteam::engine::Behaviour {
     const auto things = firstArguments(agent_, "destination(wildcard, wildcard)");
     thing_ = things.empty() ? "" : things.front();
     const auto drop = context.world().get("dropAt").value_or(json::object());
-    agent_.log().info("carries {} to the shelf at ({:.1f}, {:.1f})", thing_,
-                      drop.value("X", 0.0), drop.value("Y", 0.0));
+    agent_.log().info("carries {} to the shelf at ({:.1f}, {:.1f})", thing_, drop.value("X", 0.0),
+                      drop.value("Y", 0.0));
   }
 
   void run(knowteam::engine::BehaviourContext& context) override {
@@ -110,8 +112,10 @@ class Watcher : public knowteam::worldmodel::Node {
 
 void registerTidyUp(knowteam::agent::PluginRegistrar& plugin) {
   Agent& agent = plugin.agent();
-  plugin.implementations().addBehaviour("Patrol", [&agent] { return std::make_unique<Patrol>(agent); });
-  plugin.implementations().addBehaviour("Carry", [&agent] { return std::make_unique<Carry>(agent); });
+  plugin.implementations().addBehaviour("Patrol",
+                                        [&agent] { return std::make_unique<Patrol>(agent); });
+  plugin.implementations().addBehaviour("Carry",
+                                        [&agent] { return std::make_unique<Carry>(agent); });
   plugin.nodes().add("watcher", [](const knowteam::ConfigNode& params) {
     return std::make_unique<Watcher>(params["things"].asStringMap());
   });

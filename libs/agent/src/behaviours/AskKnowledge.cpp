@@ -1,6 +1,5 @@
 // AskKnowledge: a filter query on the latest solve, its answer on a blackboard.
 #include "KnowledgeBehaviourTypes.hpp"
-
 #include "Parameters.hpp"
 #include "knowteam/kb/KnowledgeBase.hpp"
 

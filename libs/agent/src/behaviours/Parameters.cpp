@@ -48,8 +48,7 @@ double secondsParameter(const engine::BehaviourContext& context, const std::stri
   return value.get<double>();
 }
 
-bool flagParameter(const engine::BehaviourContext& context, const std::string& key,
-                   bool fallback) {
+bool flagParameter(const engine::BehaviourContext& context, const std::string& key, bool fallback) {
   const auto value = context.parameter(key);
   if (value.is_null()) {
     return fallback;

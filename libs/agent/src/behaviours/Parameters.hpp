@@ -13,8 +13,7 @@ std::string textParameter(const engine::BehaviourContext& context, const std::st
                           const std::string& fallback = {}, bool required = false);
 double secondsParameter(const engine::BehaviourContext& context, const std::string& key,
                         double fallback);
-bool flagParameter(const engine::BehaviourContext& context, const std::string& key,
-                   bool fallback);
+bool flagParameter(const engine::BehaviourContext& context, const std::string& key, bool fallback);
 // Where a behaviour writes: the world blackboard with `world: true`, else its own.
 engine::Blackboard& outputBoard(engine::BehaviourContext& context);
 InputError parameterError(const engine::BehaviourContext& context, const std::string& key,

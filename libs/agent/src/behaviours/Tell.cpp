@@ -1,8 +1,7 @@
 // Tell: an Inform, Query or Command to a peer over the agent's speech-act channel.
-#include "KnowledgeBehaviourTypes.hpp"
-
 #include <chrono>
 
+#include "KnowledgeBehaviourTypes.hpp"
 #include "Parameters.hpp"
 #include "knowteam/dialogue/DialogueAgent.hpp"
 #include "knowteam/dialogue/Identity.hpp"
@@ -75,8 +74,9 @@ nlohmann::json replyJson(const dialogue::SpeechAct& reply) {
 
 void Tell::initialise(engine::BehaviourContext& context) {
   if (services_.speech == nullptr || services_.peers == nullptr) {
-    throw parameterError(context, "to", "needs a speech-act channel (inbox, outbox), and the "
-                                        "agent has none");
+    throw parameterError(context, "to",
+                         "needs a speech-act channel (inbox, outbox), and the "
+                         "agent has none");
   }
   const AgentId to = peerOf(context, *services_.peers);
   auto [performative, content] = actOf(context);

@@ -40,7 +40,7 @@ class AgentParts;
 // What an agent is built with besides its configuration: seams for tests and for experiments
 // that run several agents in one process. Null members: the agent makes its own.
 struct AgentSeams {
-  Clock* clock = nullptr;                     // e.g. one SimulatedClock shared by a whole team
+  Clock* clock = nullptr;                      // e.g. one SimulatedClock shared by a whole team
   engine::TeamChannel* teamChannel = nullptr;  // e.g. an InProcessTeamNetwork's channel
   // Registrations in code, run like plugins after the configured ones (tests, experiments).
   std::vector<std::function<void(PluginRegistrar&)>> registrations;

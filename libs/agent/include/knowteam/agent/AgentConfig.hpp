@@ -24,11 +24,11 @@ struct PlansConfig {
   double frequency = 30.0;                     // engine iterations per second
   engine::BehaviourThreading threading = engine::BehaviourThreading::Threads;
   std::size_t poolThreads = 4;
-  std::string role;                                  // a fixed role; empty: from capabilities
-  std::map<std::string, std::string> capabilities;   // what role allocation matches
-  std::map<std::string, std::string> placeholders;   // placeholder -> implementing plan/behaviour
-  std::map<std::string, std::string> bindings;       // model element -> generic implementation
-  std::string defaultBehaviour, defaultCondition;    // fallbacks; empty: missing is an error
+  std::string role;                                 // a fixed role; empty: from capabilities
+  std::map<std::string, std::string> capabilities;  // what role allocation matches
+  std::map<std::string, std::string> placeholders;  // placeholder -> implementing plan/behaviour
+  std::map<std::string, std::string> bindings;      // model element -> generic implementation
+  std::string defaultBehaviour, defaultCondition;   // fallbacks; empty: missing is an error
 };
 
 // The team channel (`network:`): the engine's messages over libs/net. Absent: alone.
@@ -39,21 +39,21 @@ struct NetworkConfig {
   // Topics of teammates' Publish this agent receives, each into the world-model buffer of the
   // same name (which the world model must have).
   std::vector<std::string> topics;
-  Duration agentTimeout = std::chrono::seconds(1);        // a silent teammate is dropped
+  Duration agentTimeout = std::chrono::seconds(1);  // a silent teammate is dropped
   Duration announcePeriod = std::chrono::milliseconds(250);
 };
 
 // The speech-act channel (`inbox:`/`outbox:` with `peers:`, `teachers:`, ...). Absent inbox and
 // outbox: the agent takes no speech acts.
 struct DialogueConfig {
-  std::string inbox, outbox;  // addresses this agent binds (tcp://, ipc://)
+  std::string inbox, outbox;              // addresses this agent binds (tcp://, ipc://)
   std::vector<std::string> connect;       // teammates' outboxes this agent listens to
   std::vector<std::string> connectInbox;  // teammates' inboxes this agent talks to
   dialogue::Directory peers;
-  dialogue::AccessPolicy policy;      // teachers, shared predicates
+  dialogue::AccessPolicy policy;  // teachers, shared predicates
   dialogue::AdmissionOptions admission;
   dialogue::DialogueManagerOptions budgets;  // requestBudget
-  std::filesystem::path taskLog;      // empty: not persistent
+  std::filesystem::path taskLog;             // empty: not persistent
 };
 
 // The knowledge base (`programs:`, `journal:`, `knowledge:`).
@@ -73,10 +73,10 @@ struct CommonsenseConfig {
 // One agent = one configuration file (docs/formats/agent-config.md). Paths are absolute here,
 // resolved against the file's folder by loadAgentConfig.
 struct AgentConfig {
-  std::filesystem::path file;  // where it was read from (empty: built in code)
-  dialogue::Identity identity; // `identity:` (secret identity file; id, name and keys)
-  std::string name;            // `name:`, default identity.name
-  bool simulatedClock = false; // `clock: simulated` (tests, experiments); default `system`
+  std::filesystem::path file;   // where it was read from (empty: built in code)
+  dialogue::Identity identity;  // `identity:` (secret identity file; id, name and keys)
+  std::string name;             // `name:`, default identity.name
+  bool simulatedClock = false;  // `clock: simulated` (tests, experiments); default `system`
   std::optional<net::CurveKeyPair> teamKey;  // `team:` a team key's name in the key store
   std::optional<PlansConfig> plans;
   std::optional<NetworkConfig> network;

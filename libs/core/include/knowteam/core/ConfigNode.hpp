@@ -64,11 +64,11 @@ class ConfigNode {
   // Scalars, each with a clear error naming the key when the value has another type or range.
   std::string asString() const;
   bool asBool() const;
-  double asNumber() const;                          // finite
+  double asNumber() const;                           // finite
   double asNumber(double least, double most) const;  // finite, within [least, most]
   std::int64_t asInteger(std::int64_t least, std::int64_t most) const;
   std::uint64_t asCount(std::uint64_t least = 0) const;  // a whole number >= least
-  Duration asSeconds(double least = 0) const;           // a number of seconds >= least
+  Duration asSeconds(double least = 0) const;            // a number of seconds >= least
   // A path; relative ones resolve against the configuration file's folder.
   std::filesystem::path asPath() const;
   // A string, or a list of strings.
@@ -82,7 +82,8 @@ class ConfigNode {
   // Optional helpers: the key's value, else `fallback`.
   std::string stringOr(std::string_view key, std::string fallback) const;
   double numberOr(std::string_view key, double fallback, double least, double most) const;
-  std::uint64_t countOr(std::string_view key, std::uint64_t fallback, std::uint64_t least = 0) const;
+  std::uint64_t countOr(std::string_view key, std::uint64_t fallback,
+                        std::uint64_t least = 0) const;
   bool boolOr(std::string_view key, bool fallback) const;
 
   // "file:line:column [key.path]".
@@ -114,6 +115,7 @@ std::size_t editDistance(std::string_view a, std::string_view b);
 // The known word nearest to `word`, when it is close enough to suggest: an edit distance of at
 // most max(2, length / 3), or `word` abbreviating it (it shares a prefix of 4 letters or more
 // and two thirds of its length with the longer known word); nullopt otherwise.
-std::optional<std::string> nearestWord(std::string_view word, const std::vector<std::string>& known);
+std::optional<std::string> nearestWord(std::string_view word,
+                                       const std::vector<std::string>& known);
 
 }  // namespace knowteam

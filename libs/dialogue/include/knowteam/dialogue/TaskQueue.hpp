@@ -60,7 +60,7 @@ class TaskQueue {
 
   mutable std::mutex mutex_;
   std::deque<QueuedTask> tasks_;
-  std::atomic<std::size_t> waiting_{0};  // tasks_.size(), set under mutex_ after each change
+  std::atomic<std::size_t> waiting_{0};   // tasks_.size(), set under mutex_ after each change
   std::map<Key, std::uint64_t> numbers_;  // every Command queued or remembered taken
   std::deque<Key> takenOrder_;
   std::uint64_t next_ = 1;

@@ -47,8 +47,8 @@ class NetworkTeamChannel final : public engine::TeamChannel {
   void addPeer(const std::string& address);
   // The team's own messages beside the engine's: JSON text on a topic (docs/formats/
   // net-envelope.md, "Topic messages"), received by the teammates whose options name the topic.
-  using TopicReceiver = std::function<void(const std::string& topic, AgentId sender,
-                                           const std::string& payload)>;
+  using TopicReceiver =
+      std::function<void(const std::string& topic, AgentId sender, const std::string& payload)>;
   void publishTopic(const std::string& topic, AgentId sender, const std::string& payload);
   void setTopicReceiver(TopicReceiver receiver);
   PublisherCounters sent() const { return publisher_.counters(); }
