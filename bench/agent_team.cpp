@@ -55,11 +55,20 @@ bool pause(double seconds) {
   return !interrupted;
 }
 
-// Runs a command to its end (identity making); throws when it fails.
-void runToEnd(const std::vector<std::string>& argv, const fs::path& log) {
+// Starts `argv` with its output to `log` (appended or truncated); the child dies with this
+// process (PR_SET_PDEATHSIG).
+pid_t spawnLogged(const std::vector<std::string>& argv, const fs::path& log, int logFlags) {
+  const pid_t parent = ::getpid();
   const pid_t pid = fork();
+  if (pid < 0) {
+    throw std::runtime_error("fork failed");
+  }
   if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) {
+      _exit(1);
+    }
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | logFlags, 0644);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     std::vector<char*> args;
@@ -70,6 +79,12 @@ void runToEnd(const std::vector<std::string>& argv, const fs::path& log) {
     ::execv(args[0], args.data());
     _exit(127);
   }
+  return pid;
+}
+
+// Runs a command to its end (identity making); throws when it fails.
+void runToEnd(const std::vector<std::string>& argv, const fs::path& log) {
+  const pid_t pid = spawnLogged(argv, log, O_APPEND);
   int status = 0;
   ::waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -84,27 +99,7 @@ class Children {
   ~Children() { stopAll(); }
 
   pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
-    const pid_t parent = ::getpid();
-    const pid_t pid = fork();
-    if (pid < 0) {
-      throw std::runtime_error("fork failed");
-    }
-    if (pid == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) {
-        _exit(1);
-      }
-      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-      std::vector<char*> args;
-      for (const auto& a : argv) {
-        args.push_back(const_cast<char*>(a.c_str()));
-      }
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      _exit(127);
-    }
+    const pid_t pid = spawnLogged(argv, log, O_TRUNC);
     pids_.push_back(pid);
     return pid;
   }

@@ -97,13 +97,13 @@ endif()
 # config: the agent configuration file (docs/formats/agent-config.md)
 knowteam_add_test(agent_config_tests LABEL agent
   SOURCES tests/AgentConfigTest.cpp
-  DEPS knowteam::agent)
+  DEPS knowteam::agent knowteam::testing)
 
 # runtime: agents of the example team (examples/teams/tidyup) in one process
 if(KNOWTEAM_BUILD_TESTS)
   knowteam_add_test(agent_tests LABEL agent TIMEOUT 300
     SOURCES tests/AgentTest.cpp
-    DEPS knowteam::agent)
+    DEPS knowteam::agent knowteam::testing)
   knowteam_export_for_plugins(agent_tests
     LIBRARIES knowteam::core knowteam::kb knowteam::engine knowteam::worldmodel knowteam::agent)
   target_compile_definitions(agent_tests PRIVATE

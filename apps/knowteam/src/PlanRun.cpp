@@ -21,17 +21,7 @@ std::pair<std::string, std::string> splitPair(const std::string& text, const cha
 
 std::unique_ptr<engine::model::Model> loadPlansOrThrow(const std::vector<std::string>& dirs) {
   std::vector<std::filesystem::path> roots(dirs.begin(), dirs.end());
-  auto loaded = engine::io::PlanLoader().load(roots);
-  for (const auto& d : loaded.diagnostics) {
-    if (d.isError()) {
-      std::cerr << d.toString() << "\n";
-    }
-  }
-  if (!loaded.ok()) {
-    throw InputError(std::to_string(loaded.errors()) + " error(s) in " +
-                     std::to_string(loaded.files) + " plan file(s)");
-  }
-  return std::move(loaded.model);
+  return engine::io::PlanLoader().load(roots).takeModel("the plans");
 }
 
 engine::ImplementationRegistry registryWithBindings(const std::vector<std::string>& bindings) {
@@ -39,13 +29,7 @@ engine::ImplementationRegistry registryWithBindings(const std::vector<std::strin
   // --bind Move=RunFor: the model's Move runs the generic RunFor.
   for (const auto& b : bindings) {
     const auto [name, impl] = splitPair(b, "--bind");
-    const auto* behaviour = registry.findBehaviour({impl});
-    const auto* condition = registry.findCondition({impl});
-    if (behaviour != nullptr) {
-      registry.addBehaviour(name, *behaviour);
-    } else if (condition != nullptr) {
-      registry.addCondition(name, *condition);
-    } else {
+    if (!registry.bind(name, impl)) {
       throw InputError("--bind " + b + ": no generic behaviour or standard condition '" + impl +
                        "'");
     }

@@ -51,8 +51,7 @@ AgentParts::AgentParts(AgentConfig config_, AgentSeams seams_)
 }
 
 void AgentParts::assemble(Agent& agent) {
-  registerImplementations(agent);
-  buildEngine();
+  buildEngine(registerImplementations(agent));
   buildWorldModel();
 }
 

@@ -13,19 +13,13 @@ namespace {
 
 std::unique_ptr<engine::model::Model> loadPlans(const PlansConfig& plans, const Logger& log) {
   auto loaded = engine::io::PlanLoader().load(plans.folders);
-  std::string errors;
   for (const auto& d : loaded.diagnostics) {
-    if (d.isError()) {
-      errors += "\n  " + d.toString();
-    } else {
+    if (!d.isError()) {
       log.warn("{}", d.toString());
     }
   }
-  if (!loaded.ok() || !errors.empty()) {
-    throw InputError(std::to_string(loaded.errors()) + " error(s) in the plans:" + errors,
-                     Location(plans.folders.empty() ? "" : plans.folders.front().string()));
-  }
-  return std::move(loaded.model);
+  return loaded.takeModel("the plans in " +
+                          (plans.folders.empty() ? std::string() : plans.folders.front().string()));
 }
 
 engine::EngineOptions engineOptions(const AgentConfig& config) {
@@ -52,13 +46,7 @@ engine::EngineOptions engineOptions(const AgentConfig& config) {
 void addBindings(engine::ImplementationRegistry& registry, const PlansConfig& plans,
                  const std::string& file) {
   for (const auto& [name, generic] : plans.bindings) {
-    const auto* behaviour = registry.findBehaviour({generic});
-    const auto* condition = registry.findCondition({generic});
-    if (behaviour != nullptr) {
-      registry.addBehaviour(name, *behaviour);
-    } else if (condition != nullptr) {
-      registry.addCondition(name, *condition);
-    } else {
+    if (!registry.bind(name, generic)) {
       throw InputError(
           "no generic behaviour or standard condition '" + generic + "' for '" + name + "'",
           Location(file, 0, 0, "plans.bindings." + name));
@@ -83,7 +71,7 @@ void addConstraintConditions(engine::ImplementationRegistry& registry,
 
 }  // namespace
 
-void AgentParts::registerImplementations(Agent& agent) {
+std::vector<std::string> AgentParts::registerImplementations(Agent& agent) {
   registry = engine::ImplementationRegistry::withStandardLibrary();
   KnowledgeServices services{
       knowledge.get(), speech.get(), config.dialogue ? &config.dialogue->peers : nullptr,
@@ -106,25 +94,34 @@ void AgentParts::registerImplementations(Agent& agent) {
     addBindings(registry, *config.plans, config.file.string());
     solvers::asp::registerAspConditions(registry, *model, *knowledge);
     addConstraintConditions(registry, *model);
-    for (auto& m : missingImplementations(*model, registry, engineOptions(config))) {
-      problems.push_back(std::move(m));
+  }
+  return problems;
+}
+
+// The engine binds every implementation when it is built (against the TeamLink: nothing is
+// bound yet); what it misses joins the plugins' problems in one PluginError.
+void AgentParts::buildEngine(std::vector<std::string> problems) {
+  if (config.plans) {
+    engine::EngineSeams engineSeams;
+    if (config.network || seams.teamChannel != nullptr) {
+      engineSeams.teamChannel = &link;
+    }
+    try {
+      engine = std::make_unique<engine::Engine>(*model, registry, *clock, engineOptions(config),
+                                                log.child("engine"), engineSeams);
+    } catch (const engine::MissingImplementationError& e) {
+      for (auto& line : missingLines(e)) {
+        problems.push_back(std::move(line));
+      }
     }
   }
   if (!problems.empty()) {
+    engine.reset();
     throw PluginError(problems, config.plugins);
   }
-}
-
-void AgentParts::buildEngine() {
-  if (!config.plans) {
+  if (!engine) {
     return;
   }
-  engine::EngineSeams engineSeams;
-  if (config.network || seams.teamChannel != nullptr) {
-    engineSeams.teamChannel = &link;
-  }
-  engine = std::make_unique<engine::Engine>(*model, registry, *clock, engineOptions(config),
-                                            log.child("engine"), engineSeams);
   engine->registerSolver("asp", std::make_shared<solvers::asp::AspSolver>(*knowledge));
   engine->registerSolver("csp", std::make_shared<solvers::csp::CspEngineSolver>());
   engine->registerSolver("simple", std::make_shared<solvers::simple::SimpleSolver>());

@@ -82,8 +82,10 @@ class AgentParts {
   void openSpeech();
   void openSpeechSockets();
   void openTeamChannel();
-  void registerImplementations(Agent& agent);
-  void buildEngine();
+  // Returns the plugins' problems; buildEngine adds the implementations nobody provides and
+  // throws them all as one PluginError.
+  std::vector<std::string> registerImplementations(Agent& agent);
+  void buildEngine(std::vector<std::string> problems);
   void buildWorldModel();
   void takeCommands();
 };

@@ -7,16 +7,15 @@ KnowledgeCycle::KnowledgeCycle(kb::KnowledgeBase& kb, Clock& clock, Duration per
 
 bool KnowledgeCycle::run() {
   const std::uint64_t changes = kb_.changes();
-  if (solvedOnce_ && changes == seen_) {
+  if (lastSolve_ && changes == seen_) {
     return false;
   }
   const TimePoint now = clock_.now();
-  if (solvedOnce_ && now - lastSolve_ < period_) {
+  if (lastSolve_ && now - *lastSolve_ < period_) {
     return false;
   }
   const auto result = kb_.solve();
   seen_ = changes;
-  solvedOnce_ = true;
   lastSolve_ = now;
   ++solves_;
   if (!result.satisfiable) {

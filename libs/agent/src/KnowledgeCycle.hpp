@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "knowteam/core/Clock.hpp"
 #include "knowteam/core/Logger.hpp"
@@ -25,9 +26,8 @@ class KnowledgeCycle {
   Clock& clock_;
   Duration period_;
   Logger log_;
-  std::uint64_t seen_ = 0;  // kb.changes() at the last solve
-  bool solvedOnce_ = false;
-  TimePoint lastSolve_{};
+  std::uint64_t seen_ = 0;              // kb.changes() at the last solve
+  std::optional<TimePoint> lastSolve_;  // none: never solved
   std::uint64_t solves_ = 0;
 };
 

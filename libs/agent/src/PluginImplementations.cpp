@@ -6,25 +6,13 @@
 
 namespace knowteam::agent {
 
-namespace {
-
-// The lines after the first of the engine's message, each an element.
-std::vector<std::string> elementsOf(const std::string& message) {
+std::vector<std::string> missingLines(const engine::MissingImplementationError& e) {
   std::vector<std::string> out;
-  std::size_t start = message.find('\n');
-  while (start != std::string::npos) {
-    const auto end = message.find('\n', start + 1);
-    std::string line = message.substr(start + 1, end - start - 1);
-    line.erase(0, line.find_first_not_of(' '));
-    if (!line.empty()) {
-      out.push_back("nobody implements " + line);
-    }
-    start = end;
+  for (const auto& element : e.elements()) {
+    out.push_back("nobody implements " + element);
   }
   return out;
 }
-
-}  // namespace
 
 std::vector<std::string> missingImplementations(const engine::model::Model& model,
                                                 const engine::ImplementationRegistry& registry,
@@ -35,7 +23,7 @@ std::vector<std::string> missingImplementations(const engine::model::Model& mode
   try {
     engine::Engine engine(model, registry, clock, trial);
   } catch (const engine::MissingImplementationError& e) {
-    return elementsOf(e.message());
+    return missingLines(e);
   }
   return {};
 }

@@ -13,6 +13,8 @@
 #include "knowteam/core/Error.hpp"
 #include "knowteam/dialogue/IdentityFile.hpp"
 #include "knowteam/net/TeamKeyStore.hpp"
+#include "knowteam/testing/ErrorOf.hpp"
+#include "knowteam/testing/ScratchFolder.hpp"
 
 using namespace knowteam;
 using namespace knowteam::agent;
@@ -21,16 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-template <typename F>
-InputError errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("none");
-}
+using knowteam::testing::errorOf;
 
 // A folder with the files a configuration names: identities (leonardo's secret one, the public
 // parts of alice, bob and donatello), a program, a plan folder, a plugin, a commonsense store and
@@ -38,10 +31,6 @@ InputError errorOf(F&& f) {
 class AgentConfigTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("agent-config-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / "keys");
     fs::create_directories(dir_ / "plans");
     fs::create_directories(dir_ / "teamkeys");
@@ -66,7 +55,6 @@ class AgentConfigTest : public ::testing::Test {
     } else {
       ::unsetenv("KNOWTEAM_KEY_DIR");
     }
-    fs::remove_all(dir_);
   }
 
   fs::path write(const std::string& name, const std::string& text) const {
@@ -82,7 +70,8 @@ class AgentConfigTest : public ::testing::Test {
     return errorOf([&] { parse(text); });
   }
 
-  fs::path dir_;
+  knowteam::testing::ScratchFolder scratch_{"agent-config"};
+  const fs::path& dir_ = scratch_.path();
   dialogue::Identity leonardo_;
   std::map<std::string, AgentId> ids_;
   net::CurveKeyPair teamKey_;

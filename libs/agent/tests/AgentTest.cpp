@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "knowteam/agent/Agent.hpp"
 #include "knowteam/agent/PluginError.hpp"
@@ -14,6 +13,7 @@
 #include "knowteam/engine/runtime/Engine.hpp"
 #include "knowteam/engine/team/InProcessTeamNetwork.hpp"
 #include "knowteam/kb/KnowledgeBase.hpp"
+#include "knowteam/testing/ScratchFolder.hpp"
 #include "knowteam/worldmodel/WorldModel.hpp"
 
 namespace knowteam::agent {
@@ -24,22 +24,7 @@ using nlohmann::json;
 
 const fs::path kExample = fs::path(KNOWTEAM_SOURCE_DIR) / "examples/teams/tidyup";
 
-class TempFolder {
- public:
-  TempFolder() {
-    std::random_device seed;
-    path_ = fs::temp_directory_path() / ("kt-agent-" + std::to_string(seed()));
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using TempFolder = knowteam::testing::ScratchFolder;
 
 // One robot of the example team, with its state in `folder`. `extra` is appended to the YAML.
 std::string robotYaml(const std::string& name, bool arm, const fs::path& folder,
@@ -329,13 +314,19 @@ TEST(Agent, AWorldModelNodeOfAnUnknownTypeIsRefusedWithItsLine) {
   expectNothingStarted(folder.path(), "beta");
 }
 
-TEST(Agent, StepWhileRunningIsRefused) {
-  TempFolder folder;
+// beta on the system clock, logging nothing.
+std::unique_ptr<Agent> betaOnRealTime(const TempFolder& folder) {
   AgentSeams seams;
   seams.log = Logger();
   auto config = robotConfig("beta", true, folder.path());
   config.simulatedClock = false;
-  Agent beta(std::move(config), std::move(seams));
+  return std::make_unique<Agent>(std::move(config), std::move(seams));
+}
+
+TEST(Agent, StepWhileRunningIsRefused) {
+  TempFolder folder;
+  auto agent = betaOnRealTime(folder);
+  Agent& beta = *agent;
   beta.start();
   EXPECT_THROW(beta.step(), StateError);
   beta.stop();
@@ -344,11 +335,8 @@ TEST(Agent, StepWhileRunningIsRefused) {
 
 TEST(Agent, RunsCyclesOnItsOwnThreadUntilStopped) {
   TempFolder folder;
-  AgentSeams seams;
-  seams.log = Logger();
-  auto config = robotConfig("beta", true, folder.path());
-  config.simulatedClock = false;
-  Agent beta(std::move(config), std::move(seams));
+  auto agent = betaOnRealTime(folder);
+  Agent& beta = *agent;
   beta.start();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (beta.cycles() < 3 && std::chrono::steady_clock::now() < deadline) {
@@ -358,6 +346,8 @@ TEST(Agent, RunsCyclesOnItsOwnThreadUntilStopped) {
   const auto cycles = beta.cycles();
   EXPECT_GE(cycles, 3U);
   EXPECT_EQ(beta.cycles(), cycles);  // stopped means stopped
+  beta.step();                       // allowed only once its thread is gone
+  EXPECT_EQ(beta.cycles(), cycles + 1);
 }
 
 // --- topics -----------------------------------------------------------------------------------

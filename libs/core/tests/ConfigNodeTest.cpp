@@ -10,8 +10,11 @@
 
 #include "knowteam/core/ConfigNode.hpp"
 #include "knowteam/core/Error.hpp"
+#include "knowteam/testing/ErrorOf.hpp"
+#include "knowteam/testing/ScratchFolder.hpp"
 
 using namespace knowteam;
+using knowteam::testing::errorOf;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
@@ -21,34 +24,15 @@ ConfigNode parse(std::string_view text) {
   return ConfigNode::parse(text, "robot.yaml", "/etc/knowteam");
 }
 
-// The InputError `f` throws; fails the test when it throws nothing.
-template <typename F>
-InputError errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("none");
-}
-
 class ConfigFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("core-config-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& text) const {
     const auto path = dir_ / name;
     std::ofstream(path, std::ios::binary) << text;
     return path;
   }
-  fs::path dir_;
+  knowteam::testing::ScratchFolder scratch_{"core-config"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 }  // namespace

@@ -424,7 +424,8 @@ struct WorldModel::Graph final : detail::NodeHost {
   std::atomic<std::int64_t> quietUntil{std::numeric_limits<std::int64_t>::min()};
   std::vector<std::size_t> stepOrder;  // the order a step runs, reused (no allocation a step)
 
-  // After a full step: the earliest time a node is due without new input.
+  // The earliest time (clock ns) a node is due without more new input; max: none (after a full
+  // step, and for nextWakeUp()).
   std::int64_t nextDueWithoutInput(TimePoint now) const {
     std::int64_t next = std::numeric_limits<std::int64_t>::max();
     const auto consider = [&](TimePoint t) { next = std::min(next, t.time_since_epoch().count()); };
@@ -566,24 +567,11 @@ void WorldModel::refresh(const std::string& buffer) {
 
 std::optional<TimePoint> WorldModel::nextWakeUp() const {
   std::lock_guard lock(graph_->runMutex);
-  const Graph& g = *graph_;
-  std::optional<TimePoint> next;
-  const auto consider = [&](TimePoint t) { next = next ? std::min(*next, t) : t; };
-  for (const auto& s : g.slots) {
-    const auto kind = s.spec.trigger.kind();
-    if (kind == Trigger::Kind::OnDemand) {
-      continue;
-    }
-    if (s.wakeAt) {
-      consider(*s.wakeAt);
-    }
-    if (kind == Trigger::Kind::Rate) {
-      consider(s.rateDue ? *s.rateDue : clock_.now());
-    } else if (g.hasNewInput(s)) {
-      consider(clock_.now());
-    }
+  const std::int64_t next = graph_->nextDueWithoutInput(clock_.now());
+  if (next == std::numeric_limits<std::int64_t>::max()) {
+    return std::nullopt;
   }
-  return next;
+  return TimePoint(Duration(next));
 }
 
 // ---- monitoring -------------------------------------------------------------------------------

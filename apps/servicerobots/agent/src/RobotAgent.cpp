@@ -28,18 +28,6 @@ std::optional<Direction> directionTo(Cell from, Cell to) {
   return std::nullopt;
 }
 
-std::unique_ptr<engine::model::Model> checked(engine::io::LoadResult result,
-                                              const std::string& where) {
-  if (!result.ok()) {
-    std::string text = "the transport plans " + where + " do not load:";
-    for (const auto& d : result.diagnostics)
-      if (d.isError())
-        text += "\n  " + d.toString();
-    throw InputError(text);
-  }
-  return std::move(result.model);
-}
-
 // The subject of a sighting belief: the cup (seen/5 and gone/1 about one cup are one subject).
 std::string cupSubject(Clingo::Symbol literal) {
   if (literal.type() == Clingo::SymbolType::Function && !literal.arguments().empty())
@@ -83,8 +71,9 @@ std::vector<AgentId> teammatesOf(const RobotAgentOptions& o) {
 }  // namespace
 
 std::unique_ptr<engine::model::Model> loadTransportPlans() {
-  return checked(engine::io::PlanLoader().loadTexts(embeddedTransportPlans()),
-                 "compiled into the agent");
+  return engine::io::PlanLoader()
+      .loadTexts(embeddedTransportPlans())
+      .takeModel("the transport plans compiled into the agent");
 }
 
 std::unique_ptr<engine::model::Model> loadTransportPlans(const std::filesystem::path& dir) {
@@ -94,7 +83,7 @@ std::unique_ptr<engine::model::Model> loadTransportPlans(const std::filesystem::
   if (engine::io::PlanLoader::findFiles({dir}).empty())
     throw InputError("the transport plans folder " + dir.string() +
                      " holds no plan files (.pml, .beh, .tsk, .cnd, ...)");
-  return checked(engine::io::PlanLoader().load({dir}), "in " + dir.string());
+  return engine::io::PlanLoader().load({dir}).takeModel("the transport plans in " + dir.string());
 }
 
 RobotAgent::RobotAgent(const GridMap& map, const engine::model::Model& plans, Clock& clock,

@@ -34,7 +34,7 @@ void AskKnowledge::run(engine::BehaviourContext& context) {
   if (empty && onEmpty_ == "wait") {
     return;  // asked again at the next run, on the next solve
   }
-  outputBoard(context).set(textParameter(context, "output", "answer"), answerJson(answer));
+  chosenBoard(context).set(textParameter(context, "output", "answer"), answerJson(answer));
   if (empty && onEmpty_ == "fail") {
     context.fail("no answer to " + textParameter(context, "query"));
   } else {

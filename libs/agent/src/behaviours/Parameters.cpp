@@ -62,7 +62,7 @@ bool flagParameter(const engine::BehaviourContext& context, const std::string& k
   throw parameterError(context, key, "must be true or false, not " + value.dump());
 }
 
-engine::Blackboard& outputBoard(engine::BehaviourContext& context) {
+engine::Blackboard& chosenBoard(engine::BehaviourContext& context) {
   return flagParameter(context, "world", false) ? context.world() : context.blackboard();
 }
 

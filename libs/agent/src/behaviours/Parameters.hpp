@@ -14,8 +14,8 @@ std::string textParameter(const engine::BehaviourContext& context, const std::st
 double secondsParameter(const engine::BehaviourContext& context, const std::string& key,
                         double fallback);
 bool flagParameter(const engine::BehaviourContext& context, const std::string& key, bool fallback);
-// Where a behaviour writes: the world blackboard with `world: true`, else its own.
-engine::Blackboard& outputBoard(engine::BehaviourContext& context);
+// The blackboard a behaviour reads or writes: the world's with `world: true`, else its own.
+engine::Blackboard& chosenBoard(engine::BehaviourContext& context);
 InputError parameterError(const engine::BehaviourContext& context, const std::string& key,
                           const std::string& message);
 

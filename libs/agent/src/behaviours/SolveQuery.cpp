@@ -64,7 +64,7 @@ void SolveQuery::run(engine::BehaviourContext& context) {
   for (const auto& name : query.variables) {
     values[name] = valueJson(result, name);
   }
-  outputBoard(context).set(textParameter(context, "output", "solution"), values);
+  chosenBoard(context).set(textParameter(context, "output", "solution"), values);
   context.succeed();
 }
 

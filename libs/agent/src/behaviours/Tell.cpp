@@ -111,7 +111,7 @@ void Tell::run(engine::BehaviourContext& context) {
   try {
     const auto reply = reply_->get();
     reply_.reset();
-    outputBoard(context).set(output_, replyJson(reply));
+    chosenBoard(context).set(output_, replyJson(reply));
     if (refused(reply)) {
       context.fail("refused: " + std::get<dialogue::Status>(reply.content).reason);
     } else {

@@ -7,6 +7,7 @@
 
 #include "ModelValidator.hpp"
 #include "PlanFileParser.hpp"
+#include "knowteam/core/Error.hpp"
 
 namespace knowteam::engine::io {
 
@@ -60,6 +61,19 @@ LoadResult finish(model::ModelBuilder& builder, detail::PlanFileParser& parser,
 }
 
 }  // namespace
+
+std::unique_ptr<model::Model> LoadResult::takeModel(const std::string& what) {
+  if (!ok()) {
+    std::string text = what + " do not load:";
+    for (const auto& d : diagnostics) {
+      if (d.isError()) {
+        text += "\n  " + d.toString();
+      }
+    }
+    throw InputError(text);
+  }
+  return std::move(model);
+}
 
 LoadResult PlanLoader::load(const std::vector<fs::path>& roots) const {
   model::ModelBuilder builder;

@@ -63,6 +63,21 @@ Engine::~Engine() {
   queries_->endIteration();
 }
 
+namespace {
+
+std::string missingText(const std::vector<std::string>& elements) {
+  std::string text = std::to_string(elements.size()) + " element(s) without an implementation:";
+  for (const auto& e : elements) {
+    text += "\n  " + e;
+  }
+  return text;
+}
+
+}  // namespace
+
+MissingImplementationError::MissingImplementationError(std::vector<std::string> elements)
+    : InputError(missingText(elements)), elements_(std::move(elements)) {}
+
 void Engine::step() {
   std::lock_guard lock(mutex_);
   queries_->beginIteration();

@@ -48,6 +48,18 @@ void ImplementationRegistry::addConstraint(std::string key, ConstraintFactory fa
   constraints_[std::move(key)] = std::move(factory);
 }
 
+bool ImplementationRegistry::bind(const std::string& name, const std::string& generic) {
+  if (const auto* behaviour = findBehaviour({generic})) {
+    addBehaviour(name, *behaviour);
+    return true;
+  }
+  if (const auto* condition = findCondition({generic})) {
+    addCondition(name, *condition);
+    return true;
+  }
+  return false;
+}
+
 const ImplementationRegistry::BehaviourFactory* ImplementationRegistry::findBehaviour(
     const std::vector<std::string>& keys) const {
   return findFirst(behaviours_, keys);

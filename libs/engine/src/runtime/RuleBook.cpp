@@ -173,11 +173,7 @@ void RuleBook::bind() {
     }
   }
   if (!missing.empty()) {
-    std::string text = std::to_string(missing.size()) + " element(s) without an implementation:";
-    for (const auto& m : missing) {
-      text += "\n  " + m;
-    }
-    throw MissingImplementationError(text);
+    throw MissingImplementationError(std::move(missing));
   }
 }
 

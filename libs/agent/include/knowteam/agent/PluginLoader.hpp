@@ -10,6 +10,7 @@
 #include "knowteam/agent/PluginError.hpp"
 #include "knowteam/agent/PluginLibrary.hpp"
 #include "knowteam/engine/model/Model.hpp"
+#include "knowteam/engine/runtime/Engine.hpp"
 #include "knowteam/engine/runtime/EngineOptions.hpp"
 #include "knowteam/engine/runtime/ImplementationRegistry.hpp"
 
@@ -66,6 +67,9 @@ class PluginLoader {
 // plans/Master.pml)". Empty: an engine can be built. Other errors (no such master plan or role)
 // are thrown as the engine throws them. Builds and discards a trial engine, which makes every
 // condition once.
+// The engine's list as problem lines: "nobody implements behaviour 'Dance' (...)".
+std::vector<std::string> missingLines(const engine::MissingImplementationError& e);
+
 std::vector<std::string> missingImplementations(const engine::model::Model& model,
                                                 const engine::ImplementationRegistry& registry,
                                                 const engine::EngineOptions& options = {});

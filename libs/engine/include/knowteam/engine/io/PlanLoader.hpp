@@ -17,6 +17,8 @@ struct LoadResult {
 
   bool ok() const { return model != nullptr; }
   std::size_t errors() const { return errorCount(diagnostics); }
+  // The model; InputError "<what> do not load:" with every error a line when there is none.
+  std::unique_ptr<model::Model> takeModel(const std::string& what);
 };
 
 // An in-memory plan file, for tests and the fuzzer: `name` decides the kind by its extension.

@@ -41,7 +41,13 @@ struct EngineSeams {
 // implementation: all of them, by kind, name and id, one a line.
 class MissingImplementationError : public InputError {
  public:
-  using InputError::InputError;
+  // "N element(s) without an implementation:" and one element a line.
+  explicit MissingImplementationError(std::vector<std::string> elements);
+  // Each element: kind, name, id and file, as the message has it.
+  const std::vector<std::string>& elements() const { return elements_; }
+
+ private:
+  std::vector<std::string> elements_;
 };
 
 // One agent's ALICA engine: the running-plan tree and the rule book over it (thesis §3.4).

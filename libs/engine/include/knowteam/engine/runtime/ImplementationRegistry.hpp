@@ -32,6 +32,9 @@ class ImplementationRegistry {
   void addUtility(std::string key, UtilityFactory factory);
   // Keyed like conditions: the condition's name, then its id.
   void addConstraint(std::string key, ConstraintFactory factory);
+  // Makes the model's element `name` run what is registered as `generic` (a behaviour, else a
+  // condition), e.g. a model's Move the generic RunFor. False when nothing is registered so.
+  bool bind(const std::string& name, const std::string& generic);
 
   // nullptr when nothing is registered under any of the keys.
   const BehaviourFactory* findBehaviour(const std::vector<std::string>& keys) const;
